@@ -1,0 +1,807 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+//
+// benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] [--timeout S]
+//
+// Speed, memory and quality of CGAL::Advancing_front_meshing::remesh() against two CGAL peers,
+// in the same run, on the same machine:
+//  (1) this package at rho (default 0.5), eta (default 1.25);
+//  (2) CGAL::Polygon_mesh_processing::isotropic_remeshing, 5 iterations, with a target edge
+//      length chosen (one to three trial runs, faces ~ 1/L^2) so that its output face count
+//      matches (1) within 10%;
+//  (3) CGAL Mesh_3 surface meshing of the polyhedral domain (Polyhedral_mesh_domain_3,
+//      make_mesh_3 with facet criteria only: facet_angle 25, no facet_size, facet_distance
+//      searched over up to 4 trials so that its two-sided Hausdorff error matches (1)'s);
+//      closed inputs only.
+// Each method runs in a forked child process so that each row has its own peak resident set
+// (VmHWM of /proc/self/status); the child sends its timings, peak memory and output mesh back
+// through a pipe, and the parent measures quality and the two-sided Hausdorff distance
+// (PMP::bounded_error_symmetric_Hausdorff_distance, error bound 1e-4 of the bbox diagonal).
+// Prints two Markdown tables on standard output, progress on standard error.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Advancing_front_meshing/Mesh_quality.h>
+#include <CGAL/Advancing_front_meshing/Meshing_error.h>
+#include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
+#include <CGAL/Advancing_front_meshing/parameters.h>
+#include <CGAL/Advancing_front_meshing/remesh.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Polyhedral_mesh_domain_3.h>
+#include <CGAL/facets_in_complex_3_to_triangle_mesh.h>
+#include <CGAL/make_mesh_3.h>
+
+#include <malloc.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+
+namespace AFM = CGAL::Advancing_front_meshing;
+namespace P = CGAL::Advancing_front_meshing::parameters;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+// Mesh_3 on the polyhedral domain of a Surface_mesh
+typedef CGAL::Polyhedral_mesh_domain_3<Mesh, K> Mesh_domain;
+typedef CGAL::Mesh_triangulation_3<Mesh_domain, CGAL::Default, CGAL::Sequential_tag>::type Tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
+typedef CGAL::Mesh_criteria_3<Tr> Mesh_criteria;
+
+namespace {
+
+// ----------------------------------------------------------------------------------------------
+// Memory and time
+// ----------------------------------------------------------------------------------------------
+
+// a "VmXXX:" field of /proc/self/status, in kB (-1 if unavailable)
+long status_kb(const char* key) {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  const std::size_t n = std::strlen(key);
+  while (std::getline(f, line))
+    if (line.compare(0, n, key) == 0 && line.size() > n && line[n] == ':')
+      return std::atol(line.c_str() + n + 1);
+  return -1;
+}
+
+// resets VmHWM to the current resident set (Linux >= 4.0); a freshly forked child starts with
+// its own high-water mark anyway, this only makes it explicit
+void reset_peak_rss() {
+  if (FILE* f = std::fopen("/proc/self/clear_refs", "w")) {
+    std::fputs("5", f);
+    std::fclose(f);
+  }
+}
+
+double cpu_seconds() {
+  rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// ----------------------------------------------------------------------------------------------
+// One method run in a forked child
+// ----------------------------------------------------------------------------------------------
+
+// Plain numbers sent from the child to the parent.
+struct Run_numbers {
+  int ok = 0;
+  double wall = 0, cpu = 0;                                         // seconds of the method
+  double t_curv = 0, t_guid = 0, t_trim = 0, t_tri = 0, t_flips = 0; // this package's phases
+  double base_kb = 0, peak_kb = 0;         // RSS when the method starts, VmHWM when it ends
+  double error_bound = 0;                  // this package's a-priori bound (absolute)
+  double faces = 0, samples = 0, samples_trimmed = 0;
+};
+
+struct Run {
+  Run_numbers n;
+  std::string message; // why it failed
+  Mesh output;
+};
+
+// The method: computes the output, returns a pointer to it (`scratch` or a mesh of its own).
+typedef std::function<const Mesh*(Run_numbers&, Mesh& scratch)> Method;
+
+void append_bytes(std::string& buf, const void* p, std::size_t n) {
+  buf.append(static_cast<const char*>(p), n);
+}
+template <class T>
+void append_pod(std::string& buf, const T& v) {
+  append_bytes(buf, &v, sizeof(T));
+}
+
+struct Reader {
+  const std::string& buf;
+  std::size_t pos = 0;
+  bool ok = true;
+  template <class T>
+  T pod() {
+    T v{};
+    if (pos + sizeof(T) > buf.size()) {
+      ok = false;
+      return v;
+    }
+    std::memcpy(&v, buf.data() + pos, sizeof(T));
+    pos += sizeof(T);
+    return v;
+  }
+};
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r' || c == '\t' || c == '|')
+      c = ' ';
+  std::string out;
+  for (char c : s)
+    if (!(c == ' ' && (out.empty() || out.back() == ' ')))
+      out += c;
+  while (!out.empty() && out.back() == ' ')
+    out.pop_back();
+  if (out.size() > 160)
+    out = out.substr(0, 157) + "...";
+  return out;
+}
+
+// Runs `method` in a child process; the child's peak RSS is its own. A child killed by a
+// signal (assertion, out of memory, timeout) gives a failed run.
+Run run_forked(const Method& method, unsigned timeout_s) {
+  Run run;
+  std::cout.flush();
+  std::cerr.flush();
+  malloc_trim(0); // give the parent's free heap back so the child starts lean
+  int fd[2];
+  if (pipe(fd) != 0) {
+    run.message = "pipe() failed";
+    return run;
+  }
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fd[0]);
+    close(fd[1]);
+    run.message = "fork() failed";
+    return run;
+  }
+  if (pid == 0) { // child
+    close(fd[0]);
+    if (timeout_s > 0)
+      alarm(timeout_s);
+    Run_numbers n;
+    std::string message;
+    Mesh scratch;
+    const Mesh* out = nullptr;
+    reset_peak_rss();
+    n.base_kb = double(status_kb("VmRSS"));
+    const double c0 = cpu_seconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      out = method(n, scratch);
+      n.ok = out != nullptr;
+      if (!out)
+        message = "no output";
+    } catch (const AFM::Meshing_error& e) {
+      message = e.what();
+    } catch (const std::exception& e) {
+      message = e.what();
+    } catch (...) {
+      message = "unknown exception";
+    }
+    n.wall = seconds_since(t0);
+    n.cpu = cpu_seconds() - c0;
+    n.peak_kb = double(status_kb("VmHWM"));
+    alarm(0);
+    // serialize: numbers, message, points, triangles
+    std::string buf;
+    append_pod(buf, n);
+    message = one_line(message);
+    append_pod(buf, std::uint64_t(message.size()));
+    buf += message;
+    if (n.ok) {
+      Mesh& m = const_cast<Mesh&>(*out); // the child's own copy-on-write pages
+      m.collect_garbage();
+      n.faces = double(m.number_of_faces());
+      std::memcpy(&buf[0], &n, sizeof(n));
+      append_pod(buf, std::uint64_t(m.number_of_vertices()));
+      for (Mesh::Vertex_index v : m.vertices()) {
+        const Point_3& p = m.point(v);
+        const double xyz[3] = {p.x(), p.y(), p.z()};
+        append_bytes(buf, xyz, sizeof xyz);
+      }
+      append_pod(buf, std::uint64_t(m.number_of_faces()));
+      for (Mesh::Face_index f : m.faces()) {
+        std::uint32_t t[3];
+        int i = 0;
+        for (Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m))
+          if (i < 3)
+            t[i++] = std::uint32_t(v.idx());
+        append_bytes(buf, t, sizeof t);
+      }
+    }
+    std::size_t written = 0;
+    while (written < buf.size()) {
+      const ssize_t w = write(fd[1], buf.data() + written, buf.size() - written);
+      if (w <= 0)
+        break;
+      written += std::size_t(w);
+    }
+    close(fd[1]);
+    std::cout.flush();
+    std::cerr.flush();
+    _exit(0);
+  }
+  // parent
+  close(fd[1]);
+  std::string buf;
+  char chunk[1 << 16];
+  for (;;) {
+    const ssize_t r = read(fd[0], chunk, sizeof chunk);
+    if (r > 0)
+      buf.append(chunk, std::size_t(r));
+    else if (r == 0 || errno != EINTR)
+      break;
+  }
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    run.message = sig == SIGALRM   ? "timeout after " + std::to_string(timeout_s) + " s"
+                  : sig == SIGKILL ? "killed (out of memory?)"
+                                   : std::string("killed by signal ") + strsignal(sig);
+    return run;
+  }
+  Reader rd{buf};
+  run.n = rd.pod<Run_numbers>();
+  const std::uint64_t msg_size = rd.pod<std::uint64_t>();
+  if (!rd.ok || rd.pos + msg_size > buf.size()) {
+    run.n.ok = 0;
+    run.message = "the child process sent no result";
+    return run;
+  }
+  run.message = buf.substr(rd.pos, msg_size);
+  rd.pos += msg_size;
+  if (!run.n.ok)
+    return run;
+  std::vector<Point_3> points(rd.pod<std::uint64_t>());
+  for (Point_3& p : points) {
+    const double x = rd.pod<double>(), y = rd.pod<double>(), z = rd.pod<double>();
+    p = Point_3(x, y, z);
+  }
+  std::vector<std::array<std::size_t, 3>> triangles(rd.pod<std::uint64_t>());
+  for (auto& t : triangles)
+    for (int i = 0; i < 3; ++i)
+      t[i] = rd.pod<std::uint32_t>();
+  if (!rd.ok) {
+    run.n.ok = 0;
+    run.message = "truncated result from the child process";
+    return run;
+  }
+  if (!PMP::is_polygon_soup_a_polygon_mesh(triangles))
+    PMP::orient_polygon_soup(points, triangles); // e.g. a non-manifold Mesh_3 surface
+  PMP::polygon_soup_to_polygon_mesh(points, triangles, run.output);
+  return run;
+}
+
+// ----------------------------------------------------------------------------------------------
+// Input
+// ----------------------------------------------------------------------------------------------
+
+// 1-to-4 split at the edge midpoints: the new vertices lie on the input triangles, so the
+// surface (and its Hausdorff distance to anything) is unchanged.
+Mesh midpoint_subdivision(const Mesh& m) {
+  Mesh r;
+  r.reserve(m.number_of_vertices() + m.number_of_edges(),
+            2 * m.number_of_edges() + 3 * m.number_of_faces(), 4 * m.number_of_faces());
+  std::vector<Mesh::Vertex_index> vmap(m.num_vertices()), emap(m.num_edges());
+  for (Mesh::Vertex_index v : m.vertices())
+    vmap[v.idx()] = r.add_vertex(m.point(v));
+  for (Mesh::Edge_index e : m.edges())
+    emap[e.idx()] = r.add_vertex(CGAL::midpoint(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
+  for (Mesh::Face_index f : m.faces()) {
+    const Mesh::Halfedge_index h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+    const Mesh::Vertex_index v0 = vmap[m.source(h0).idx()], v1 = vmap[m.target(h0).idx()],
+                             v2 = vmap[m.target(h1).idx()];
+    const Mesh::Vertex_index m01 = emap[m.edge(h0).idx()], m12 = emap[m.edge(h1).idx()],
+                             m20 = emap[m.edge(h2).idx()];
+    r.add_face(v0, m01, m20);
+    r.add_face(m01, v1, m12);
+    r.add_face(m20, m12, v2);
+    r.add_face(m01, m12, m20);
+  }
+  return r;
+}
+
+struct Model {
+  std::string name;
+  Mesh mesh;
+  bool closed = false;
+  double diag = 0, area = 0;
+};
+
+// ----------------------------------------------------------------------------------------------
+// Results
+// ----------------------------------------------------------------------------------------------
+
+struct Row {
+  std::string model, method;
+  bool ok = false, is_this = false;
+  std::string message;
+  Run_numbers n;
+  AFM::Quality_report q;
+  double hausdorff = -1; // absolute
+};
+
+struct Model_summary {
+  std::string model;
+  std::size_t input_faces = 0;
+  double input_mb = 0;
+  Row afm, iso, m3;
+  bool has_m3 = false;
+};
+
+double hausdorff(const Mesh& a, const Mesh& b, double diag) {
+  return PMP::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(a, b, 1e-4 * diag);
+}
+
+void measure(Row& row, const Run& run, const Model& model) {
+  row.n = run.n;
+  row.ok = run.n.ok != 0;
+  row.message = run.message;
+  if (!row.ok)
+    return;
+  row.q = AFM::compute_quality(run.output);
+  row.hausdorff = hausdorff(model.mesh, run.output, model.diag);
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string mb(double kb) { return fixed(kb / 1024., 1); }
+
+const char* dash = "–";
+
+void print_row(std::ostream& out, const Row& r, const Model& m) {
+  out << "| " << r.model << " | " << r.method << " | ";
+  if (!r.ok) {
+    out << (r.message.rfind("n/a", 0) == 0 ? r.message : "failed: " + r.message);
+    for (int i = 0; i < 13; ++i)
+      out << " | " << dash;
+    out << " |\n";
+    return;
+  }
+  out << r.q.faces << " | ";
+  if (r.is_this)
+    out << fixed(r.n.t_curv, 3) << " | " << fixed(r.n.t_guid, 3) << " | " << fixed(r.n.t_trim, 3)
+        << " | " << fixed(r.n.t_tri, 3) << " | " << fixed(r.n.t_flips, 3) << " | ";
+  else
+    out << dash << " | " << dash << " | " << dash << " | " << dash << " | " << dash << " | ";
+  out << fixed(r.n.wall, 3) << " | " << fixed(r.n.cpu, 2) << " | " << mb(r.n.peak_kb) << " | "
+      << fixed(r.q.min_angle_deg, 1) << " | " << fixed(r.q.q_p05, 3) << " | "
+      << fixed(r.q.q_median, 3) << " | " << fixed(100. * r.hausdorff / m.diag, 3) << " | ";
+  if (r.is_this)
+    out << fixed(100. * r.n.error_bound / m.diag, 3);
+  else
+    out << dash;
+  out << " |\n";
+}
+
+// ----------------------------------------------------------------------------------------------
+// The three methods
+// ----------------------------------------------------------------------------------------------
+
+struct Options {
+  std::string data_dir;
+  double rho = 0.5, eta = 1.25;
+  bool big = false;
+  unsigned timeout = 900;
+  std::vector<std::string> models{"bunny00", "armadillo", "bear", "eight", "mesh_with_border",
+                                  "elephant-with-holes", "fandisk"};
+};
+
+Row run_this(const Model& model, const Options& opt) {
+  Row row;
+  row.model = model.name;
+  row.is_this = true;
+  row.method = "this package (rho " + fixed(opt.rho, 2) + ", eta " + fixed(opt.eta, 2) + ")";
+  std::cerr << "[" << model.name << "] this package ..." << std::flush;
+  const Mesh& in = model.mesh;
+  const double rho = opt.rho, eta = opt.eta;
+  Run run = run_forked(
+      [&](Run_numbers& n, Mesh& out) -> const Mesh* {
+        const AFM::Meshing_statistics s = AFM::remesh(in, out, P::combine(P::rho(rho), P::eta(eta)));
+        n.t_curv = s.time_curvature;
+        n.t_guid = s.time_guidance_field;
+        n.t_trim = s.time_trimming;
+        n.t_tri = s.time_triangulation;
+        n.t_flips = s.time_flips;
+        n.error_bound = s.error_bound;
+        n.samples = double(s.samples);
+        n.samples_trimmed = double(s.samples_trimmed);
+        return &out;
+      },
+      opt.timeout);
+  measure(row, run, model);
+  if (row.ok)
+    std::cerr << " " << row.q.faces << " faces, " << fixed(row.n.wall, 2) << " s, Hausdorff "
+              << fixed(100 * row.hausdorff / model.diag, 3) << "%\n";
+  else
+    std::cerr << " failed: " << row.message << "\n";
+  return row;
+}
+
+// isotropic_remeshing with target edge length L on the child's copy-on-write copy of the input
+Run run_isotropic(const Model& model, double L, unsigned timeout) {
+  const Mesh& in = model.mesh;
+  return run_forked(
+      [&](Run_numbers&, Mesh&) -> const Mesh* {
+        Mesh& m = const_cast<Mesh&>(in); // the child's private copy (fork)
+        PMP::isotropic_remeshing(faces(m), L, m, PMP::parameters::number_of_iterations(5));
+        return &m;
+      },
+      timeout);
+}
+
+Row run_iso(const Model& model, std::size_t target_faces, const Options& opt) {
+  Row row;
+  row.model = model.name;
+  // equilateral triangles of side L: faces = area / (sqrt(3)/4 L^2)
+  double L = std::sqrt(4. * model.area / (std::sqrt(3.) * double(target_faces)));
+  Run best;
+  double best_L = L;
+  double best_err = std::numeric_limits<double>::infinity();
+  for (int trial = 0; trial < 3; ++trial) {
+    std::cerr << "[" << model.name << "] isotropic_remeshing L=" << fixed(100 * L / model.diag, 3)
+              << "% ..." << std::flush;
+    Run run = run_isotropic(model, L, opt.timeout);
+    if (!run.n.ok) {
+      std::cerr << " failed: " << run.message << "\n";
+      if (trial == 0) {
+        best = std::move(run);
+        best_L = L;
+      }
+      break;
+    }
+    const double faces = run.n.faces;
+    const double err = std::abs(std::log(faces / double(target_faces)));
+    std::cerr << " " << std::size_t(faces) << " faces (target " << target_faces << "), "
+              << fixed(run.n.wall, 2) << " s\n";
+    if (err < best_err) {
+      best_err = err;
+      best = std::move(run);
+      best_L = L;
+    }
+    if (std::abs(faces / double(target_faces) - 1) <= 0.05)
+      break;
+    L *= std::sqrt(faces / double(target_faces));
+  }
+  row.method = "isotropic_remeshing (L " + fixed(100 * best_L / model.diag, 3) + "%, 5 it.)";
+  measure(row, best, model);
+  return row;
+}
+
+Run run_mesh3_once(const Model& model, double fd, unsigned timeout) {
+  const Mesh& in = model.mesh;
+  return run_forked(
+      [&](Run_numbers&, Mesh& out) -> const Mesh* {
+        using namespace CGAL::parameters;
+        Mesh_domain domain(in);
+        Mesh_criteria criteria(facet_angle = 25, facet_distance = fd);
+        C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, no_perturb(), no_exude());
+        CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, out);
+        return &out;
+      },
+      timeout);
+}
+
+Row run_mesh3(const Model& model, double target_hausdorff, const Options& opt) {
+  Row row;
+  row.model = model.name;
+  row.method = "Mesh_3";
+  if (!model.closed) {
+    row.message = "n/a (open)";
+    return row;
+  }
+  // facet_distance 0.1% of the diagonal gave 0.22% Hausdorff on bunny00: start from that ratio,
+  // then secant steps in log-log
+  double d = target_hausdorff / 2.2;
+  std::vector<std::pair<double, double>> tried; // (facet_distance, Hausdorff)
+  Row best;
+  double best_err = std::numeric_limits<double>::infinity();
+  double best_d = d;
+  for (int trial = 0; trial < 4; ++trial) {
+    std::cerr << "[" << model.name << "] Mesh_3 facet_distance=" << fixed(100 * d / model.diag, 4)
+              << "% ..." << std::flush;
+    Row r;
+    Run run = run_mesh3_once(model, d, opt.timeout);
+    measure(r, run, model);
+    if (!r.ok) {
+      std::cerr << " failed: " << r.message << "\n";
+      if (trial == 0) {
+        best = r;
+        best_d = d;
+      }
+      break;
+    }
+    std::cerr << " " << r.q.faces << " faces, " << fixed(r.n.wall, 2) << " s, Hausdorff "
+              << fixed(100 * r.hausdorff / model.diag, 3) << "% (target "
+              << fixed(100 * target_hausdorff / model.diag, 3) << "%)\n";
+    const double err = std::abs(std::log(r.hausdorff / target_hausdorff));
+    if (err < best_err) {
+      best_err = err;
+      best = r;
+      best_d = d;
+    }
+    tried.emplace_back(d, r.hausdorff);
+    if (err <= std::log(1.07))
+      break;
+    double slope = 1;
+    if (tried.size() >= 2) {
+      const auto& a = tried[tried.size() - 2];
+      const auto& b = tried.back();
+      if (a.first != b.first && a.second > 0 && b.second > 0)
+        slope = std::log(b.second / a.second) / std::log(b.first / a.first);
+      if (!(slope > 0.3))
+        slope = 0.3;
+      if (slope > 3)
+        slope = 3;
+    }
+    d *= std::pow(target_hausdorff / r.hausdorff, 1. / slope);
+  }
+  row = best;
+  row.model = model.name;
+  row.method = "Mesh_3 (facet_distance " + fixed(100 * best_d / model.diag, 3) + "%)";
+  return row;
+}
+
+double input_size_kb(const Model& model, unsigned timeout) {
+  // RSS growth when a compact copy of the loaded Surface_mesh is made, in a child
+  const Mesh& in = model.mesh;
+  Run run = run_forked(
+      [&](Run_numbers& n, Mesh& scratch) -> const Mesh* {
+        scratch = Mesh(in);
+        n.samples = double(status_kb("VmRSS")); // (abused as a slot for the RSS after the copy)
+        static Mesh empty;
+        return &empty;
+      },
+      timeout);
+  if (!run.n.ok)
+    return -1;
+  return run.n.samples - run.n.base_kb;
+}
+
+std::string cpu_model() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t c = line.find(':');
+      return one_line(c == std::string::npos ? line : line.substr(c + 1));
+    }
+  return "unknown CPU";
+}
+
+const char* usage =
+    "usage: benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] "
+    "[--timeout S]\n"
+    "  DATA_DIR   directory holding CGAL's meshes (bunny00.off, armadillo.off, ...)\n"
+    "  --rho R    this package's rho (default 0.5)\n"
+    "  --eta E    this package's eta (default 1.25)\n"
+    "  --big      also run a >= 1M-face mesh: bunny00 split 1-to-4 twice at edge midpoints\n"
+    "  --models   comma-separated subset of the models (default: all seven)\n"
+    "  --timeout  seconds allowed for one method run (default 900)\n";
+
+} // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc)
+          throw std::runtime_error(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "-h" || a == "--help") {
+        std::cout << usage;
+        return 0;
+      } else if (a == "--rho")
+        opt.rho = std::stod(value());
+      else if (a == "--eta")
+        opt.eta = std::stod(value());
+      else if (a == "--big")
+        opt.big = true;
+      else if (a == "--timeout")
+        opt.timeout = unsigned(std::stoul(value()));
+      else if (a == "--models") {
+        opt.models.clear();
+        std::stringstream s(value());
+        std::string m;
+        while (std::getline(s, m, ','))
+          if (!m.empty())
+            opt.models.push_back(m);
+      } else if (!a.empty() && a[0] == '-')
+        throw std::runtime_error("unknown option " + a);
+      else if (opt.data_dir.empty())
+        opt.data_dir = a;
+      else
+        throw std::runtime_error("unexpected argument " + a);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "benchmark_remesh: " << e.what() << "\n" << usage;
+    return 2;
+  }
+  if (opt.data_dir.empty()) {
+    std::cerr << usage;
+    return 2;
+  }
+
+  std::vector<std::string> names = opt.models;
+  if (opt.big)
+    names.push_back("bunny00-1.2M");
+
+  std::vector<Model_summary> summaries;
+  std::vector<std::pair<Row, const Model*>> rows;
+  std::vector<Model> models; // kept for the table (diagonals); meshes freed after each model
+  models.reserve(names.size());
+  const auto t_start = std::chrono::steady_clock::now();
+
+  for (const std::string& name : names) {
+    models.emplace_back();
+    Model& model = models.back();
+    model.name = name;
+    const bool is_big = name == "bunny00-1.2M";
+    const std::string file = opt.data_dir + "/" + (is_big ? std::string("bunny00") : name) + ".off";
+    Mesh loaded;
+    if (!CGAL::IO::read_polygon_mesh(file, loaded) || loaded.is_empty() ||
+        !CGAL::is_triangle_mesh(loaded)) {
+      std::cerr << "[" << name << "] cannot read a triangle mesh from " << file << "\n";
+      Row r;
+      r.model = name;
+      r.method = dash;
+      r.message = "cannot read " + file;
+      rows.emplace_back(r, &model);
+      continue;
+    }
+    if (is_big) {
+      Mesh once = midpoint_subdivision(loaded);
+      model.mesh = midpoint_subdivision(once);
+    } else {
+      model.mesh = std::move(loaded);
+    }
+    loaded = Mesh();
+    model.closed = CGAL::is_closed(model.mesh);
+    const CGAL::Bbox_3 bb = PMP::bbox(model.mesh);
+    model.diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) +
+                           CGAL::square(bb.ymax() - bb.ymin()) +
+                           CGAL::square(bb.zmax() - bb.zmin()));
+    model.area = CGAL::to_double(PMP::area(model.mesh));
+
+    Model_summary sum;
+    sum.model = name;
+    sum.input_faces = model.mesh.number_of_faces();
+    sum.input_mb = input_size_kb(model, opt.timeout) / 1024.;
+    std::cerr << "[" << name << "] input: " << sum.input_faces << " faces, "
+              << (model.closed ? "closed" : "open") << ", " << fixed(sum.input_mb, 1)
+              << " MB as a Surface_mesh\n";
+
+    sum.afm = run_this(model, opt);
+    const std::size_t target_faces =
+        sum.afm.ok ? sum.afm.q.faces : (std::max<std::size_t>)(sum.input_faces / 2, 100);
+    sum.iso = run_iso(model, target_faces, opt);
+    const double target_h = sum.afm.ok ? sum.afm.hausdorff : sum.iso.ok ? sum.iso.hausdorff : -1;
+    if (target_h > 0 || !model.closed) {
+      sum.m3 = run_mesh3(model, target_h, opt);
+    } else {
+      sum.m3.model = name;
+      sum.m3.method = "Mesh_3";
+      sum.m3.message = "no error to match (the other methods failed)";
+    }
+    sum.has_m3 = sum.m3.ok;
+    rows.emplace_back(sum.afm, &model);
+    rows.emplace_back(sum.iso, &model);
+    rows.emplace_back(sum.m3, &model);
+    summaries.push_back(sum);
+    model.mesh = Mesh(); // keep the parent small for the next children
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // Tables
+  // ---------------------------------------------------------------------------------------------
+  std::ostream& out = std::cout;
+#ifdef CGAL_LINKED_WITH_TBB
+  const char* tbb = "with TBB";
+#else
+  const char* tbb = "without TBB";
+#endif
+  out << "Measured by `benchmark_remesh` (" << tbb << ") on " << cpu_model() << ", "
+      << std::thread::hardware_concurrency() << " hardware threads; this package at rho "
+      << fixed(opt.rho, 2) << ", eta " << fixed(opt.eta, 2) << "; total run "
+      << fixed(seconds_since(t_start), 0) << " s.\n\n";
+  out << "| model | method | faces | curvature s | guidance s | trimming s | triangulation s "
+         "| flips s | total s | CPU s | peak MB | min angle | q(0.5%) | q median | Hausdorff % "
+         "| bound % |\n";
+  out << "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  for (const auto& r : rows)
+    print_row(out, r.first, *r.second);
+  out << "\n";
+  out << "| model | input faces | input MB | time this/isotropic | faces this/Mesh_3 "
+         "| Hausdorff this/Mesh_3 | Hausdorff this/isotropic | triangulation triangles/s "
+         "| memory/input this | memory/input isotropic | memory/input Mesh_3 |\n";
+  out << "|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  for (const Model_summary& s : summaries) {
+    auto ratio = [](bool ok, double a, double b, int digits) -> std::string {
+      return ok && b > 0 ? fixed(a / b, digits) : std::string(dash);
+    };
+    auto memory = [&](const Row& r) -> std::string {
+      // (memory the method added above the loaded input + the input) / input
+      if (!r.ok || !(s.input_mb > 0))
+        return dash;
+      return fixed((r.n.peak_kb - r.n.base_kb) / 1024. / s.input_mb + 1., 2);
+    };
+    const Row &a = s.afm, &i = s.iso, &m = s.m3;
+    out << "| " << s.model << " | " << s.input_faces << " | " << fixed(s.input_mb, 1) << " | "
+        << ratio(a.ok && i.ok, a.n.wall, i.n.wall, 2) << " | "
+        << ratio(a.ok && m.ok, double(a.q.faces), double(m.q.faces), 2) << " | "
+        << ratio(a.ok && m.ok, a.hausdorff, m.hausdorff, 2) << " | "
+        << ratio(a.ok && i.ok, a.hausdorff, i.hausdorff, 2) << " | "
+        << (a.ok && a.n.t_tri > 0 ? fixed(double(a.q.faces) / a.n.t_tri, 0) : std::string(dash))
+        << " | " << memory(a) << " | " << memory(i) << " | " << memory(m) << " |\n";
+  }
+  out << "\nTimes are wall-clock seconds of the method alone (input already in memory); CPU s "
+         "counts all threads. Peak MB is the process's resident-set high-water mark (VmHWM) "
+         "while the method ran in its own forked process, input mesh included. Hausdorff is "
+         "two-sided (PMP::bounded_error_symmetric_Hausdorff_distance, error bound 1e-4 of the "
+         "diagonal), in % of the input's bounding-box diagonal; bound % is this package's "
+         "a-priori bound. q = 2 inradius/circumradius. isotropic_remeshing: 5 iterations, target "
+         "length L (in % of the diagonal) matching this package's face count. Mesh_3: "
+         "Polyhedral_mesh_domain_3, facet_angle 25, no facet_size, facet_distance (in % of the "
+         "diagonal) matching this package's Hausdorff error. Input MB: resident-set growth of a "
+         "copy of the input Surface_mesh; memory/input = (peak - resident set at start + input) "
+         "/ input.\n";
+  return 0;
+}

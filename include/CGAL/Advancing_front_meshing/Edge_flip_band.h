@@ -1,0 +1,495 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_ADVANCING_FRONT_MESHING_EDGE_FLIP_BAND_H
+#define CGAL_ADVANCING_FRONT_MESHING_EDGE_FLIP_BAND_H
+
+#include <CGAL/Advancing_front_meshing/Meshing_error.h>
+
+#include <CGAL/assertions.h>
+#include <CGAL/number_type_config.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/container/small_vector.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_meshing {
+
+/*!
+\ingroup PkgAdvancingFrontMeshingRef
+
+\brief An output controller, model of `AdvancingFrontOutput`, that improves the worst triangles
+with edge flips in a band behind the advancing fronts (Section 4.5 of the reference, after the
+"virtual front" of Silva and Mitchell) and passes the result on to another output controller.
+
+Vertices are passed on to `next` immediately. Triangles are kept until they can no longer
+change. A vertex is <em>processed</em> once it and all its neighbors are finalized: then no
+front can reach it or its neighbors any more, its umbrella is final, and the greedy flips
+below are done around it. A triangle is passed on (`next.add_triangle()`) once its three
+vertices are processed, and a vertex is finalized in `next` once it is processed and all its
+triangles were passed on. The band held in memory is therefore made of the triangles within
+about two rings of the fronts.
+
+Around a processed vertex `w`, an interior edge `wx` with the triangles `(w,x,a)` and `(x,w,b)`
+is replaced by `ab` if
+- the smallest angle of the two new triangles exceeds the smallest angle of the two old ones by
+  more than 0.001 radian (the main objective; the margin prevents cycling),
+- `ab` is not already an edge (the mesh stays manifold),
+- the normal of each new triangle is not opposed to the normals of the two old triangles
+  (positive dot product; Section 4.5), and deviates by less than `max_normal_angle` from the
+  normals given to `add_vertex()` at its three vertices (this rejects folds, non-convex
+  quadrilaterals, and flips across sharp creases).
+
+The edge of the worst pair of triangles is flipped first, until no edge of `w` qualifies.
+Since every flip increases the smallest angle of the triangles it replaces, the smallest angle of
+the mesh never decreases. Why processing waits until the neighbors are finalized: the new edge
+`ab` joins two finalized vertices, so the fronts can never create it again.
+
+The band assumes a smooth surface. A flip can only create an edge `ab` whose vertex normals are
+less than `2 * max_normal_angle` apart, so creases sharper than that are kept; smoother creases
+may be crossed. The default, 45 degrees, is looser than the deviation between triangle and
+vertex normals on a mesh of bounded approximation error, and rejects the flips across sharp
+features that the test of the reference alone (positive dot products, i.e. 90 degrees) lets
+through: streaming CGAL's `fandisk.off` with area-weighted vertex normals, 39 of its 722 sharp
+(30 degree) edges were flipped away at 90 degrees, none at 45; on `fandisk_large.off`, 4 of
+1883 at 45 degrees. Lower `max_normal_angle` or disable the band for surfaces with features.
+
+The memory used is proportional to the size of the band (hash maps keyed by the stream index;
+emitted triangles and finished vertices are erased).
+
+\tparam NextOutput a model of `AdvancingFrontOutput`, that accepts `GeomTraits::Point_3` and
+        `GeomTraits::Vector_3` in `add_vertex()`
+\tparam GeomTraits a model of `Kernel`
+
+\cgalModels `AdvancingFrontOutput`
+
+\sa `Polygon_mesh_output`
+\sa `Sma_stream_output`
+*/
+template <class NextOutput, class GeomTraits>
+class Edge_flip_band {
+public:
+  /// \name Types
+  /// @{
+  /// point type
+  typedef typename GeomTraits::Point_3 Point_3;
+  /// vector type
+  typedef typename GeomTraits::Vector_3 Vector_3;
+  /// @}
+
+  /// \name Creation
+  /// @{
+  /// passes the (improved) mesh on to `next`. If `enabled` is `false`, every call is forwarded
+  /// unchanged. `max_normal_angle` (radians, in \f$(0,\pi/2]\f$) is the largest angle allowed
+  /// between the normal of a triangle created by a flip and the normals of its vertices.
+  /// \throws Meshing_error (`Error_code::INVALID_PARAMETER`) if `max_normal_angle` is out of range.
+  explicit Edge_flip_band(NextOutput& next, bool enabled = true,
+                          double max_normal_angle = 0.25 * CGAL_PI)
+      : next_(next), enabled_(enabled), cos_max_normal_angle_(std::cos(max_normal_angle)) {
+    if (!(max_normal_angle > 0 && max_normal_angle <= 0.5 * CGAL_PI + 1e-12))
+      throw Meshing_error(Error_code::INVALID_PARAMETER,
+                          "Edge_flip_band: max_normal_angle must be in (0, pi/2]");
+    if (enabled_) {
+      slot_of_.reserve(4096);
+      vertices_.reserve(4096);
+      triangles_.reserve(8192);
+    }
+  }
+  /// @}
+
+  /// \name Output controller
+  /// @{
+  /// stores the vertex and passes it on to `next` immediately.
+  /// \throws Meshing_error (`Error_code::INVALID_INPUT`) if `i` is not the number of vertices
+  /// received so far.
+  void add_vertex(std::size_t i, const Point_3& p, const Vector_3& n) {
+    if (enabled_) {
+      if (i != number_of_vertices_)
+        throw Meshing_error(Error_code::INVALID_INPUT,
+                            "Edge_flip_band: vertex indices must be consecutive from 0");
+      Index s = new_vertex_slot();
+      Vertex& v = vertices_[s];
+      v.id = i;
+      v.p = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+      v.n = unit({CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())});
+      slot_of_.emplace(i, s);
+      ++number_of_vertices_;
+    }
+    next_.add_vertex(i, p, n);
+  }
+
+  /// stores the triangle `(i, j, k)` in the band.
+  /// \throws Meshing_error (`Error_code::INVALID_INPUT`) if an index is not a vertex received and
+  /// not yet finalized, or if two indices are equal.
+  void add_triangle(std::size_t i, std::size_t j, std::size_t k) {
+    if (!enabled_) {
+      next_.add_triangle(i, j, k);
+      return;
+    }
+    const std::array<Index, 3> s = {live_slot(i), live_slot(j), live_slot(k)};
+    if (s[0] == s[1] || s[1] == s[2] || s[2] == s[0])
+      throw Meshing_error(Error_code::INVALID_INPUT,
+                          "Edge_flip_band: degenerate triangle (repeated vertex)");
+    Index t = new_triangle_slot();
+    triangles_[t].v = s;
+    triangles_[t].quality =
+        min_angle_quality(vertices_[s[0]].p, vertices_[s[1]].p, vertices_[s[2]].p);
+    for (int c = 0; c < 3; ++c) {
+      vertices_[s[c]].tris.push_back(t);
+      add_edge(s[c], s[(c + 1) % 3]);
+    }
+    ++band_size_;
+    maximum_band_size_ = (std::max)(maximum_band_size_, band_size_);
+  }
+
+  /// marks `i` finalized, processes the vertices that became ready and passes on what can no
+  /// longer change.
+  /// \throws Meshing_error (`Error_code::INVALID_INPUT`) if `i` is not a vertex received and not
+  /// yet finalized.
+  void finalize_vertex(std::size_t i) {
+    if (!enabled_) {
+      next_.finalize_vertex(i);
+      return;
+    }
+    const Index s = live_slot(i);
+    Vertex& v = vertices_[s];
+    v.finalized = true;
+    ready_.clear();
+    if (v.unfinalized_neighbors == 0)
+      ready_.push_back(s);
+    for (Index u : v.nbrs) {
+      Vertex& nu = vertices_[u];
+      CGAL_assertion(nu.unfinalized_neighbors > 0);
+      if (--nu.unfinalized_neighbors == 0 && nu.finalized)
+        ready_.push_back(u);
+    }
+    for (Index r : ready_)
+      process(r);
+  }
+
+  /// finalizes the vertices that were not finalized (none if the stream respected
+  /// `AdvancingFrontOutput`), passes everything on and calls `next.finish()`.
+  void finish() {
+    if (enabled_) {
+      std::vector<std::size_t> left;
+      for (const auto& e : slot_of_)
+        if (!vertices_[e.second].finalized)
+          left.push_back(e.first);
+      std::sort(left.begin(), left.end());
+      for (std::size_t i : left)
+        finalize_vertex(i);
+      CGAL_assertion(slot_of_.empty());
+      CGAL_assertion(band_size_ == 0);
+    }
+    next_.finish();
+  }
+  /// @}
+
+  /// \name Statistics
+  /// @{
+  /// number of edge flips performed so far
+  std::size_t number_of_flips() const { return number_of_flips_; }
+  /// number of triangles held in the band now
+  std::size_t band_size() const { return band_size_; }
+  /// largest number of triangles held in the band at once
+  std::size_t maximum_band_size() const { return maximum_band_size_; }
+  /// whether flips are enabled
+  bool is_enabled() const { return enabled_; }
+  /// @}
+
+private:
+  typedef std::uint32_t Index;
+  typedef std::array<double, 3> Vec;
+
+  struct Vertex {
+    std::size_t id = 0;
+    Vec p{}, n{};
+    boost::container::small_vector<Index, 8> tris; // triangles in the band
+    boost::container::small_vector<Index, 8> nbrs; // adjacent vertices (band or emitted edges)
+    Index unfinalized_neighbors = 0;
+    bool finalized = false;
+    bool processed = false;
+  };
+  struct Triangle {
+    std::array<Index, 3> v{};
+    double quality = 0; // sin^2 of the smallest angle (see min_angle_quality())
+    bool alive = false;
+  };
+
+  // --- geometry in double precision ---------------------------------------------------------
+  static Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+  static double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  static Vec cross(const Vec& a, const Vec& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  }
+  static Vec unit(const Vec& a) {
+    const double l = std::sqrt(dot(a, a));
+    return l > 0 ? Vec{a[0] / l, a[1] / l, a[2] / l} : Vec{0, 0, 0};
+  }
+  // sin^2 of the smallest angle of the triangle (p, q, r), the angle opposite its shortest edge.
+  // The smallest angle is at most 60 degrees, where sin^2 is increasing: comparing this value
+  // compares the smallest angles, without trigonometric functions. 0 if degenerate.
+  static double min_angle_quality(const Vec& p, const Vec& q, const Vec& r) {
+    const Vec pq = sub(q, p), qr = sub(r, q), rp = sub(p, r);
+    const double lp = dot(qr, qr), lq = dot(rp, rp), lr = dot(pq, pq);
+    // the two edges at the vertex opposite the shortest edge, and their squared lengths
+    double l1, l2;
+    if (lp <= lq && lp <= lr) {
+      l1 = lr;
+      l2 = lq;
+    } else if (lq <= lr) {
+      l1 = lp;
+      l2 = lr;
+    } else {
+      l1 = lq;
+      l2 = lp;
+    }
+    const Vec c = cross(pq, qr); // twice the area, whichever pair of edges
+    const double d = l1 * l2;
+    return d > 0 ? dot(c, c) / d : 0.;
+  }
+  static double angle_of_quality(double q) {
+    return std::asin(std::sqrt((std::min)(1., (std::max)(0., q))));
+  }
+  static Vec normal(const Vec& p, const Vec& q, const Vec& r) {
+    return unit(cross(sub(q, p), sub(r, p)));
+  }
+
+  // --- storage --------------------------------------------------------------------------------
+  Index new_vertex_slot() {
+    if (!free_vertices_.empty()) {
+      Index s = free_vertices_.back();
+      free_vertices_.pop_back();
+      return s;
+    }
+    vertices_.emplace_back();
+    return static_cast<Index>(vertices_.size() - 1);
+  }
+  Index new_triangle_slot() {
+    Index t;
+    if (!free_triangles_.empty()) {
+      t = free_triangles_.back();
+      free_triangles_.pop_back();
+    } else {
+      triangles_.emplace_back();
+      t = static_cast<Index>(triangles_.size() - 1);
+    }
+    triangles_[t].alive = true;
+    return t;
+  }
+  Index live_slot(std::size_t i) const {
+    auto it = slot_of_.find(i);
+    if (it == slot_of_.end() || vertices_[it->second].finalized)
+      throw Meshing_error(Error_code::INVALID_INPUT,
+                          "Edge_flip_band: use of an unknown or finalized vertex");
+    return it->second;
+  }
+  static bool contains(const boost::container::small_vector<Index, 8>& c, Index x) {
+    return std::find(c.begin(), c.end(), x) != c.end();
+  }
+  static void erase_value(boost::container::small_vector<Index, 8>& c, Index x) {
+    auto it = std::find(c.begin(), c.end(), x);
+    CGAL_assertion(it != c.end());
+    *it = c.back();
+    c.pop_back();
+  }
+  void add_edge(Index a, Index b) {
+    Vertex& va = vertices_[a];
+    if (contains(va.nbrs, b))
+      return;
+    Vertex& vb = vertices_[b];
+    va.nbrs.push_back(b);
+    vb.nbrs.push_back(a);
+    if (!vb.finalized)
+      ++va.unfinalized_neighbors;
+    if (!va.finalized)
+      ++vb.unfinalized_neighbors;
+  }
+
+  // --- the band -------------------------------------------------------------------------------
+  void process(Index s) {
+    if (vertices_[s].processed)
+      return;
+    created_.clear();
+    flip_around(s);
+    Vertex& w = vertices_[s];
+    w.processed = true;
+    if (w.tris.empty()) {
+      release(s);
+      return;
+    }
+    scratch_.assign(w.tris.begin(), w.tris.end());
+    scratch_.insert(scratch_.end(), created_.begin(), created_.end());
+    for (Index t : scratch_)
+      try_emit(t);
+  }
+
+  void try_emit(Index t) {
+    Triangle& tr = triangles_[t];
+    if (!tr.alive)
+      return;
+    const std::array<Index, 3> s = tr.v;
+    for (int c = 0; c < 3; ++c)
+      if (!vertices_[s[c]].processed)
+        return;
+    next_.add_triangle(vertices_[s[0]].id, vertices_[s[1]].id, vertices_[s[2]].id);
+    tr.alive = false;
+    free_triangles_.push_back(t);
+    --band_size_;
+    for (int c = 0; c < 3; ++c)
+      erase_value(vertices_[s[c]].tris, t);
+    for (int c = 0; c < 3; ++c)
+      if (vertices_[s[c]].tris.empty())
+        release(s[c]);
+  }
+
+  // the vertex is processed and has no triangle left: finalize it downstream and forget it
+  void release(Index s) {
+    Vertex& v = vertices_[s];
+    CGAL_assertion(v.processed && v.tris.empty());
+    next_.finalize_vertex(v.id);
+    for (Index u : v.nbrs)
+      erase_value(vertices_[u].nbrs, s);
+    slot_of_.erase(v.id);
+    v.nbrs.clear();
+    v.finalized = v.processed = false;
+    v.unfinalized_neighbors = 0;
+    free_vertices_.push_back(s);
+  }
+
+  struct Candidate {
+    Index t1, t2, x, a, b;
+    double old_angle, q1, q2;
+  };
+
+  // corners of the triangles around the vertex being processed: (triangle, next, previous)
+  struct Corner {
+    Index t, next, prev;
+  };
+
+  // finds the flip of the edge (w, x) = (w, umbrella_[i].next) if it is allowed and improves
+  // the smallest angle
+  bool evaluate(Index w, std::size_t i, Candidate& cand) const {
+    const Index x = umbrella_[i].next;
+    std::size_t j = umbrella_.size();
+    for (std::size_t k = 0; k < umbrella_.size(); ++k) {
+      if (k != i && umbrella_[k].next == x)
+        return false; // non-manifold edge: never flipped
+      if (umbrella_[k].prev == x) {
+        if (j != umbrella_.size())
+          return false;
+        j = k;
+      }
+    }
+    if (j == umbrella_.size())
+      return false;                                       // a border edge
+    const Index t1 = umbrella_[i].t, t2 = umbrella_[j].t; // (w, x, a), (x, w, b)
+    const Index a = umbrella_[i].prev, b = umbrella_[j].next;
+    if (a == b)
+      return false;
+    const Vec& pw = vertices_[w].p;
+    const Vec& px = vertices_[x].p;
+    const Vec& pa = vertices_[a].p;
+    const Vec& pb = vertices_[b].p;
+    const double old_q = (std::min)(triangles_[t1].quality, triangles_[t2].quality);
+    const double q1 = min_angle_quality(pw, pb, pa);
+    if (!(q1 > old_q))
+      return false;
+    const double q2 = min_angle_quality(pb, px, pa);
+    if (!(q2 > old_q))
+      return false;
+    const double old_angle = angle_of_quality(old_q);
+    if (!(angle_of_quality((std::min)(q1, q2)) > old_angle + angle_margin))
+      return false;
+    if (contains(vertices_[a].nbrs, b))
+      return false; // the new edge exists already
+    // normal consistency: the new triangles (w, b, a) and (b, x, a)
+    const Vec o1 = normal(pw, px, pa), o2 = normal(px, pw, pb);
+    const Vec m1 = normal(pw, pb, pa), m2 = normal(pb, px, pa);
+    const bool o1_ok = dot(o1, o1) > 0, o2_ok = dot(o2, o2) > 0; // old ones may be degenerate
+    if ((o1_ok && (dot(m1, o1) <= 0 || dot(m2, o1) <= 0)) ||
+        (o2_ok && (dot(m1, o2) <= 0 || dot(m2, o2) <= 0)))
+      return false;
+    const double c = cos_max_normal_angle_;
+    if (dot(m1, vertices_[w].n) <= c || dot(m1, vertices_[b].n) <= c ||
+        dot(m1, vertices_[a].n) <= c || dot(m2, vertices_[b].n) <= c ||
+        dot(m2, vertices_[x].n) <= c || dot(m2, vertices_[a].n) <= c)
+      return false;
+    cand = Candidate{t1, t2, x, a, b, old_angle, q1, q2};
+    return true;
+  }
+
+  void flip_around(Index w) {
+    const std::size_t max_flips = 4 * vertices_[w].tris.size() + 4;
+    for (std::size_t pass = 0; pass < max_flips; ++pass) {
+      umbrella_.clear();
+      for (Index t : vertices_[w].tris) {
+        const auto& v = triangles_[t].v;
+        const int c = v[0] == w ? 0 : v[1] == w ? 1 : 2;
+        umbrella_.push_back(Corner{t, v[(c + 1) % 3], v[(c + 2) % 3]});
+      }
+      Candidate best{}, cand{};
+      bool found = false;
+      for (std::size_t i = 0; i < umbrella_.size(); ++i) {
+        if (evaluate(w, i, cand) && (!found || cand.old_angle < best.old_angle)) {
+          best = cand;
+          found = true;
+        }
+      }
+      if (!found)
+        return;
+      apply(w, best);
+    }
+  }
+
+  void apply(Index w, const Candidate& c) {
+    // (w, x, a), (x, w, b)  ->  (w, b, a), (b, x, a)
+    CGAL_assertion(vertices_[c.x].finalized && vertices_[c.a].finalized &&
+                   vertices_[c.b].finalized);
+    triangles_[c.t1].v = {w, c.b, c.a};
+    triangles_[c.t1].quality = c.q1;
+    triangles_[c.t2].v = {c.b, c.x, c.a};
+    triangles_[c.t2].quality = c.q2;
+    erase_value(vertices_[c.x].tris, c.t1);
+    vertices_[c.b].tris.push_back(c.t1);
+    erase_value(vertices_[w].tris, c.t2);
+    vertices_[c.a].tris.push_back(c.t2);
+    erase_value(vertices_[w].nbrs, c.x);
+    erase_value(vertices_[c.x].nbrs, w);
+    vertices_[c.a].nbrs.push_back(c.b);
+    vertices_[c.b].nbrs.push_back(c.a);
+    created_.push_back(c.t2); // the triangle opposite w, which does not contain w
+    ++number_of_flips_;
+  }
+
+  static constexpr double angle_margin = 1e-3;
+
+  NextOutput& next_;
+  bool enabled_;
+  double cos_max_normal_angle_;
+  std::unordered_map<std::size_t, Index> slot_of_; // stream index -> vertex slot
+  std::vector<Vertex> vertices_;
+  std::vector<Index> free_vertices_;
+  std::vector<Triangle> triangles_;
+  std::vector<Index> free_triangles_;
+  std::vector<Index> ready_, scratch_, created_;
+  std::vector<Corner> umbrella_;
+  std::size_t number_of_vertices_ = 0;
+  std::size_t number_of_flips_ = 0;
+  std::size_t band_size_ = 0;
+  std::size_t maximum_band_size_ = 0;
+};
+
+} // namespace Advancing_front_meshing
+} // namespace CGAL
+
+#endif // CGAL_ADVANCING_FRONT_MESHING_EDGE_FLIP_BAND_H

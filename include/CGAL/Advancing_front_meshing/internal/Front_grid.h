@@ -1,0 +1,126 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_ADVANCING_FRONT_MESHING_INTERNAL_FRONT_GRID_H
+#define CGAL_ADVANCING_FRONT_MESHING_INTERNAL_FRONT_GRID_H
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_meshing {
+namespace internal {
+
+// A multi-level hash grid over front edges, keyed by edge midpoints. An edge of length L is
+// stored at the level k with unit * 2^k >= L in cells of size 4 * unit * 2^k, so a ball query
+// of radius R visits about ((2R + L) / cell + 1)^3 cells per non-empty level. Because the
+// guidance field is Lipschitz, the edges near a point have comparable lengths and only a few
+// levels are populated near any query. (Level counts only grow: a level once used stays
+// visited, so a hash collision can never hide a live edge.) Entries are removed lazily: an entry (edge, stamp) is
+// alive while the caller's `is_alive(edge, stamp)` says so; dead entries are compacted when
+// their cell is visited.
+class Front_grid {
+public:
+  struct Item {
+    int id;
+    unsigned stamp;
+  };
+
+  explicit Front_grid(double unit = 1.0) : unit_(unit) { level_count_.fill(0); }
+
+  void reset(double unit, const std::array<double, 3>& origin) {
+    unit_ = unit;
+    origin_ = origin;
+    for (auto& m : cells_)
+      m.clear();
+    level_count_.fill(0);
+  }
+
+  void insert(int id, unsigned stamp, const std::array<double, 3>& mid, double length) {
+    const int k = level_of(length);
+    const double cs = cell_size(k);
+    const std::uint64_t key =
+        cell_key(coord(mid[0], 0, cs), coord(mid[1], 1, cs), coord(mid[2], 2, cs));
+    cells_[k][key].push_back(Item{id, stamp});
+    ++level_count_[k];
+  }
+
+  // calls f(id) for every live edge whose midpoint is within R + (max half length of its level)
+  // of c, i.e. every live edge that may come within R of c (and some more).
+  template <class Alive, class F>
+  void query(const std::array<double, 3>& c, double R, const Alive& is_alive, F&& f) {
+    for (int k = 0; k < kLevels; ++k) {
+      if (level_count_[k] == 0)
+        continue;
+      const double cs = cell_size(k);
+      const double Rk = R + 0.5 * unit_ * std::ldexp(1.0, k);
+      long lo[3], hi[3];
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = coord(c[d] - Rk, d, cs);
+        hi[d] = coord(c[d] + Rk, d, cs);
+      }
+      auto visit = [&](std::vector<Item>& items) {
+        std::size_t w = 0;
+        for (std::size_t r = 0; r < items.size(); ++r)
+          if (is_alive(items[r].id, items[r].stamp))
+            items[w++] = items[r];
+        items.resize(w);
+        for (std::size_t r = 0; r < w; ++r)
+          f(items[r].id);
+      };
+      auto& level = cells_[k];
+      const double ncells = double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) *
+                            double(hi[2] - lo[2] + 1);
+      if (ncells > double(level.size())) {
+        // the ball covers more cells than the level holds: scan the level instead
+        for (auto& cell : level)
+          visit(cell.second);
+        continue;
+      }
+      for (long x = lo[0]; x <= hi[0]; ++x)
+        for (long y = lo[1]; y <= hi[1]; ++y)
+          for (long z = lo[2]; z <= hi[2]; ++z) {
+            auto it = level.find(cell_key(x, y, z));
+            if (it != level.end())
+              visit(it->second);
+          }
+    }
+  }
+
+private:
+  static constexpr int kLevels = 48;
+
+  int level_of(double length) const {
+    if (!(length > unit_))
+      return 0;
+    int e;
+    const double m = std::frexp(length / unit_, &e); // length/unit = m * 2^e, m in [0.5, 1)
+    int k = (m == 0.5) ? e - 1 : e;
+    return k < kLevels ? k : kLevels - 1;
+  }
+  double cell_size(int k) const { return 4.0 * unit_ * std::ldexp(1.0, k); }
+  long coord(double x, int d, double cs) const {
+    return static_cast<long>(std::floor((x - origin_[d]) / cs));
+  }
+  static std::uint64_t cell_key(long x, long y, long z) {
+    std::uint64_t h = static_cast<std::uint64_t>(x) * 0xC2B2AE3D27D4EB4Full;
+    h ^= static_cast<std::uint64_t>(y) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(z) * 0x27D4EB2F165667C5ull + (h << 6) + (h >> 2);
+    return h;
+  }
+
+  double unit_;
+  std::array<double, 3> origin_{{0, 0, 0}};
+  std::array<std::unordered_map<std::uint64_t, std::vector<Item>>, kLevels> cells_;
+  std::array<long, kLevels> level_count_;
+};
+
+} // namespace internal
+} // namespace Advancing_front_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,1524 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_ADVANCING_FRONT_MESHING_INTERNAL_TRIANGULATOR_H
+#define CGAL_ADVANCING_FRONT_MESHING_INTERNAL_TRIANGULATOR_H
+
+#include <CGAL/Advancing_front_meshing/Meshing_error.h>
+#include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
+#include <CGAL/Advancing_front_meshing/internal/Front_grid.h>
+#include <CGAL/Advancing_front_meshing/predicates.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <vector>
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+#include <iostream>
+#endif
+
+namespace CGAL {
+namespace Advancing_front_meshing {
+namespace internal {
+
+// Calls v.progress(...) when the visitor has it.
+template <class V>
+auto call_progress(V& v, std::size_t n, double f, int) -> decltype(v.progress(n, f), void()) {
+  v.progress(n, f);
+}
+template <class V>
+void call_progress(V&, std::size_t, double, long) {}
+
+struct Triangulator_options {
+  double rho = 0.5;
+  double eta = 1.2;
+  // fence height = fence_factor * g(v); see fence_height() for the derivation
+  double fence_factor = 0.25;
+  // a new vertex is rejected (front interference) when it comes closer than these fractions of
+  // the local target length to a front vertex / front edge / when a front vertex comes this
+  // close to a new edge
+  double vertex_clearance = 0.55;
+  double edge_clearance = 0.45;
+  double new_edge_clearance = 0.3;
+  // and when it comes closer than this to any output vertex (the meshed region)
+  double interior_clearance = 0.5;
+  // fronts this small whose vertices are all within `fill_radius` * g of their centroid are
+  // filled by the optimal (max-min quality) polygon triangulation
+  int fill_max_size = 6;
+  double fill_radius = 0.9;
+};
+
+// The advancing-front triangulator of Section 4.4 (Figure 4.15), blind to the surface
+// definition: it talks to a model of AdvancingFrontSurface, a guidance field and a model of
+// AdvancingFrontOutput.
+//
+// Fronts are doubly linked loops of front elements (FE); the free region lies on the left of
+// every front edge a->b seen from the normal side. Triangles are counterclockwise.
+template <class Surface, class GuidanceField, class Output, class Visitor>
+class Triangulator {
+  typedef typename Surface::Geom_traits K;
+  typedef typename K::FT FT;
+  typedef typename K::Point_3 Point_3;
+  typedef typename K::Vector_3 Vector_3;
+
+  struct Vertex {
+    Point_3 p;
+    Vector_3 n;
+    double g; // guidance field value
+    int refs; // number of front elements referencing this vertex
+  };
+  struct FE {
+    int v;
+    int prev, next;
+    int front;
+    unsigned edge_stamp; // changes when the edge (this -> next) changes
+    unsigned heap_stamp; // changes when this FE or its neighbours change
+    bool alive;
+    Vector_3 tn; // unit normal of the output triangle on the right of the edge (0: boundary)
+  };
+  struct Front {
+    int size;
+    int head;
+    bool alive;
+  };
+  enum Class : unsigned char { FREE = 0, CONNECT = 1, RETRY = 2 };
+  struct Entry {
+    unsigned char cls;
+    float key;          // higher is better
+    std::uint64_t seq;  // older first
+    int fe;
+    unsigned stamp;
+    int target;         // FE to connect to (CONNECT)
+    std::uint64_t ops;  // number of operations when pushed (RETRY)
+    bool operator<(const Entry& o) const { // std::priority_queue pops the largest
+      if (cls != o.cls)
+        return cls > o.cls;
+      if (key != o.key)
+        return key < o.key;
+      return seq > o.seq;
+    }
+  };
+
+public:
+  Triangulator(const Surface& surface, const GuidanceField& field, Output& out, Visitor& visitor,
+               const Triangulator_options& opt)
+      : surface_(surface), field_(field), out_(out), visitor_(visitor), opt_(opt) {
+    const double r = opt.rho;
+    xi_ = (1.0 - std::sqrt((1.0 + 2.0 * std::cos(r)) / 3.0)) / (2.0 * std::sin(r / 2.0));
+    // Fences must be taller than the distance between the surface and the triangles built near
+    // the fence (Section 4.4.3). Eq. 4.15 bounds it by xi * l(v), which is unbounded where the
+    // surface is flat. The triangles actually built near v have edges of at most about
+    // eta * g(v) <= 2 g(v), and an edge e sized by g <= l deviates from the surface by at most
+    // xi * e (eq. 4.14), so 2 * xi * g(v) bounds the deviation; a floor of 0.25 g(v) keeps the
+    // fences meaningful for small rho and for inputs that are not smooth.
+    fence_factor_ = std::max(2.0 * xi_, opt.fence_factor);
+    total_area_ = CGAL::to_double(surface.area());
+  }
+
+  const Meshing_statistics& statistics() const { return stats_; }
+  std::size_t number_of_open_fronts() const { return open_fronts_; }
+
+  // bbox of the surface (for the grid unit), initial loops (already in surface orientation),
+  // seeds
+  void run(const std::vector<std::vector<Point_3>>& loops, const std::vector<Point_3>& seeds,
+           const std::array<double, 6>& bbox) {
+    const double diag = std::sqrt(CGAL::square(bbox[3] - bbox[0]) +
+                                  CGAL::square(bbox[4] - bbox[1]) +
+                                  CGAL::square(bbox[5] - bbox[2]));
+    grid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
+    vgrid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
+
+    for (const auto& loop : loops)
+      init_boundary_front(loop);
+    for (const auto& s : seeds)
+      init_seed(s);
+
+    main_loop();
+
+    // close whatever is left (should be nothing)
+    for (std::size_t f = 0; f < fronts_.size(); ++f)
+      if (fronts_[f].alive) {
+        ++open_fronts_;
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+        std::cerr << "open front " << f << " size " << fronts_[f].size << ":";
+        int z = fronts_[f].head;
+        int cnt = 0;
+        do {
+          std::cerr << " [" << verts_[fes_[z].v].p << " g " << verts_[fes_[z].v].g << "]";
+          z = fes_[z].next;
+        } while (z != fronts_[f].head && ++cnt < 20);
+        std::cerr << "\n";
+#endif
+      }
+    // finalize any vertex still referenced by a dead front (failure case)
+    for (std::size_t v = 0; v < verts_.size(); ++v)
+      if (verts_[v].refs > 0) {
+        verts_[v].refs = 0;
+        out_.finalize_vertex(v);
+      }
+    stats_.vertices = verts_.size();
+    call_progress(visitor_, stats_.faces, open_fronts_ == 0 ? 1.0 : -1.0, 0);
+  }
+
+private:
+  // ---------------------------------------------------------------- geometry helpers
+  static std::array<double, 3> arr(const Point_3& p) {
+    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
+  static double len(const Vector_3& v) { return std::sqrt(CGAL::to_double(v.squared_length())); }
+  static Vector_3 unit(const Vector_3& v) {
+    const double l = len(v);
+    return l > 0 ? v / l : v;
+  }
+  static double dist(const Point_3& a, const Point_3& b) {
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+  }
+  static double quality(const Point_3& a, const Point_3& b, const Point_3& c) {
+    // 2 r / R = 16 A^2 / (abc * (a+b+c)) * ... use the side formula q = (b+c-a)(c+a-b)(a+b-c)/(abc)
+    const double la = dist(b, c), lb = dist(c, a), lc = dist(a, b);
+    const double den = la * lb * lc;
+    if (!(den > 0))
+      return 0;
+    const double q = (lb + lc - la) * (lc + la - lb) * (la + lb - lc) / den;
+    return q > 0 ? q : 0;
+  }
+  static double seg_dist(const Point_3& p, const Point_3& a, const Point_3& b) {
+    const Vector_3 ab = b - a;
+    const double l2 = CGAL::to_double(ab.squared_length());
+    double t = l2 > 0 ? CGAL::to_double((p - a) * ab) / l2 : 0;
+    t = std::min(1.0, std::max(0.0, t));
+    return dist(p, a + t * ab);
+  }
+  // Orientation reference of the edge f -> next(f): the normal of the triangle already built
+  // on its right (reliable where the input's normals are not, e.g. across thin sheets and
+  // creases), blended with the surface normals at its ends.
+  Vector_3 edge_normal(int f) const {
+    const Vector_3 n = verts_[fes_[f].v].n + verts_[fes_[fes_[f].next].v].n;
+    return unit(fes_[f].tn * 2.0 + unit(n));
+  }
+  static Vector_3 triangle_normal(const Point_3& a, const Point_3& b, const Point_3& c) {
+    return unit(CGAL::cross_product(b - a, c - a));
+  }
+  double fence_height(int v) const { return fence_scale_ * fence_factor_ * verts_[v].g; }
+
+  // ---------------------------------------------------------------- bookkeeping
+  int new_vertex(const Point_3& p, const Vector_3& n) {
+    Vertex v;
+    v.p = p;
+    v.n = unit(n);
+    v.g = CGAL::to_double(field_(p));
+    v.refs = 0;
+    verts_.push_back(v);
+    adj_.emplace_back();
+    const int id = static_cast<int>(verts_.size()) - 1;
+    out_.add_vertex(static_cast<std::size_t>(id), v.p, v.n);
+    vgrid_.insert(id, 0, arr(v.p), v.g);
+    return id;
+  }
+  int new_fe(int v, int front) {
+    FE f;
+    f.v = v;
+    f.prev = f.next = -1;
+    f.front = front;
+    f.edge_stamp = 0;
+    f.heap_stamp = 0;
+    f.alive = true;
+    f.tn = Vector_3(0, 0, 0);
+    fes_.push_back(f);
+    ++verts_[v].refs;
+    ++front_vertices_;
+    stats_.max_front_size = std::max(stats_.max_front_size, front_vertices_);
+    return static_cast<int>(fes_.size()) - 1;
+  }
+  void kill_fe(int f) {
+    fes_[f].alive = false;
+    --front_vertices_;
+    const int v = fes_[f].v;
+    if (--verts_[v].refs == 0) {
+      out_.finalize_vertex(static_cast<std::size_t>(v));
+      std::vector<int>().swap(adj_[v]); // no new triangle will use v
+    }
+  }
+  int new_front() {
+    fronts_.push_back(Front{0, -1, true});
+    ++stats_.fronts_created;
+    return static_cast<int>(fronts_.size()) - 1;
+  }
+  // the edge f -> next(f) changed: register it in the grid
+  void edge_changed(int f) {
+    FE& e = fes_[f];
+    ++e.edge_stamp;
+    const Point_3& a = verts_[e.v].p;
+    const Point_3& b = verts_[fes_[e.next].v].p;
+    const std::array<double, 3> pa = arr(a), pb = arr(b);
+    grid_.insert(f, e.edge_stamp,
+                 {{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])}},
+                 dist(a, b));
+  }
+  void link(int a, int b) {
+    fes_[a].next = b;
+    fes_[b].prev = a;
+  }
+  void push_free(int f) {
+    FE& e = fes_[f];
+    ++e.heap_stamp;
+    Entry en;
+    en.cls = FREE;
+    en.key = static_cast<float>(predicted_quality(f));
+    en.seq = seq_++;
+    en.fe = f;
+    en.stamp = e.heap_stamp;
+    en.target = -1;
+    en.ops = ops_;
+    heap_.push(en);
+  }
+  // the FE f and its neighbours changed: their edges must be re-evaluated
+  void touch(int f) {
+    const int p = fes_[f].prev;
+    push_free(f);
+    if (p != f)
+      push_free(p);
+    const int pp = fes_[p].prev;
+    if (pp != f && pp != p)
+      push_free(pp);
+  }
+
+  double predicted_quality(int fa) const {
+    // quality of the free triangle the edge would get, with sides |ab|, g(a), g(b): quantized,
+    // so that among equally good candidates the oldest edge goes first (short, regular fronts)
+    const FE& a = fes_[fa];
+    const Vertex& va = verts_[a.v];
+    const Vertex& vb = verts_[fes_[a.next].v];
+    const double l = dist(va.p, vb.p);
+    double da, db;
+    target_lengths(l, va.g, vb.g, da, db);
+    const double den = l * da * db;
+    double q = den > 0 ? (da + db - l) * (db + l - da) * (l + da - db) / den : 0;
+    return std::floor(std::max(0.0, q) * 10.0) / 10.0;
+  }
+
+  // side lengths of the free triangle on an edge of length l between vertices with guidance
+  // values ga, gb: (ga, gb) when the triangle (l, ga, gb) has longest/shortest <= eta, else an
+  // isosceles triangle with legs clamp((ga+gb)/2, l/eta, l*eta) (Section 4.3.5: free triangles
+  // keep longest/shortest <= eta).
+  void target_lengths(double l, double ga, double gb, double& da, double& db) const {
+    da = ga;
+    db = gb;
+    const double mx = std::max(l, std::max(ga, gb)), mn = std::min(l, std::min(ga, gb));
+    if (mx <= opt_.eta * mn)
+      return;
+    const double eta = opt_.eta * (1.0 - 1e-9);
+    const double d = std::min(l * eta, std::max(l / eta, 0.5 * (ga + gb)));
+    da = db = d;
+  }
+
+  // ---------------------------------------------------------------- initialization
+  void init_boundary_front(const std::vector<Point_3>& loop) {
+    if (loop.size() < 3)
+      return;
+    // 1D advancing front along the closed polyline: each new point at chord distance g(x) from
+    // the previous one (Section 4.4.1)
+    const std::size_t m = loop.size();
+    std::vector<Point_3> pts;
+    pts.push_back(loop[0]);
+    std::vector<double> gs;
+    gs.push_back(CGAL::to_double(field_(loop[0])));
+    std::size_t seg = 0; // current polyline segment [seg, seg+1]
+    Point_3 cur = loop[0];
+    double total = 0;
+    for (std::size_t i = 0; i < m; ++i)
+      total += dist(loop[i], loop[(i + 1) % m]);
+    for (std::size_t guard = 0; guard < 100 * m + 1000000; ++guard) {
+      const double d = gs.back();
+      // find the first point after cur on segments seg.. at distance d from cur
+      bool found = false;
+      while (seg < m) {
+        // the first crossing of the sphere (cur, d) along the polyline is the larger root on
+        // the first segment that leaves the sphere
+        const Point_3& s1 = loop[(seg + 1) % m];
+        const Point_3 a = loop[seg];
+        const Vector_3 ab = s1 - a;
+        const Vector_3 ac = a - cur;
+        const double A = CGAL::to_double(ab.squared_length());
+        const double B = 2.0 * CGAL::to_double(ab * ac);
+        const double C = CGAL::to_double(ac.squared_length()) - d * d;
+        const double disc = B * B - 4 * A * C;
+        if (A > 0 && disc >= 0) {
+          const double t = (-B + std::sqrt(disc)) / (2 * A);
+          if (t >= 0 && t <= 1) {
+            cur = a + t * ab;
+            found = true;
+            break;
+          }
+        }
+        ++seg;
+      }
+      if (!found)
+        break;
+      pts.push_back(cur);
+      gs.push_back(CGAL::to_double(field_(cur)));
+    }
+    // the last gap (back to loop[0]) is shorter than g: merge or even it out
+    if (pts.size() >= 2) {
+      const double last_gap = dist(pts.back(), pts.front());
+      if (last_gap < 0.5 * gs.back() && pts.size() > 3) {
+        pts.pop_back();
+        gs.pop_back();
+      }
+    }
+    if (pts.size() < 3) {
+      // a tiny loop: three points evenly spaced by arc length
+      pts.clear();
+      std::vector<double> acc(m + 1, 0.0);
+      for (std::size_t i = 0; i < m; ++i)
+        acc[i + 1] = acc[i] + dist(loop[i], loop[(i + 1) % m]);
+      for (int k = 0; k < 3; ++k) {
+        const double s = total * k / 3.0;
+        std::size_t i = std::upper_bound(acc.begin(), acc.end(), s) - acc.begin() - 1;
+        i = std::min(i, m - 1);
+        const double sl = acc[i + 1] - acc[i];
+        const double t = sl > 0 ? (s - acc[i]) / sl : 0;
+        pts.push_back(loop[i] + t * (loop[(i + 1) % m] - loop[i]));
+      }
+    }
+    const int front = new_front();
+    int first = -1, prev = -1;
+    for (const Point_3& p : pts) {
+      const int v = new_vertex(p, surface_.normal(p));
+      const int f = new_fe(v, front);
+      if (first < 0)
+        first = f;
+      else
+        link(prev, f);
+      prev = f;
+    }
+    link(prev, first);
+    fronts_[front].size = static_cast<int>(pts.size());
+    fronts_[front].head = first;
+    int f = first;
+    do {
+      edge_changed(f);
+      f = fes_[f].next;
+    } while (f != first);
+    do {
+      push_free(f);
+      f = fes_[f].next;
+    } while (f != first);
+  }
+
+  void init_seed(const Point_3& s) {
+    Point_3 q;
+    Vector_3 n;
+    if (!surface_.project(s, q, n))
+      return;
+    n = unit(n);
+    const double g = CGAL::to_double(field_(q));
+    // tangent frame
+    Vector_3 t1 = CGAL::cross_product(n, std::abs(CGAL::to_double(n.x())) < 0.6
+                                             ? Vector_3(1, 0, 0)
+                                             : Vector_3(0, 1, 0));
+    t1 = unit(t1);
+    Point_3 p1;
+    Vector_3 n1;
+    if (!surface_.project(q + g * t1, p1, n1))
+      return;
+    const double l = dist(q, p1);
+    if (!(l > 0))
+      return;
+    const Vector_3 left = unit(CGAL::cross_product(n + unit(n1), p1 - q));
+    const Point_3 mid = q + 0.5 * (p1 - q);
+    const double h = std::sqrt(std::max(0.0, g * g - 0.25 * l * l));
+    Point_3 p2;
+    Vector_3 n2;
+    if (!surface_.project_on_ring(q, p1, g, g, mid + h * left, n, p2, n2) &&
+        !surface_.project(mid + h * left, p2, n2))
+      return;
+    const int v0 = new_vertex(q, n), v1 = new_vertex(p1, n1), v2 = new_vertex(p2, n2);
+    emit_triangle(v0, v1, v2);
+    ++stats_.seed_triangles;
+    const int front = new_front();
+    // front v0 -> v2 -> v1 -> v0 (the triangle lies on the right)
+    const int f0 = new_fe(v0, front), f2 = new_fe(v2, front), f1 = new_fe(v1, front);
+    link(f0, f2);
+    link(f2, f1);
+    link(f1, f0);
+    fronts_[front].size = 3;
+    fronts_[front].head = f0;
+    for (int f : {f0, f2, f1}) {
+      fes_[f].tn = triangle_normal(verts_[v0].p, verts_[v1].p, verts_[v2].p);
+      edge_changed(f);
+    }
+    for (int f : {f0, f2, f1})
+      push_free(f);
+  }
+
+  bool adjacent(int x, int y) const {
+    const std::vector<int>& ax = adj_[x];
+    return std::find(ax.begin(), ax.end(), y) != ax.end();
+  }
+  void add_adjacency(int x, int y) {
+    if (!adjacent(x, y)) {
+      adj_[x].push_back(y);
+      adj_[y].push_back(x);
+    }
+  }
+
+  void emit_triangle(int a, int b, int c, int kind = 0) {
+    add_adjacency(a, b);
+    add_adjacency(b, c);
+    add_adjacency(c, a);
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+    {
+      const double q = quality(verts_[a].p, verts_[b].p, verts_[c].p);
+      if (q < 0.5)
+        std::cerr << "bad triangle kind " << kind << " q " << q << " relax " << debug_relax_
+                  << "\n";
+    }
+#endif
+    (void)kind;
+    out_.add_triangle(static_cast<std::size_t>(a), static_cast<std::size_t>(b),
+                      static_cast<std::size_t>(c));
+    ++stats_.faces;
+    const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
+    stats_.max_edge_length =
+        std::max(stats_.max_edge_length, std::max(dist(pa, pb), std::max(dist(pb, pc),
+                                                                           dist(pc, pa))));
+    area_done_ += 0.5 * len(CGAL::cross_product(pb - pa, pc - pa));
+    if ((stats_.faces & 4095) == 0)
+      call_progress(visitor_, stats_.faces, total_area_ > 0 ? area_done_ / total_area_ : -1.0,
+                    0);
+  }
+
+  // ---------------------------------------------------------------- validity tests
+  // Sector test at front element f: is x strictly inside the free sector of f?
+  bool in_sector(int f, const Point_3& x) const {
+    const FE& e = fes_[f];
+    const Vertex& v = verts_[e.v];
+    const Point_3& next = verts_[fes_[e.next].v].p;
+    const Point_3& prev = verts_[fes_[e.prev].v].p;
+    // the free sector at v goes counterclockwise from (next - v) to (prev - v)
+    return pred_.sector_contains(v.p, v.p + v.n, next, prev, x);
+  }
+
+  // Is the triangle with corners P[i] valid against the fronts? vid[i] is the vertex id of a
+  // corner (-1 for a new vertex), fe[i] its front element (-1 for a new vertex).
+  // Tests (all decisions exact): each existing corner sees the two others inside its free
+  // sector (unless they are its front neighbours); the triangle is counterclockwise seen from
+  // the normals; no fence of a nearby front edge is crossed (Section 4.4.3). With `clearance`,
+  // a new vertex must also keep its distance from the fronts.
+  bool triangle_valid(const std::array<Point_3, 3>& P, const std::array<int, 3>& vid,
+                      const std::array<int, 3>& fe, const Vector_3& normal, double gbar,
+                      double clearance, bool check_sectors = true, int skip_front = -1) {
+    for (int i = 0; i < 3; ++i) {
+      if (fe[i] < 0 || !check_sectors)
+        continue;
+      const FE& e = fes_[fe[i]];
+      const int nv = fes_[e.next].v, pv = fes_[e.prev].v;
+      for (int j = 0; j < 3; ++j) {
+        if (j == i)
+          continue;
+        if (vid[j] >= 0 && (vid[j] == nv || vid[j] == pv))
+          continue;
+        if (!in_sector(fe[i], P[j]))
+          return false;
+      }
+    }
+    // combinatorics: a directed edge x -> y of the triangle either is new or is the front
+    // edge x -> y (an existing interior edge would get a third triangle)
+    for (int i = 0; i < 3; ++i) {
+      const int x = vid[i], y = vid[(i + 1) % 3];
+      if (x < 0 || y < 0 || !adjacent(x, y))
+        continue;
+      if (fe[i] >= 0 && fes_[fes_[fe[i]].next].v == y)
+        continue;
+      return false;
+    }
+    if (!pred_.positive_triangle(P[0], P[1], P[2], P[0] + normal))
+      return false;
+
+    // nearby front edges
+    std::array<double, 3> c = arr(CGAL::centroid(P[0], P[1], P[2]));
+    double R = 0;
+    for (int i = 0; i < 3; ++i)
+      R = std::max(R, dist(P[i], Point_3(c[0], c[1], c[2])));
+    // edges farther than the fence heights (bounded through the Lipschitz guidance field) and
+    // the clearances cannot interfere
+    const double Rq =
+        R + gbar * std::max(2.0 * fence_factor_,
+                            clearance * std::max(opt_.vertex_clearance, opt_.edge_clearance)) +
+        1e-12;
+    candidates_.clear();
+    grid_.query(c, Rq, alive_edge(), [&](int f) { candidates_.push_back(f); });
+    std::array<double, 6> tb = bbox_of(P[0], P[1], P[2]);
+    const int new_corner = (vid[0] < 0) ? 0 : (vid[1] < 0) ? 1 : (vid[2] < 0) ? 2 : -1;
+    for (int f : candidates_) {
+      const FE& e = fes_[f];
+      if (e.front == skip_front)
+        continue;
+      const int u = e.v, w = fes_[e.next].v;
+      int shared_u = -1, shared_w = -1;
+      for (int i = 0; i < 3; ++i) {
+        if (vid[i] == u)
+          shared_u = i;
+        if (vid[i] == w)
+          shared_w = i;
+      }
+      if (shared_u >= 0 && shared_w >= 0)
+        continue; // the edge is an edge of the triangle
+      const Vertex& U = verts_[u];
+      const Vertex& W = verts_[w];
+      if (new_corner >= 0 && clearance > 0) {
+        const Point_3& p = P[new_corner];
+        if (shared_u < 0 && dist(p, U.p) < opt_.vertex_clearance * clearance * gbar)
+          return false;
+        if (shared_u < 0 && shared_w < 0 &&
+            seg_dist(p, U.p, W.p) < opt_.edge_clearance * clearance * gbar)
+          return false;
+        if (shared_u < 0)
+          for (int i = 0; i < 3; ++i)
+            if (i != new_corner &&
+                seg_dist(U.p, p, P[i]) < opt_.new_edge_clearance * clearance * gbar)
+              return false;
+      }
+      const double hu = fence_height(u), hw = fence_height(w);
+      const Point_3 f0 = U.p - hu * U.n, f1 = W.p - hw * W.n, f2 = W.p + hw * W.n,
+                    f3 = U.p + hu * U.n;
+      std::array<double, 6> fb = bbox_of(f0, f1, f2);
+      extend(fb, f3);
+      if (!overlap(tb, fb))
+        continue;
+      if (shared_u < 0 && shared_w < 0) {
+        if (pred_.triangle_fence_intersection(P[0], P[1], P[2], f0, f1, f2, f3))
+          return false;
+      } else {
+        // one shared corner s: the opposite side of the triangle must not cross the fence, and
+        // the fence post at the other end must not pierce the triangle
+        const int s = shared_u >= 0 ? shared_u : shared_w;
+        const Point_3& o1 = P[(s + 1) % 3];
+        const Point_3& o2 = P[(s + 2) % 3];
+        if (pred_.segment_fence_intersection(o1, o2, f0, f1, f2, f3))
+          return false;
+        const Point_3 post0 = shared_u >= 0 ? f1 : f0;
+        const Point_3 post1 = shared_u >= 0 ? f2 : f3;
+        if (pred_.segment_triangle_intersection(post0, post1, P[0], P[1], P[2]))
+          return false;
+      }
+    }
+    return true;
+  }
+
+  auto alive_edge() const {
+    return [this](int f, unsigned stamp) {
+      return fes_[f].alive && fes_[f].edge_stamp == stamp;
+    };
+  }
+  static std::array<double, 6> bbox_of(const Point_3& a, const Point_3& b, const Point_3& c) {
+    std::array<double, 6> bb{{CGAL::to_double(a.x()), CGAL::to_double(a.y()),
+                              CGAL::to_double(a.z()), CGAL::to_double(a.x()),
+                              CGAL::to_double(a.y()), CGAL::to_double(a.z())}};
+    extend(bb, b);
+    extend(bb, c);
+    return bb;
+  }
+  static void extend(std::array<double, 6>& bb, const Point_3& p) {
+    const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+                         CGAL::to_double(p.z())};
+    for (int d = 0; d < 3; ++d) {
+      bb[d] = std::min(bb[d], x[d]);
+      bb[d + 3] = std::max(bb[d + 3], x[d]);
+    }
+  }
+  static bool overlap(const std::array<double, 6>& a, const std::array<double, 6>& b) {
+    for (int d = 0; d < 3; ++d)
+      if (a[d] > b[d + 3] || b[d] > a[d + 3])
+        return false;
+    return true;
+  }
+
+  // ---------------------------------------------------------------- candidates
+  struct Cand {
+    double score;
+    int f;
+  };
+  struct Free_candidate {
+    Point_3 p;
+    Vector_3 n;
+  };
+
+  // the free triangle of edge fa -> next(fa), scaled by `scale`; false on interference
+  bool free_candidate(int fa, double scale, double clearance, Free_candidate& fc) {
+    const FE& a = fes_[fa];
+    const int fb = a.next;
+    const Vertex& va = verts_[a.v];
+    const Vertex& vb = verts_[fes_[fb].v];
+    const double l = dist(va.p, vb.p);
+    if (!(l > 0))
+      return false;
+    double da, db;
+    target_lengths(l, va.g * scale, vb.g * scale, da, db);
+    if (scale < 1) { // relaxed: keep a valid triangle
+      da = std::max(da, 0.55 * l);
+      db = std::max(db, 0.55 * l);
+    }
+    // ring of points at distances da, db
+    const double x = (l * l + da * da - db * db) / (2 * l);
+    const double r2 = da * da - x * x;
+    if (!(r2 > 0))
+      return false;
+    const Vector_3 axis = (vb.p - va.p) / l;
+    const Point_3 c = va.p + x * axis;
+    const Vector_3 nbar = edge_normal(fa);
+    Vector_3 left = CGAL::cross_product(nbar, axis);
+    if (!(len(left) > 1e-12))
+      return false;
+    left = unit(left);
+    const Point_3 t = c + std::sqrt(r2) * left;
+    Point_3 q;
+    Vector_3 nq;
+    if (!surface_.project_on_ring(va.p, vb.p, FT(da), FT(db), t, nbar, q, nq)) {
+      if (!surface_.project(t, q, nq))
+        return false;
+      // the fallback does not preserve edge lengths: keep the free-triangle ratio bound
+      const double e1 = dist(q, va.p), e2 = dist(q, vb.p);
+      const double mx = std::max(l, std::max(e1, e2)), mn = std::min(l, std::min(e1, e2));
+      if (!(mx <= opt_.eta * mn))
+        return false;
+    }
+    nq = unit(nq);
+    if (!(CGAL::to_double(nq * (va.n + vb.n)) > 0))
+      return false;
+    if (!(CGAL::to_double(nq * nbar) > 0.2))
+      return false;
+    fc.p = q;
+    fc.n = nq;
+    const double gbar = 0.5 * (da + db);
+    // the new vertex must not land in the meshed region behind the fronts, which has no fences
+    // (a fold of the input can carry a projected point over a fence): no output vertex other
+    // than a and b may be that close
+    {
+      bool near = false;
+      const double r = opt_.interior_clearance * gbar;
+      const std::array<double, 3> pq = arr(q);
+      vgrid_.query(pq, r, [](int, unsigned) { return true; }, [&](int v) {
+        if (!near && v != a.v && v != fes_[fb].v && dist(verts_[v].p, q) < r)
+          near = true;
+      });
+      if (near)
+        return false;
+    }
+    return triangle_valid({{va.p, vb.p, q}}, {{a.v, fes_[fb].v, -1}}, {{fa, fb, -1}},
+                          nbar + nq, gbar, clearance);
+  }
+
+  // the best connection triangle (a, b, v) for edge fa -> next(fa); returns the FE of v or -1
+  int connection_candidate(int fa, double radius_scale) {
+    const FE& a = fes_[fa];
+    const int fb = a.next;
+    const Vertex& va = verts_[a.v];
+    const Vertex& vb = verts_[fes_[fb].v];
+    const double l = dist(va.p, vb.p);
+    const double gmax = std::max(l, std::max(va.g, vb.g));
+    const std::array<double, 3> pa = arr(va.p), pb = arr(vb.p);
+    const std::array<double, 3> mid{
+        {0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])}};
+    const double R = 1.6 * gmax * radius_scale;
+    std::vector<Cand>& cands = conn_cands_;
+    cands.clear();
+    near_.clear();
+    grid_.query(mid, R, alive_edge(), [&](int f) { near_.push_back(f); });
+    const Vector_3 nbar = edge_normal(fa);
+    const Point_3 m(mid[0], mid[1], mid[2]);
+    for (int f : near_) {
+      // both endpoints of each nearby edge are candidate vertices
+      for (int g : {f, fes_[f].next}) {
+        const int v = fes_[g].v;
+        if (v == a.v || v == fes_[fb].v)
+          continue;
+        const Point_3& pv = verts_[v].p;
+        if (dist(pv, m) > R)
+          continue;
+        if (!(CGAL::to_double(CGAL::cross_product(vb.p - va.p, pv - va.p) * nbar) > 0))
+          continue;
+        double q = quality(va.p, vb.p, pv);
+        if (!(q > 0.02))
+          continue;
+        q = std::min(q, forced_quality(fa, g));
+        if (!(q > 0.02))
+          continue;
+        bool dup = false;
+        for (const Cand& c : cands)
+          if (c.f == g)
+            dup = true;
+        if (!dup)
+          cands.push_back(Cand{q, g});
+      }
+    }
+    std::sort(cands.begin(), cands.end(),
+              [](const Cand& x, const Cand& y) { return x.score > y.score; });
+    int tried = 0;
+    for (const Cand& c : cands) {
+      if (++tried > 12)
+        break;
+      const Vertex& vv = verts_[fes_[c.f].v];
+      if (triangle_valid({{va.p, vb.p, vv.p}}, {{a.v, fes_[fb].v, fes_[c.f].v}},
+                         {{fa, fb, c.f}}, nbar + unit(vv.n), 0.5 * (va.g + vb.g), 0.0))
+        return c.f;
+    }
+    return -1;
+  }
+
+  // Best min quality over the triangulations of a small polygon (vertex ids, counterclockwise
+  // around the free region), in floating point: used to score the connections that would
+  // leave such a polygon, whose triangles are then forced. Returns 0 if none is positive.
+  double small_polygon_quality(const std::vector<int>& poly) const {
+    const int N = static_cast<int>(poly.size());
+    if (N < 3)
+      return 0;
+    Vector_3 n(0, 0, 0);
+    for (int v : poly)
+      n = n + verts_[v].n;
+    double best[8][8];
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j)
+        best[i][j] = (j == i + 1) ? 2.0 : -1.0;
+    for (int gap = 2; gap < N; ++gap)
+      for (int i = 0; i + gap < N; ++i) {
+        const int j = i + gap;
+        for (int k = i + 1; k < j; ++k) {
+          if (best[i][k] < 0 || best[k][j] < 0)
+            continue;
+          const Point_3 &pi = verts_[poly[i]].p, &pk = verts_[poly[k]].p, &pj = verts_[poly[j]].p;
+          if (!(CGAL::to_double(CGAL::cross_product(pk - pi, pj - pi) * n) > 0))
+            continue;
+          best[i][j] = std::max(best[i][j],
+                                std::min(quality(pi, pk, pj), std::min(best[i][k], best[k][j])));
+        }
+      }
+    return std::max(0.0, std::min(1.0, best[0][N - 1]));
+  }
+
+  // collects the vertex ids of the loop from FE `from` (with vertex `first_v` in its place)
+  // following next pointers until FE `to` (inclusive); false if longer than `max`
+  bool collect(int from, int to, std::size_t max, std::vector<int>& out) const {
+    for (int z = from;; z = fes_[z].next) {
+      out.push_back(fes_[z].v);
+      if (z == to)
+        return true;
+      if (out.size() >= max)
+        return false;
+    }
+  }
+
+  // The connection (a, b, v) may leave small fronts whose triangulation is then forced: score
+  // the connection by the worst of the triangles involved.
+  double forced_quality(int fa, int fv) const {
+    const int fb = fes_[fa].next;
+    const int front = fes_[fa].front;
+    const std::size_t max_poly = 7;
+    std::vector<int>& poly = poly_;
+    double q = 1.0;
+    if (fv == fes_[fb].next || fv == fes_[fa].prev) { // ear: the front loses a vertex
+      if (fronts_[front].size <= static_cast<int>(max_poly) + 1) {
+        poly.clear();
+        // the remaining loop: a -> v -> ... -> a   or   v -> b -> ... -> v
+        const bool ok = fv == fes_[fb].next ? collect(fv, fa, max_poly, poly)
+                                            : collect(fb, fv, max_poly, poly);
+        if (ok && poly.size() >= 3 && poly.size() <= max_poly)
+          q = std::min(q, small_polygon_quality(poly));
+      }
+      return q;
+    }
+    if (fes_[fv].front != front)
+      return q; // a merge leaves one big front
+    // split: loop a -> v -> ... -> a and loop b -> ... -> v' -> b
+    poly.clear();
+    poly.push_back(fes_[fa].v);
+    if (collect(fv, fes_[fa].prev, max_poly, poly) && poly.size() <= max_poly)
+      q = std::min(q, small_polygon_quality(poly));
+    poly.clear();
+    if (collect(fb, fes_[fv].prev, max_poly, poly) && poly.size() + 1 <= max_poly) {
+      poly.push_back(fes_[fv].v);
+      q = std::min(q, small_polygon_quality(poly));
+    }
+    return q;
+  }
+
+  // ---------------------------------------------------------------- operations
+  void do_free(int fa, const Free_candidate& fc) {
+    const int fb = fes_[fa].next;
+    const int front = fes_[fa].front;
+    const int v = new_vertex(fc.p, fc.n);
+    emit_triangle(fes_[fa].v, fes_[fb].v, v, 1);
+    ++stats_.free_triangles;
+    const Point_3 &pa = verts_[fes_[fa].v].p, &pb = verts_[fes_[fb].v].p;
+    const double e0 = dist(pa, pb), e1 = dist(pb, fc.p), e2 = dist(fc.p, pa);
+    stats_.max_free_edge_ratio = std::max(stats_.max_free_edge_ratio,
+                                          std::max(e0, std::max(e1, e2)) /
+                                              std::min(e0, std::min(e1, e2)));
+    const int fp = new_fe(v, front);
+    const Vector_3 tn = triangle_normal(pa, pb, fc.p);
+    link(fa, fp);
+    link(fp, fb);
+    fes_[fa].tn = tn;
+    fes_[fp].tn = tn;
+    ++fronts_[front].size;
+    edge_changed(fa);
+    edge_changed(fp);
+    ++ops_;
+    push_free(fp);
+    touch(fa);
+    push_free(fb);
+    maybe_fill(front);
+  }
+
+  // connection triangle (a, b, v) with v = fes_[fv]
+  void do_connect(int fa, int fv) {
+    const int fb = fes_[fa].next;
+    emit_triangle(fes_[fa].v, fes_[fb].v, fes_[fv].v,
+                  fv == fes_[fb].next || fv == fes_[fa].prev ? 2 : 3);
+    const Vector_3 tn =
+        triangle_normal(verts_[fes_[fa].v].p, verts_[fes_[fb].v].p, verts_[fes_[fv].v].p);
+    ++stats_.connection_triangles;
+    ++ops_;
+    const int front = fes_[fa].front;
+    if (fv == fes_[fb].next) { // ear at b: a -> b -> v  becomes  a -> v
+      link(fa, fv);
+      fes_[fa].tn = tn;
+      kill_fe(fb);
+      --fronts_[front].size;
+      fronts_[front].head = fa;
+      edge_changed(fa);
+      if (!close_if_triangle(front)) {
+        touch(fv);
+        push_free(fa);
+        maybe_fill(front);
+      }
+      return;
+    }
+    if (fv == fes_[fa].prev) { // ear at a: v -> a -> b  becomes  v -> b
+      link(fv, fb);
+      fes_[fv].tn = tn;
+      kill_fe(fa);
+      --fronts_[front].size;
+      fronts_[front].head = fv;
+      edge_changed(fv);
+      if (!close_if_triangle(front)) {
+        touch(fb);
+        push_free(fv);
+        maybe_fill(front);
+      }
+      return;
+    }
+    // split (same front) or merge (different fronts):
+    //   a -> v -> (old next of v) ...   and   (old prev of v) -> v' -> b ...
+    const int other = fes_[fv].front;
+    const int u = fes_[fv].prev;
+    const int fv2 = new_fe(fes_[fv].v, front);
+    link(fa, fv);
+    link(u, fv2);
+    link(fv2, fb);
+    fes_[fa].tn = tn;
+    fes_[fv2].tn = tn;
+    edge_changed(fa);
+    edge_changed(u);
+    edge_changed(fv2);
+    if (other == front) {
+      // the loop through a and the loop through b: relabel the smaller one
+      const int f1 = new_front();
+      int x = fa, y = fb, nx = 1, ny = 1;
+      // walk both loops simultaneously until one closes
+      int loop_small = -1;
+      while (true) {
+        x = fes_[x].next;
+        if (x == fa) {
+          loop_small = fa;
+          break;
+        }
+        ++nx;
+        y = fes_[y].next;
+        if (y == fb) {
+          loop_small = fb;
+          break;
+        }
+        ++ny;
+      }
+      const int total = fronts_[front].size + 1;
+      int small_size = 0;
+      int z = loop_small;
+      do {
+        fes_[z].front = f1;
+        ++small_size;
+        z = fes_[z].next;
+      } while (z != loop_small);
+      fronts_[f1].size = small_size;
+      fronts_[f1].head = loop_small;
+      fronts_[front].size = total - small_size;
+      fronts_[front].head = loop_small == fa ? fb : fa;
+      (void)nx;
+      (void)ny;
+    } else {
+      // merge: relabel the smaller front
+      const int big = fronts_[front].size >= fronts_[other].size ? front : other;
+      const int small = big == front ? other : front;
+      // the merged loop is  a -> v ... u -> v' -> b ... a : the old front of a is the part
+      // b ... a, the old front of v the part v ... v'
+      const int first = small == front ? fb : fv;
+      const int last = small == front ? fa : fv2;
+      fes_[fv2].front = big;
+      for (int z = first;; z = fes_[z].next) {
+        fes_[z].front = big;
+        if (z == last)
+          break;
+      }
+      fronts_[big].size = fronts_[front].size + fronts_[other].size + 1;
+      fronts_[big].head = fa;
+      fronts_[small].alive = false;
+      fronts_[small].size = 0;
+    }
+    touch(fv);
+    touch(fv2);
+    touch(fb);
+    push_free(fa);
+    for (int f : {fa, fb}) {
+      const int fr = fes_[f].front;
+      if (fronts_[fr].alive && !close_if_triangle(fr))
+        maybe_fill(fr);
+    }
+  }
+
+  // a front of three vertices is closed by its triangle when that triangle is valid
+  bool close_if_triangle(int front) {
+    Front& F = fronts_[front];
+    if (!F.alive || F.size != 3)
+      return false;
+    const int f0 = F.head, f1 = fes_[f0].next, f2 = fes_[f1].next;
+    const int v0 = fes_[f0].v, v1 = fes_[f1].v, v2 = fes_[f2].v;
+    // the front v0 -> v1 -> v2 has the free region on its left: it is the triangle itself,
+    // counterclockwise
+    const std::array<Point_3, 3> P{{verts_[v0].p, verts_[v1].p, verts_[v2].p}};
+    const Vector_3 n = verts_[v0].n + verts_[v1].n + verts_[v2].n;
+    const double gbar = (verts_[v0].g + verts_[v1].g + verts_[v2].g) / 3.0;
+    if (!triangle_valid(P, {{v0, v1, v2}}, {{f0, f1, f2}}, n, gbar, 0.0))
+      return false;
+    emit_triangle(v0, v1, v2, 4);
+    ++stats_.connection_triangles;
+    ++ops_;
+    F.alive = false;
+    F.size = 0;
+    kill_fe(f0);
+    kill_fe(f1);
+    kill_fe(f2);
+    return true;
+  }
+
+  // optimal (max-min quality) triangulation of a small front, when no vertex fits inside
+  bool maybe_fill(int front) {
+    Front& F = fronts_[front];
+    if (!F.alive || F.size > opt_.fill_max_size || F.size < 4)
+      return false;
+    std::vector<int> ring;
+    int f = F.head;
+    do {
+      ring.push_back(f);
+      f = fes_[f].next;
+    } while (f != F.head && ring.size() <= static_cast<std::size_t>(F.size));
+    const int n = static_cast<int>(ring.size());
+    if (n != F.size)
+      return false;
+    double cx = 0, cy = 0, cz = 0, gmin = std::numeric_limits<double>::max();
+    for (int e : ring) {
+      const std::array<double, 3> p = arr(verts_[fes_[e].v].p);
+      cx += p[0];
+      cy += p[1];
+      cz += p[2];
+      gmin = std::min(gmin, verts_[fes_[e].v].g);
+    }
+    const Point_3 c(cx / n, cy / n, cz / n);
+    for (int e : ring)
+      if (dist(verts_[fes_[e].v].p, c) > opt_.fill_radius * gmin)
+        return false;
+    // DP over the polygon ring[0..n-1]: best[i][j] = best min quality of triangulating i..j
+    const int N = n;
+    std::vector<double> best(N * N, -1.0);
+    std::vector<int> arg(N * N, -1);
+    for (int i = 0; i + 1 < N; ++i)
+      best[i * N + i + 1] = 2.0; // an edge: neutral
+    for (int gap = 2; gap < N; ++gap)
+      for (int i = 0; i + gap < N; ++i) {
+        const int j = i + gap;
+        for (int k = i + 1; k < j; ++k) {
+          const double bl = best[i * N + k], br = best[k * N + j];
+          if (bl < 0 || br < 0)
+            continue;
+          const int vi = fes_[ring[i]].v, vk = fes_[ring[k]].v, vj = fes_[ring[j]].v;
+          const Point_3 &pi = verts_[vi].p, &pk = verts_[vk].p, &pj = verts_[vj].p;
+          const double q = quality(pi, pk, pj);
+          const double val = std::min(q, std::min(bl, br));
+          if (val <= best[i * N + j])
+            continue;
+          // the loop runs i -> k -> j with the free region on the left: triangle (i, k, j)
+          if (!triangle_valid({{pi, pk, pj}}, {{vi, vk, vj}}, {{ring[i], ring[k], ring[j]}},
+                              verts_[vi].n + verts_[vk].n + verts_[vj].n,
+                              (verts_[vi].g + verts_[vk].g + verts_[vj].g) / 3.0, 0.0))
+            continue;
+          best[i * N + j] = val;
+          arg[i * N + j] = k;
+        }
+      }
+    if (best[0 * N + N - 1] < 0.05)
+      return false;
+    // emit
+    std::vector<std::pair<int, int>> stack{{0, N - 1}};
+    while (!stack.empty()) {
+      auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j - i < 2)
+        continue;
+      const int k = arg[i * N + j];
+      emit_triangle(fes_[ring[i]].v, fes_[ring[k]].v, fes_[ring[j]].v, 5);
+      ++stats_.polygon_fill_triangles;
+      stack.push_back({i, k});
+      stack.push_back({k, j});
+    }
+    ++ops_;
+    F.alive = false;
+    F.size = 0;
+    for (int e : ring)
+      kill_fe(e);
+    return true;
+  }
+
+  // Last resort for a small front the advancing front cannot close (crumpled input, noisy
+  // normals): if it projects to a simple polygon along its Newell normal, fill it with the
+  // max-min quality triangulation whose triangles are all counterclockwise in that projection
+  // (such a triangulation of a simple polygon is an embedding), without duplicate edges and
+  // without crossing the fences of other fronts.
+  bool rescue_fill(int front, int max_size) {
+    // projection axes: the Newell normal of the front, then the mean vertex normal
+    return split_lobes(front, max_size) || rescue_fill(front, max_size, 0) ||
+           rescue_fill(front, max_size, 1);
+  }
+
+  // A front that passes twice through a vertex X (front elements F1: X -> A ... B -> F2: X ->
+  // C ... D -> F1) is either a pinched annulus (around X counterclockwise: A, D, C, B) or two
+  // lobes touching at X (A, B, C, D). Lobes are two fronts: relink them as F1 -> A ... B -> F1
+  // and F2 -> C ... D -> F2, so each can be closed on its own.
+  bool split_lobes(int front, int max_size) {
+    Front& F = fronts_[front];
+    if (!F.alive || F.size > max_size)
+      return false;
+    std::vector<int> ring;
+    int f = F.head;
+    do {
+      ring.push_back(f);
+      f = fes_[f].next;
+    } while (f != F.head && static_cast<int>(ring.size()) <= F.size);
+    const int N = static_cast<int>(ring.size());
+    for (int i = 0; i < N; ++i)
+      for (int j = i + 1; j < N; ++j) {
+        const int f1 = ring[i], f2 = ring[j];
+        if (fes_[f1].v != fes_[f2].v)
+          continue;
+        const int b = fes_[f2].prev, d = fes_[f1].prev;
+        if (!in_sector(f1, verts_[fes_[b].v].p))
+          continue; // pinched annulus
+        link(b, f1);
+        link(d, f2);
+        edge_changed(b);
+        edge_changed(d);
+        const int nf = new_front();
+        int n1 = 0;
+        for (int z = f1;; z = fes_[z].next) {
+          fes_[z].front = front;
+          ++n1;
+          if (fes_[z].next == f1)
+            break;
+        }
+        int n2 = 0;
+        for (int z = f2;; z = fes_[z].next) {
+          fes_[z].front = nf;
+          ++n2;
+          if (fes_[z].next == f2)
+            break;
+        }
+        fronts_[front].size = n1;
+        fronts_[front].head = f1;
+        fronts_[nf].size = n2;
+        fronts_[nf].head = f2;
+        ++ops_;
+        touch(f1);
+        touch(f2);
+        push_free(fes_[f1].next);
+        push_free(fes_[f2].next);
+        return true;
+      }
+    return false;
+  }
+  bool rescue_fill(int front, int max_size, int axis_kind) {
+    Front& F = fronts_[front];
+    if (!F.alive || F.size > max_size || F.size < 3)
+      return false;
+    std::vector<int> ring;
+    int f = F.head;
+    do {
+      ring.push_back(f);
+      f = fes_[f].next;
+    } while (f != F.head && static_cast<int>(ring.size()) <= F.size);
+    const int N = static_cast<int>(ring.size());
+    if (N != F.size)
+      return false;
+    Vector_3 nn(0, 0, 0);
+    for (int i = 0; i < N; ++i) {
+      const Point_3& p = verts_[fes_[ring[i]].v].p;
+      const Point_3& q = verts_[fes_[ring[(i + 1) % N]].v].p;
+      nn = nn + (axis_kind == 0 ? CGAL::cross_product(p - CGAL::ORIGIN, q - CGAL::ORIGIN)
+                                : verts_[fes_[ring[i]].v].n);
+    }
+    if (!(len(nn) > 0))
+      return false;
+    nn = unit(nn);
+    auto P = [&](int i) -> const Point_3& { return verts_[fes_[ring[i]].v].p; };
+    auto V = [&](int i) { return fes_[ring[i]].v; };
+    // a front through a vertex twice (a pinched annulus) is not a simple polygon: fill it
+    // anyway, testing every triangle against the front's own fences as well
+    bool pinched = false;
+    for (int i = 0; i < N; ++i)
+      for (int j = i + 1; j < N; ++j)
+        if (V(i) == V(j))
+          pinched = true;
+    // simple in projection: non-adjacent edges (not sharing a vertex) do not cross
+    for (int i = 0; i < N && !pinched; ++i)
+      for (int j = i + 2; j < N; ++j) {
+        if (i == 0 && j == N - 1)
+          continue;
+        const int a0 = V(i), a1 = V((i + 1) % N), b0 = V(j), b1 = V((j + 1) % N);
+        if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1)
+          continue;
+        const Point_3 &pa = P(i), &pb = P((i + 1) % N), &pc = P(j), &pd = P((j + 1) % N);
+        const bool s1 = pred_.positive_triangle(pa, pb, pc, pa + nn);
+        const bool s2 = pred_.positive_triangle(pa, pb, pd, pa + nn);
+        const bool s3 = pred_.positive_triangle(pc, pd, pa, pc + nn);
+        const bool s4 = pred_.positive_triangle(pc, pd, pb, pc + nn);
+        const bool n1 = pred_.positive_triangle(pb, pa, pc, pa + nn);
+        const bool n2 = pred_.positive_triangle(pb, pa, pd, pa + nn);
+        const bool n3 = pred_.positive_triangle(pd, pc, pa, pc + nn);
+        const bool n4 = pred_.positive_triangle(pd, pc, pb, pc + nn);
+        // strictly separated if c, d on the same strict side of ab, or a, b of cd
+        const bool sep = (s1 && s2) || (n1 && n2) || (s3 && s4) || (n3 && n4);
+        if (!sep) {
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+          std::cerr << "rescue: not simple " << N << "\n";
+#endif
+          return false;
+        }
+      }
+    std::vector<double> best(N * N, -1.0);
+    std::vector<int> arg(N * N, -1);
+    for (int i = 0; i + 1 < N; ++i)
+      best[i * N + i + 1] = 2.0;
+    for (int gap = 2; gap < N; ++gap)
+      for (int i = 0; i + gap < N; ++i) {
+        const int j = i + gap;
+        for (int k = i + 1; k < j; ++k) {
+          const double bl = best[i * N + k], br = best[k * N + j];
+          if (bl < 0 || br < 0)
+            continue;
+          const double val = std::min(quality(P(i), P(k), P(j)), std::min(bl, br));
+          if (val <= best[i * N + j])
+            continue;
+          if (V(i) == V(k) || V(k) == V(j) || V(i) == V(j))
+            continue;
+          const double gbar = (verts_[V(i)].g + verts_[V(k)].g + verts_[V(j)].g) / 3.0;
+          if (!triangle_valid({{P(i), P(k), P(j)}}, {{V(i), V(k), V(j)}},
+                              {{ring[i], ring[k], ring[j]}}, nn, gbar, 0.0, false,
+                              pinched ? -1 : front))
+            continue;
+          best[i * N + j] = val;
+          arg[i * N + j] = k;
+        }
+      }
+    if (!(best[N - 1] > 0)) {
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+      std::cerr << "rescue: no triangulation " << N << "\n";
+      for (int i = 0; i < N; ++i) {
+        const int k = (i + 2) % N;
+        const int j = (i + 1) % N;
+        std::cerr << " tri " << i << j << k << " pos "
+                  << pred_.positive_triangle(P(i), P(j), P(k), P(i) + nn) << " adj diag "
+                  << adjacent(V(i), V(k)) << " valid "
+                  << triangle_valid({{P(i), P(j), P(k)}}, {{V(i), V(j), V(k)}},
+                                    {{ring[i], ring[j], ring[k]}}, nn, verts_[V(i)].g, 0.0,
+                                    false)
+                  << "\n";
+      }
+#endif
+      return false;
+    }
+    std::vector<std::pair<int, int>> stack{{0, N - 1}};
+    while (!stack.empty()) {
+      auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j - i < 2)
+        continue;
+      const int k = arg[i * N + j];
+      emit_triangle(V(i), V(k), V(j), 6);
+      ++stats_.polygon_fill_triangles;
+      stack.push_back({i, k});
+      stack.push_back({k, j});
+    }
+    ++ops_;
+    ++stats_.rescued_fronts;
+    F.alive = false;
+    F.size = 0;
+    for (int e : ring)
+      kill_fe(e);
+    return true;
+  }
+
+  // The end game when nothing else can move (a front stuck in a fold or a crease of the
+  // input that the geometric tests cannot resolve): close the front combinatorially so the
+  // output stays a closed, oriented 2-manifold. A front through distinct vertices gets a fan
+  // around a new vertex at its projected centroid when every fan triangle is positively
+  // oriented; otherwise ears are clipped, the best quality first, never creating an edge
+  // that exists already. Clipping an ear at a pinched vertex joins two of its fans, so every
+  // vertex ends with a single fan.
+  bool force_close(int front) {
+    Front& F = fronts_[front];
+    if (!F.alive)
+      return true;
+    std::vector<int> ring;
+    int f = F.head;
+    do {
+      ring.push_back(f);
+      f = fes_[f].next;
+    } while (f != F.head && static_cast<int>(ring.size()) <= F.size);
+    const int N = static_cast<int>(ring.size());
+    if (N != F.size)
+      return false;
+    bool pinched = false;
+    for (int i = 0; i < N; ++i)
+      for (int j = i + 1; j < N; ++j)
+        if (fes_[ring[i]].v == fes_[ring[j]].v)
+          pinched = true;
+    if (!pinched && N >= 5) {
+      double cx = 0, cy = 0, cz = 0;
+      for (int e : ring) {
+        const std::array<double, 3> p = arr(verts_[fes_[e].v].p);
+        cx += p[0];
+        cy += p[1];
+        cz += p[2];
+      }
+      Point_3 c;
+      Vector_3 nc;
+      if (surface_.project(Point_3(cx / N, cy / N, cz / N), c, nc)) {
+        bool ok = true;
+        for (int i = 0; i < N && ok; ++i) {
+          const Point_3& p = verts_[fes_[ring[i]].v].p;
+          const Point_3& q = verts_[fes_[ring[(i + 1) % N]].v].p;
+          ok = pred_.positive_triangle(p, q, c, c + nc) && quality(p, q, c) > 0.01;
+        }
+        if (ok) {
+          const int vc = new_vertex(c, nc);
+          for (int i = 0; i < N; ++i)
+            emit_triangle(fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, vc, 7);
+          stats_.forced_triangles += N;
+          ++ops_;
+          F.alive = false;
+          F.size = 0;
+          for (int e : ring)
+            kill_fe(e);
+          out_.finalize_vertex(static_cast<std::size_t>(vc));
+          std::vector<int>().swap(adj_[vc]);
+          return true;
+        }
+      }
+    }
+    // ear clipping
+    while (F.size > 3) {
+      int best = -1;
+      double best_score = -std::numeric_limits<double>::max();
+      int x = F.head;
+      for (int k = 0; k < F.size; ++k, x = fes_[x].next) {
+        const int p = fes_[x].prev, n = fes_[x].next;
+        const int vp = fes_[p].v, vx = fes_[x].v, vn = fes_[n].v;
+        if (vp == vn || vp == vx || vn == vx || adjacent(vp, vn))
+          continue;
+        const Point_3 &pp = verts_[vp].p, &px = verts_[vx].p, &pn = verts_[vn].p;
+        const Vector_3 ref = verts_[vp].n + verts_[vx].n + verts_[vn].n;
+        double score = quality(pp, px, pn);
+        if (!pred_.positive_triangle(pp, px, pn, pp + ref))
+          score -= 2.0;
+        if (score > best_score) {
+          best_score = score;
+          best = x;
+        }
+      }
+      if (best < 0)
+        return false;
+      const int p = fes_[best].prev, n = fes_[best].next;
+      emit_triangle(fes_[p].v, fes_[best].v, fes_[n].v, 8);
+      ++stats_.forced_triangles;
+      link(p, n);
+      kill_fe(best);
+      --F.size;
+      F.head = p;
+      edge_changed(p);
+    }
+    const int f0 = F.head, f1 = fes_[f0].next, f2 = fes_[f1].next;
+    const int v0 = fes_[f0].v, v1 = fes_[f1].v, v2 = fes_[f2].v;
+    if (v0 == v1 || v1 == v2 || v0 == v2)
+      return false;
+    emit_triangle(v0, v1, v2, 8);
+    ++stats_.forced_triangles;
+    ++ops_;
+    F.alive = false;
+    F.size = 0;
+    kill_fe(f0);
+    kill_fe(f1);
+    kill_fe(f2);
+    return true;
+  }
+
+  // ---------------------------------------------------------------- main loop
+  void main_loop() {
+    std::size_t stuck = 0;
+    while (!heap_.empty()) {
+      Entry en = heap_.top();
+      heap_.pop();
+      const int fa = en.fe;
+      if (!fes_[fa].alive || fes_[fa].heap_stamp != en.stamp)
+        continue;
+      const int front = fes_[fa].front;
+      if (!fronts_[front].alive)
+        continue;
+      if (close_if_triangle(front))
+        continue;
+      if (en.cls == CONNECT) {
+        const int fv = en.target;
+        if (fes_[fv].alive) {
+          const int fb = fes_[fa].next;
+          const Vertex& va = verts_[fes_[fa].v];
+          const Vertex& vb = verts_[fes_[fb].v];
+          const Vertex& vv = verts_[fes_[fv].v];
+          if (fes_[fv].v != fes_[fa].v && fes_[fv].v != fes_[fb].v &&
+              triangle_valid({{va.p, vb.p, vv.p}}, {{fes_[fa].v, fes_[fb].v, fes_[fv].v}},
+                             {{fa, fb, fv}}, va.n + vb.n + vv.n, 0.5 * (va.g + vb.g), 0.0)) {
+            do_connect(fa, fv);
+            stuck = 0;
+            continue;
+          }
+        }
+        // stale: evaluate again below as a free edge
+      }
+      int relax = 0;
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+      debug_relax_ = en.cls * 10;
+      if ((++debug_pops_ & 0xFFFF) == 0)
+        std::cerr << "pops " << debug_pops_ << " faces " << stats_.faces << " heap "
+                  << heap_.size() << " cls " << int(en.cls) << " stuck " << stuck << " ops "
+                  << ops_ << " front vertices " << front_vertices_ << "\n";
+#endif
+      if (en.cls == RETRY) {
+        if (en.ops == ops_) {
+          ++stuck;
+          relax = stuck > 2 * heap_.size() + 10 ? 2 : (stuck > heap_.size() + 5 ? 1 : 0);
+          if (stuck > 4 * heap_.size() + 40) {
+            // nothing can move any more: rescue the small fronts, or give up
+            bool rescued = false;
+            if (++rescue_rounds_ <= 64)
+              for (std::size_t fr = 0; fr < fronts_.size(); ++fr)
+                if (fronts_[fr].alive && rescue_fill(static_cast<int>(fr), 16))
+                  rescued = true;
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+            std::cerr << "rescue round " << rescue_rounds_ << " rescued " << rescued << "\n";
+#endif
+            if (!rescued) {
+              for (std::size_t fr = 0; fr < fronts_.size(); ++fr)
+                if (fronts_[fr].alive && force_close(static_cast<int>(fr)))
+                  ++stats_.forced_fronts;
+              break;
+            }
+            stuck = 0;
+            continue;
+          }
+        } else {
+          stuck = 0;
+        }
+      }
+      Free_candidate fc;
+      fence_scale_ = relax == 0 ? 1.0 : (relax == 1 ? 0.7 : 0.5);
+      const double scale = relax == 0 ? 1.0 : (relax == 1 ? 0.7 : 0.5);
+      const double clearance = relax == 0 ? 1.0 : (relax == 1 ? 0.6 : 0.3);
+      if (free_candidate(fa, scale, clearance, fc) ||
+          (relax == 0 && en.cls != FREE && free_candidate(fa, 0.75, 0.8, fc))) {
+        do_free(fa, fc);
+        stuck = 0;
+        continue;
+      }
+      const int fv = connection_candidate(fa, relax == 0 ? 1.0 : (relax == 1 ? 2.0 : 4.0));
+      if (fv >= 0) {
+        if (en.cls == FREE) {
+          Entry c = en;
+          c.cls = CONNECT;
+          const Vertex& va = verts_[fes_[fa].v];
+          const Vertex& vb = verts_[fes_[fes_[fa].next].v];
+          c.key = static_cast<float>(quality(va.p, vb.p, verts_[fes_[fv].v].p));
+          c.target = fv;
+          c.seq = seq_++;
+          heap_.push(c);
+        } else {
+          do_connect(fa, fv);
+          stuck = 0;
+        }
+        continue;
+      }
+      // nothing possible now: retry later
+      Entry r = en;
+      r.cls = RETRY;
+      r.key = 0;
+      r.seq = seq_++;
+      r.ops = ops_;
+      heap_.push(r);
+    }
+  }
+
+  const Surface& surface_;
+  const GuidanceField& field_;
+  Output& out_;
+  Visitor& visitor_;
+  Triangulator_options opt_;
+  predicates::Exact_predicates<K> pred_;
+  double xi_ = 0, fence_factor_ = 0.25;
+  double fence_scale_ = 1.0; // lowered only when the fronts are stuck
+  int rescue_rounds_ = 0;
+  double total_area_ = 0, area_done_ = 0;
+
+  std::vector<Vertex> verts_;
+  std::vector<std::vector<int>> adj_; // output edges at vertices still on a front
+  std::vector<FE> fes_;
+  std::vector<Front> fronts_;
+  std::priority_queue<Entry> heap_;
+  Front_grid grid_;  // front edges
+  Front_grid vgrid_; // all output vertices (at the level of their guidance value)
+  std::uint64_t seq_ = 0, ops_ = 0;
+  std::size_t front_vertices_ = 0;
+  std::size_t open_fronts_ = 0;
+  Meshing_statistics stats_;
+  std::vector<int> candidates_, near_;
+  std::vector<Cand> conn_cands_;
+  mutable std::vector<int> poly_;
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+  int debug_relax_ = 0;
+  std::size_t debug_pops_ = 0;
+#endif
+};
+
+} // namespace internal
+} // namespace Advancing_front_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,148 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_ADVANCING_FRONT_MESHING_PREDICATES_H
+#define CGAL_ADVANCING_FRONT_MESHING_PREDICATES_H
+
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Exact_kernel_selector.h>
+#include <CGAL/Filtered_predicate.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/intersections.h>
+
+namespace CGAL {
+namespace Advancing_front_meshing {
+
+/// \ingroup PkgAdvancingFrontMeshingRef
+/// \brief The topological predicates of the triangulator (Section 4.4.3 of the reference).
+///
+/// Each predicate is written once as a template `Pred<K>` over a kernel and evaluated through
+/// `CGAL::Filtered_predicate`: interval arithmetic first, exact rational arithmetic when the
+/// intervals cannot decide. Inputs are the (inexactly constructed) double coordinates; the
+/// decision on those coordinates is exact.
+namespace predicates {
+
+/// Does the closed triangle `(a,b,c)` meet the closed fence quad `(f0,f1,f2,f3)` (a planar or
+/// slightly skew quad, split along `f0 f2`)?
+template <class K>
+struct Triangle_fence_intersection {
+  typedef bool result_type;
+  typedef typename K::Point_3 Point_3;
+  bool operator()(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& f0,
+                  const Point_3& f1, const Point_3& f2, const Point_3& f3) const {
+    typename K::Triangle_3 t(a, b, c);
+    auto do_intersect = K().do_intersect_3_object();
+    return do_intersect(t, typename K::Triangle_3(f0, f1, f2)) ||
+           do_intersect(t, typename K::Triangle_3(f0, f2, f3));
+  }
+};
+
+/// Does the closed segment `(p,q)` meet the closed fence quad `(f0,f1,f2,f3)`?
+template <class K>
+struct Segment_fence_intersection {
+  typedef bool result_type;
+  typedef typename K::Point_3 Point_3;
+  bool operator()(const Point_3& p, const Point_3& q, const Point_3& f0, const Point_3& f1,
+                  const Point_3& f2, const Point_3& f3) const {
+    typename K::Segment_3 s(p, q);
+    auto do_intersect = K().do_intersect_3_object();
+    return do_intersect(s, typename K::Triangle_3(f0, f1, f2)) ||
+           do_intersect(s, typename K::Triangle_3(f0, f2, f3));
+  }
+};
+
+/// Does the closed segment `(p,q)` meet the closed triangle `(a,b,c)`?
+template <class K>
+struct Segment_triangle_intersection {
+  typedef bool result_type;
+  typedef typename K::Point_3 Point_3;
+  bool operator()(const Point_3& p, const Point_3& q, const Point_3& a, const Point_3& b,
+                  const Point_3& c) const {
+    return K().do_intersect_3_object()(typename K::Segment_3(p, q),
+                                       typename K::Triangle_3(a, b, c));
+  }
+};
+
+/// Is the direction `x - a` strictly inside the sector swept counterclockwise (seen from
+/// `axis - a`, the normal direction at `a`) from `b1 - a` to `b2 - a`? Angles are measured
+/// after projection along the axis. A sector whose two sides have the same direction is a full
+/// turn (a spike of the front), minus its side.
+template <class K>
+struct Sector_contains {
+  typedef bool result_type;
+  typedef typename K::Point_3 Point_3;
+  bool operator()(const Point_3& a, const Point_3& axis, const Point_3& b1, const Point_3& b2,
+                  const Point_3& x) const {
+    auto orientation = K().orientation_3_object();
+    // sign of det(n, u, v) for directions u, v at a
+    const CGAL::Orientation s12 = orientation(a, axis, b1, b2);
+    const CGAL::Orientation s1x = orientation(a, axis, b1, x);
+    const CGAL::Orientation sx2 = orientation(a, axis, x, b2);
+    if (s12 == CGAL::POSITIVE)
+      return s1x == CGAL::POSITIVE && sx2 == CGAL::POSITIVE;
+    if (s12 == CGAL::NEGATIVE)
+      return s1x == CGAL::POSITIVE || sx2 == CGAL::POSITIVE;
+    // b1, b2 collinear with the axis plane: half turn or full turn
+    auto angle = K().angle_3_object();
+    if (angle(b1, a, b2) == CGAL::OBTUSE) // opposite directions: a half turn
+      return s1x == CGAL::POSITIVE;
+    // same direction: full turn minus the side itself
+    return s1x != CGAL::ZERO || angle(b1, a, x) == CGAL::OBTUSE;
+  }
+};
+
+/// Is the triangle `(a,b,c)` counterclockwise seen from the direction `axis - a`?
+template <class K>
+struct Positive_triangle {
+  typedef bool result_type;
+  typedef typename K::Point_3 Point_3;
+  bool operator()(const Point_3& a, const Point_3& b, const Point_3& c,
+                  const Point_3& axis) const {
+    return K().orientation_3_object()(a, b, c, axis) == CGAL::POSITIVE;
+  }
+};
+
+namespace internal {
+template <class K, template <class> class Pred>
+struct Filtered {
+  typedef typename Exact_kernel_selector<K>::Exact_kernel EK;
+  typedef typename Exact_kernel_selector<K>::C2E C2E;
+  typedef Simple_cartesian<Interval_nt_advanced> FK;
+  typedef Cartesian_converter<K, FK> C2F;
+  typedef Filtered_predicate<Pred<EK>, Pred<FK>, C2E, C2F> type;
+};
+} // namespace internal
+
+/// \ingroup PkgAdvancingFrontMeshingRef
+/// The exact predicates for a kernel `K` with double coordinates: `Pred<K>` wrapped in
+/// `CGAL::Filtered_predicate` (interval arithmetic, then exact arithmetic). When `K` already
+/// has filtered predicates (`K::Has_filtered_predicates` is true, e.g. `Epick`), `Pred<K>` is
+/// used directly: it is composed only of `K`'s own filtered predicates (`Orientation_3`,
+/// `Angle_3`, `Do_intersect_3`), which add a static (semi-static error bound) filter in front
+/// of the interval and exact stages, so the decision is equally exact and about twice as fast.
+template <class K, bool direct = K::Has_filtered_predicates>
+struct Exact_predicates {
+  typename internal::Filtered<K, Triangle_fence_intersection>::type triangle_fence_intersection;
+  typename internal::Filtered<K, Segment_fence_intersection>::type segment_fence_intersection;
+  typename internal::Filtered<K, Segment_triangle_intersection>::type
+      segment_triangle_intersection;
+  typename internal::Filtered<K, Sector_contains>::type sector_contains;
+  typename internal::Filtered<K, Positive_triangle>::type positive_triangle;
+};
+
+template <class K>
+struct Exact_predicates<K, true> {
+  Triangle_fence_intersection<K> triangle_fence_intersection;
+  Segment_fence_intersection<K> segment_fence_intersection;
+  Segment_triangle_intersection<K> segment_triangle_intersection;
+  Sector_contains<K> sector_contains;
+  Positive_triangle<K> positive_triangle;
+};
+
+} // namespace predicates
+} // namespace Advancing_front_meshing
+} // namespace CGAL
+
+#endif

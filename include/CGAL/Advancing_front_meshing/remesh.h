@@ -1,0 +1,106 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_ADVANCING_FRONT_MESHING_REMESH_H
+#define CGAL_ADVANCING_FRONT_MESHING_REMESH_H
+
+#include <CGAL/Advancing_front_meshing/Polygon_mesh_output.h>
+#include <CGAL/Advancing_front_meshing/Triangle_mesh_surface.h>
+#include <CGAL/Advancing_front_meshing/mesh_surface.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace CGAL {
+namespace Advancing_front_meshing {
+
+/// \ingroup PkgAdvancingFrontMeshingRef
+/// \brief remeshes the triangle mesh `in` into `out` with the guidance-field advancing front.
+///
+/// `in` is read through `Triangle_mesh_surface` (jet-fitted curvature on the
+/// `curvature_ring_size`-ring, exact ring/mesh intersection projection); the result is built by
+/// `Polygon_mesh_output`. `out` is cleared first and must not be `in`.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph` (e.g.
+///   `CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param in the input triangle mesh (manifold, possibly with boundaries)
+/// \param out the output mesh
+/// \param np optional named parameters: all those of `mesh_surface()`, plus
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{curvature_ring_size}
+///     \cgalParamDescription{size k of the k-ring used to fit the curvature jets}
+///     \cgalParamType{int >= 1}
+///     \cgalParamDefault{3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `in`}
+///     \cgalParamType{a model of `ReadablePropertyMap`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, in)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the vertex point map's value type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the statistics of the run; `error_bound` is e_max * xi(rho) with e_max the
+///   longest edge of `out` (eq. 4.13-4.14).
+/// \throws Meshing_error on invalid input or parameters, or if meshing fails.
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
+                          const NamedParameters& np = CGAL::parameters::default_values()) {
+  typedef Triangle_mesh_surface<TriangleMesh> Surface;
+  typedef typename Surface::Geom_traits K;
+  if (static_cast<const void*>(&in) == static_cast<const void*>(&out))
+    throw Meshing_error(Error_code::INVALID_PARAMETER, "remesh: the output must not be the input");
+  const double rho = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::rho_v), 0.5);
+  const double eta = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::eta_v), 1.2);
+  // validate the parameters before the (long) surface set-up
+  internal::check_parameters<NamedParameters>(
+      rho, eta,
+      CGAL::parameters::choose_parameter(
+          CGAL::parameters::get_parameter(np, internal_np::minimum_edge_length_v), 0.),
+      CGAL::parameters::choose_parameter(
+          CGAL::parameters::get_parameter(np, internal_np::maximum_edge_length_v),
+          std::numeric_limits<double>::infinity()),
+      CGAL::parameters::choose_parameter(
+          CGAL::parameters::get_parameter(np, internal_np::boundary_fit_size_v), 3));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  Surface surface(in, np);
+  const double t_curv = internal::seconds_since(t0);
+
+  clear(out);
+  Polygon_mesh_output<TriangleMesh> output(out);
+  Meshing_statistics stats = mesh_surface(surface, output, np);
+  stats.time_curvature = t_curv;
+  stats.time_total += t_curv;
+
+  // e_max of the final mesh (flips may change it)
+  auto vpm = get(CGAL::vertex_point, out);
+  double emax = 0;
+  for (auto e : edges(out)) {
+    const auto h = halfedge(e, out);
+    emax = (std::max)(emax, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                get(vpm, source(h, out)), get(vpm, target(h, out))))));
+  }
+  stats.max_edge_length = emax;
+  stats.error_bound = emax * CGAL::to_double(Guidance_field<K>::xi(rho));
+  stats.vertices = num_vertices(out);
+  stats.faces = num_faces(out);
+  return stats;
+}
+
+} // namespace Advancing_front_meshing
+} // namespace CGAL
+
+#endif

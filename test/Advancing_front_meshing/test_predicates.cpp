@@ -1,0 +1,154 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+//
+// The triangulator's topological predicates on near-degenerate configurations: the filtered
+// predicates (direct Epick path and the Filtered_predicate wrapper used for kernels without
+// filtered predicates) must agree with an evaluation in exact rational arithmetic, on the same
+// double inputs, in every case. A naive double evaluation is run alongside to show the
+// configurations are really degenerate enough to fool floating point.
+
+#include <CGAL/Advancing_front_meshing/predicates.h>
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+namespace AP = CGAL::Advancing_front_meshing::predicates;
+typedef CGAL::Epick K;
+typedef CGAL::Simple_cartesian<double> DK; // no filtered predicates: Filtered_predicate wrapper
+typedef CGAL::Simple_cartesian<CGAL::Exact_rational> QK;
+typedef K::Point_3 P;
+
+static int failures = 0;
+static long checks = 0, naive_wrong = 0;
+
+static QK::Point_3 q(const P& p) { return CGAL::Cartesian_converter<K, QK>()(p); }
+static DK::Point_3 d(const P& p) { return DK::Point_3(p.x(), p.y(), p.z()); }
+
+template <class A, class B>
+void expect(const char* what, A got, B exact, bool naive) {
+  ++checks;
+  if (naive != static_cast<bool>(exact))
+    ++naive_wrong;
+  if (static_cast<bool>(got) != static_cast<bool>(exact)) {
+    ++failures;
+    if (failures < 20)
+      std::cerr << "FAIL " << what << ": filtered " << got << " exact " << exact << "\n";
+  }
+}
+
+int main() {
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> U(-1, 1);
+  AP::Exact_predicates<K> fast;   // direct (Epick's static + interval + exact filters)
+  AP::Exact_predicates<DK> wrap;  // Filtered_predicate<Pred<EK>, Pred<Interval>, ...>
+  AP::Sector_contains<QK> sector_q;
+  AP::Positive_triangle<QK> positive_q;
+  AP::Triangle_fence_intersection<QK> tf_q;
+  AP::Segment_fence_intersection<QK> sf_q;
+  AP::Segment_triangle_intersection<QK> st_q;
+  AP::Sector_contains<DK> sector_d;
+  AP::Positive_triangle<DK> positive_d;
+  AP::Triangle_fence_intersection<DK> tf_d;
+  AP::Segment_fence_intersection<DK> sf_d;
+
+  auto tiny = [&]() { return std::ldexp(U(rng), -50); };
+
+  for (int it = 0; it < 4000; ++it) {
+    // a point x almost on the line through a and b1 (near-collinear sector side) and almost
+    // on the plane through a, the axis and b2
+    const P a(U(rng), U(rng), U(rng));
+    const P axis(a.x() + tiny(), a.y() + tiny(), a.z() + 1.0);
+    const P b1(U(rng), U(rng), a.z() + tiny());
+    const P b2(U(rng), U(rng), a.z() + tiny());
+    const double t = std::abs(U(rng)) * 2;
+    const P x(a.x() + t * (b1.x() - a.x()) + tiny(), a.y() + t * (b1.y() - a.y()) + tiny(),
+              a.z() + tiny());
+    expect("sector", fast.sector_contains(a, axis, b1, b2, x),
+           sector_q(q(a), q(axis), q(b1), q(b2), q(x)),
+           sector_d(d(a), d(axis), d(b1), d(b2), d(x)));
+    expect("sector/wrap", wrap.sector_contains(d(a), d(axis), d(b1), d(b2), d(x)),
+           sector_q(q(a), q(axis), q(b1), q(b2), q(x)),
+           sector_d(d(a), d(axis), d(b1), d(b2), d(x)));
+    // sides of the sector exactly collinear (a spike or a half turn)
+    const P b3(2 * a.x() - b1.x(), 2 * a.y() - b1.y(), 2 * a.z() - b1.z());
+    expect("sector/half", fast.sector_contains(a, axis, b1, b3, x),
+           sector_q(q(a), q(axis), q(b1), q(b3), q(x)),
+           sector_d(d(a), d(axis), d(b1), d(b3), d(x)));
+    expect("sector/full", fast.sector_contains(a, axis, b1, b1, x),
+           sector_q(q(a), q(axis), q(b1), q(b1), q(x)),
+           sector_d(d(a), d(axis), d(b1), d(b1), d(x)));
+
+    // nearly degenerate triangle orientation: c almost on the line ab
+    const double s = U(rng);
+    const P c(a.x() + s * (b1.x() - a.x()) + tiny(), a.y() + s * (b1.y() - a.y()) + tiny(),
+              a.z() + s * (b1.z() - a.z()) + tiny());
+    expect("positive", fast.positive_triangle(a, b1, c, axis),
+           positive_q(q(a), q(b1), q(c), q(axis)), positive_d(d(a), d(b1), d(c), d(axis)));
+    expect("positive/wrap", wrap.positive_triangle(d(a), d(b1), d(c), d(axis)),
+           positive_q(q(a), q(b1), q(c), q(axis)), positive_d(d(a), d(b1), d(c), d(axis)));
+
+    // a fence (vertical quad over u-w) grazed by a triangle: one triangle vertex almost on
+    // the fence plane, inside its extent
+    const P u(U(rng), U(rng), 0), w(U(rng), U(rng), 0);
+    const double h = 0.1 + std::abs(U(rng));
+    const P f0(u.x(), u.y(), -h), f1(w.x(), w.y(), -h), f2(w.x(), w.y(), h), f3(u.x(), u.y(), h);
+    const double r = 0.05 + 0.9 * std::abs(U(rng));
+    const P on(u.x() + r * (w.x() - u.x()) + tiny(), u.y() + r * (w.y() - u.y()) + tiny(),
+               0.5 * h * U(rng));
+    const double nx = -(w.y() - u.y()), ny = w.x() - u.x();
+    const P t1(on.x() + nx, on.y() + ny, on.z() + 0.1 * U(rng));
+    const P t2(on.x() + nx + 0.3 * U(rng), on.y() + ny + 0.3 * U(rng), on.z());
+    expect("triangle/fence", fast.triangle_fence_intersection(on, t1, t2, f0, f1, f2, f3),
+           tf_q(q(on), q(t1), q(t2), q(f0), q(f1), q(f2), q(f3)),
+           tf_d(d(on), d(t1), d(t2), d(f0), d(f1), d(f2), d(f3)));
+    expect("triangle/fence/wrap",
+           wrap.triangle_fence_intersection(d(on), d(t1), d(t2), d(f0), d(f1), d(f2), d(f3)),
+           tf_q(q(on), q(t1), q(t2), q(f0), q(f1), q(f2), q(f3)),
+           tf_d(d(on), d(t1), d(t2), d(f0), d(f1), d(f2), d(f3)));
+    expect("segment/fence", fast.segment_fence_intersection(on, t1, f0, f1, f2, f3),
+           sf_q(q(on), q(t1), q(f0), q(f1), q(f2), q(f3)),
+           sf_d(d(on), d(t1), d(f0), d(f1), d(f2), d(f3)));
+    // a fence post grazing a triangle edge
+    const P p0(on.x(), on.y(), -1), p1(on.x(), on.y(), 1);
+    const P e0(u.x() - tiny(), u.y(), 0), e1(w.x(), w.y() + tiny(), 0);
+    const P e2(u.x() + nx, u.y() + ny, tiny());
+    expect("segment/triangle", fast.segment_triangle_intersection(p0, p1, e0, e1, e2),
+           st_q(q(p0), q(p1), q(e0), q(e1), q(e2)), true);
+  }
+
+  // exact answers on exactly representable configurations
+  const P o(0, 0, 0), z(0, 0, 1), ex(1, 0, 0), ey(0, 1, 0);
+  if (!fast.sector_contains(o, z, ex, ey, P(1, 1, 0)) ||
+      fast.sector_contains(o, z, ex, ey, P(-1, 1, 0)) ||
+      !fast.sector_contains(o, z, ey, ex, P(-1, 1, 0)) || // reflex sector
+      fast.sector_contains(o, z, ex, ey, P(2, 0, 0)) ||   // on a side: not strictly inside
+      !fast.sector_contains(o, z, ex, P(-1, 0, 0), P(0, 1, 0)) || // half turn
+      fast.sector_contains(o, z, ex, P(-1, 0, 0), P(0, -1, 0)) ||
+      !fast.sector_contains(o, z, ex, ex, P(0, -1, 0))) { // full turn (spike)
+    std::cerr << "FAIL exact sector answers\n";
+    ++failures;
+  }
+  if (!fast.triangle_fence_intersection(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0.5, 0, -1),
+                                        P(0.5, 2, -1), P(0.5, 2, 1), P(0.5, 0, 1)) ||
+      fast.triangle_fence_intersection(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0.6, 0.6, -1),
+                                       P(2, 2, -1), P(2, 2, 1), P(0.6, 0.6, 1)) ||
+      !fast.triangle_fence_intersection(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0.5, 0.5, -1),
+                                        P(2, 2, -1), P(2, 2, 1), P(0.5, 0.5, 1))) { // touching
+    std::cerr << "FAIL exact fence answers\n";
+    ++failures;
+  }
+
+  std::cout << "predicate checks: " << checks << ", disagreements with exact: " << failures
+            << ", naive double evaluation wrong in " << naive_wrong << " cases\n";
+  if (naive_wrong == 0) {
+    std::cerr << "FAIL the configurations are not degenerate enough to test the filters\n";
+    ++failures;
+  }
+  return failures == 0 ? 0 : 1;
+}
