@@ -510,10 +510,12 @@ int main(int argc, char** argv) {
       {"eight", 0.5, coarse},          {"eight", 1.0, coarse},
       {"mesh_with_border", 0.5, bordered}, {"mesh_with_border", 1.0, bordered},
       {"bear", 0.5, bordered},         {"bear", 1.0, bordered},
-      {"bunny00", 1.0, noisy},         {"fandisk", 1.0, sharp},
+      {"bunny00", 0.5, noisy},         {"bunny00", 1.0, noisy},
+      {"fandisk", 1.0, sharp},
       {"elephant-with-holes", 1.0, holes},
-      // not yet: bunny00 / fandisk / elephant-with-holes at rho 0.5 and armadillo (fronts
-      // stuck in folds of the input; see issue 2 notes)
+      // not yet: fandisk / elephant-with-holes / armadillo at rho 0.5 (fronts stuck in folds
+      // of the input are closed by the last-resort fill, which can self-intersect; see the
+      // issue 2 notes)
   };
   for (const Case& c : cases) {
     Mesh in;

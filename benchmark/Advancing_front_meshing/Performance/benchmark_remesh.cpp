@@ -133,6 +133,7 @@ struct Run_numbers {
   double base_kb = 0, peak_kb = 0;         // RSS when the method starts, VmHWM when it ends
   double error_bound = 0;                  // this package's a-priori bound (absolute)
   double faces = 0, samples = 0, samples_trimmed = 0;
+  double forced_fronts = 0, rescued_fronts = 0, polygon_fill_triangles = 0;
 };
 
 struct Run {
@@ -461,13 +462,21 @@ Row run_this(const Model& model, const Options& opt) {
         n.error_bound = s.error_bound;
         n.samples = double(s.samples);
         n.samples_trimmed = double(s.samples_trimmed);
+        n.forced_fronts = double(s.forced_fronts);
+        n.rescued_fronts = double(s.rescued_fronts);
+        n.polygon_fill_triangles = double(s.polygon_fill_triangles);
         return &out;
       },
       opt.timeout);
   measure(row, run, model);
   if (row.ok)
     std::cerr << " " << row.q.faces << " faces, " << fixed(row.n.wall, 2) << " s, Hausdorff "
-              << fixed(100 * row.hausdorff / model.diag, 3) << "%\n";
+              << fixed(100 * row.hausdorff / model.diag, 3) << "% (bound "
+              << fixed(100 * row.n.error_bound / model.diag, 3) << "%), samples "
+              << std::size_t(row.n.samples) << " -> " << std::size_t(row.n.samples_trimmed)
+              << ", polygon-fill triangles " << std::size_t(row.n.polygon_fill_triangles)
+              << ", rescued fronts " << std::size_t(row.n.rescued_fronts) << ", forced fronts "
+              << std::size_t(row.n.forced_fronts) << "\n";
   else
     std::cerr << " failed: " << row.message << "\n";
   return row;

@@ -539,6 +539,15 @@ private:
     }
     if (!pred_.positive_triangle(P[0], P[1], P[2], P[0] + normal))
       return false;
+    // the triangle must face the way the surface does at each existing corner: a connection
+    // across a thin part of the surface (the two sides have opposite normals) would make a
+    // tunnel that no fence sees
+    {
+      const Vector_3 nt = CGAL::cross_product(P[1] - P[0], P[2] - P[0]);
+      for (int i = 0; i < 3; ++i)
+        if (vid[i] >= 0 && !(CGAL::to_double(nt * verts_[vid[i]].n) > 0))
+          return false;
+    }
 
     // nearby front edges
     std::array<double, 3> c = arr(CGAL::centroid(P[0], P[1], P[2]));
@@ -739,7 +748,7 @@ private:
         if (v == a.v || v == fes_[fb].v)
           continue;
         const Point_3& pv = verts_[v].p;
-        if (dist(pv, m) > R)
+        if (dist(pv, m) > R || !(CGAL::to_double(verts_[v].n * nbar) > 0))
           continue;
         if (!(CGAL::to_double(CGAL::cross_product(vb.p - va.p, pv - va.p) * nbar) > 0))
           continue;
