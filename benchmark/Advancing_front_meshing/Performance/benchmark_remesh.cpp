@@ -555,13 +555,14 @@ Row run_mesh3(const Model& model, double target_hausdorff, const Options& opt) {
     return row;
   }
   // facet_distance 0.1% of the diagonal gave 0.22% Hausdorff on bunny00: start from that ratio,
-  // then secant steps in log-log
+  // step proportionally (the error is roughly linear in facet_distance) until the target is
+  // bracketed, then bisect geometrically (the error has plateaus: thin parts, sharp creases)
   double d = target_hausdorff / 2.2;
-  std::vector<std::pair<double, double>> tried; // (facet_distance, Hausdorff)
+  double below = 0, above = 0; // largest facet_distance with error <= target, smallest above
   Row best;
   double best_err = std::numeric_limits<double>::infinity();
   double best_d = d;
-  for (int trial = 0; trial < 4; ++trial) {
+  for (int trial = 0; trial < 6; ++trial) {
     std::cerr << "[" << model.name << "] Mesh_3 facet_distance=" << fixed(100 * d / model.diag, 4)
               << "% ..." << std::flush;
     Row r;
@@ -584,21 +585,16 @@ Row run_mesh3(const Model& model, double target_hausdorff, const Options& opt) {
       best = r;
       best_d = d;
     }
-    tried.emplace_back(d, r.hausdorff);
-    if (err <= std::log(1.07))
+    if (err <= std::log(1.05))
       break;
-    double slope = 1;
-    if (tried.size() >= 2) {
-      const auto& a = tried[tried.size() - 2];
-      const auto& b = tried.back();
-      if (a.first != b.first && a.second > 0 && b.second > 0)
-        slope = std::log(b.second / a.second) / std::log(b.first / a.first);
-      if (!(slope > 0.3))
-        slope = 0.3;
-      if (slope > 3)
-        slope = 3;
-    }
-    d *= std::pow(target_hausdorff / r.hausdorff, 1. / slope);
+    if (r.hausdorff <= target_hausdorff)
+      below = (std::max)(below, d);
+    else
+      above = above > 0 ? (std::min)(above, d) : d;
+    if (below > 0 && above > 0)
+      d = std::sqrt(below * above);
+    else
+      d *= target_hausdorff / r.hausdorff;
   }
   row = best;
   row.model = model.name;
@@ -631,6 +627,13 @@ std::string cpu_model() {
       return one_line(c == std::string::npos ? line : line.substr(c + 1));
     }
   return "unknown CPU";
+}
+
+std::string load_average() {
+  std::ifstream f("/proc/loadavg");
+  std::string one;
+  f >> one;
+  return f ? one : std::string("?");
 }
 
 const char* usage =
@@ -698,6 +701,7 @@ int main(int argc, char** argv) {
   std::vector<Model> models; // kept for the table (diagonals); meshes freed after each model
   models.reserve(names.size());
   const auto t_start = std::chrono::steady_clock::now();
+  const std::string load_start = load_average();
 
   for (const std::string& name : names) {
     models.emplace_back();
@@ -770,7 +774,8 @@ int main(int argc, char** argv) {
   out << "Measured by `benchmark_remesh` (" << tbb << ") on " << cpu_model() << ", "
       << std::thread::hardware_concurrency() << " hardware threads; this package at rho "
       << fixed(opt.rho, 2) << ", eta " << fixed(opt.eta, 2) << "; total run "
-      << fixed(seconds_since(t_start), 0) << " s.\n\n";
+      << fixed(seconds_since(t_start), 0) << " s; 1-minute load average " << load_start
+      << " at the start, " << load_average() << " at the end.\n\n";
   out << "| model | method | faces | curvature s | guidance s | trimming s | triangulation s "
          "| flips s | total s | CPU s | peak MB | min angle | q(0.5%) | q median | Hausdorff % "
          "| bound % |\n";

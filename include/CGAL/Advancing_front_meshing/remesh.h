@@ -75,9 +75,15 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
       CGAL::parameters::choose_parameter(
           CGAL::parameters::get_parameter(np, internal_np::boundary_fit_size_v), 3));
 
+  auto user_visitor = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::visitor_v), Default_visitor());
+  internal::Visitor_ref<std::remove_reference_t<decltype(internal::unwrap(user_visitor))>> visitor{
+      internal::unwrap(user_visitor)};
+  visitor.start_phase(Phase::CURVATURE);
   const auto t0 = std::chrono::steady_clock::now();
   Surface surface(in, np);
   const double t_curv = internal::seconds_since(t0);
+  visitor.end_phase(Phase::CURVATURE, t_curv);
 
   clear(out);
   Polygon_mesh_output<TriangleMesh> output(out);

@@ -216,7 +216,8 @@ private:
     adj_.emplace_back();
     const int id = static_cast<int>(verts_.size()) - 1;
     out_.add_vertex(static_cast<std::size_t>(id), v.p, v.n);
-    vgrid_.insert(id, 0, arr(v.p), v.g);
+    // cells of about g: a clearance query of radius g/2 visits a few cells of a few vertices
+    vgrid_.insert(id, 0, arr(v.p), 0.25 * v.g);
     return id;
   }
   int new_fe(int v, int front) {
@@ -780,6 +781,69 @@ private:
     return -1;
   }
 
+  // the front elements of a front, in order; false if the links disagree with its size
+  bool front_ring(int front, std::vector<int>& ring) const {
+    const Front& F = fronts_[front];
+    ring.clear();
+    int f = F.head;
+    do {
+      ring.push_back(f);
+      f = fes_[f].next;
+    } while (f != F.head && static_cast<int>(ring.size()) <= F.size);
+    return static_cast<int>(ring.size()) == F.size;
+  }
+
+  // Max-min triangulation of a polygon 0..N-1 (counterclockwise around the free region) by
+  // dynamic programming: best[i][j] is the best smallest value(i, k, j) over the
+  // triangulations of the sub-polygon i..j, a triangle (i, k, j) being admitted when
+  // admissible(i, k, j). Returns the best value for the whole polygon (negative if none) and
+  // fills `arg` for emit_dp().
+  template <class Value, class Admissible>
+  static double polygon_dp(int N, const Value& value, const Admissible& admissible,
+                           std::vector<int>& arg) {
+    std::vector<double> best(N * N, -1.0);
+    arg.assign(N * N, -1);
+    for (int i = 0; i + 1 < N; ++i)
+      best[i * N + i + 1] = 2.0; // an edge: neutral
+    for (int gap = 2; gap < N; ++gap)
+      for (int i = 0; i + gap < N; ++i) {
+        const int j = i + gap;
+        for (int k = i + 1; k < j; ++k) {
+          const double bl = best[i * N + k], br = best[k * N + j];
+          if (bl < 0 || br < 0)
+            continue;
+          const double val = std::min(value(i, k, j), std::min(bl, br));
+          if (val <= best[i * N + j] || !admissible(i, k, j))
+            continue;
+          best[i * N + j] = val;
+          arg[i * N + j] = k;
+        }
+      }
+    return N >= 3 ? best[N - 1] : -1.0;
+  }
+  template <class F>
+  static void emit_dp(int N, const std::vector<int>& arg, const F& emit) {
+    std::vector<std::pair<int, int>> stack{{0, N - 1}};
+    while (!stack.empty()) {
+      auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j - i < 2)
+        continue;
+      const int k = arg[i * N + j];
+      emit(i, k, j);
+      stack.push_back({i, k});
+      stack.push_back({k, j});
+    }
+  }
+  // the front's triangles are emitted: the front is gone
+  void close_front(int front, const std::vector<int>& ring) {
+    ++ops_;
+    fronts_[front].alive = false;
+    fronts_[front].size = 0;
+    for (int e : ring)
+      kill_fe(e);
+  }
+
   // Best min quality over the triangulations of a small polygon (vertex ids, counterclockwise
   // around the free region), in floating point: used to score the connections that would
   // leave such a polygon, whose triangles are then forced. Returns 0 if none is positive.
@@ -790,24 +854,15 @@ private:
     Vector_3 n(0, 0, 0);
     for (int v : poly)
       n = n + verts_[v].n;
-    double best[8][8];
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j)
-        best[i][j] = (j == i + 1) ? 2.0 : -1.0;
-    for (int gap = 2; gap < N; ++gap)
-      for (int i = 0; i + gap < N; ++i) {
-        const int j = i + gap;
-        for (int k = i + 1; k < j; ++k) {
-          if (best[i][k] < 0 || best[k][j] < 0)
-            continue;
-          const Point_3 &pi = verts_[poly[i]].p, &pk = verts_[poly[k]].p, &pj = verts_[poly[j]].p;
-          if (!(CGAL::to_double(CGAL::cross_product(pk - pi, pj - pi) * n) > 0))
-            continue;
-          best[i][j] = std::max(best[i][j],
-                                std::min(quality(pi, pk, pj), std::min(best[i][k], best[k][j])));
-        }
-      }
-    return std::max(0.0, std::min(1.0, best[0][N - 1]));
+    auto P = [&](int i) -> const Point_3& { return verts_[poly[i]].p; };
+    std::vector<int>& arg = dp_arg_;
+    const double q = polygon_dp(
+        N, [&](int i, int k, int j) { return quality(P(i), P(k), P(j)); },
+        [&](int i, int k, int j) {
+          return CGAL::to_double(CGAL::cross_product(P(k) - P(i), P(j) - P(i)) * n) > 0;
+        },
+        arg);
+    return std::max(0.0, std::min(1.0, q));
   }
 
   // collects the vertex ids of the loop from FE `from` (with vertex `first_v` in its place)
@@ -884,6 +939,23 @@ private:
     maybe_fill(front);
   }
 
+  // the triangle (x, y, z) of consecutive front elements was emitted: x -> y -> z becomes
+  // x -> z
+  void clip_ear(int x, int y, int z, const Vector_3& tn) {
+    const int front = fes_[x].front;
+    link(x, z);
+    fes_[x].tn = tn;
+    kill_fe(y);
+    --fronts_[front].size;
+    fronts_[front].head = x;
+    edge_changed(x);
+    if (!close_if_triangle(front)) {
+      touch(z);
+      push_free(x);
+      maybe_fill(front);
+    }
+  }
+
   // connection triangle (a, b, v) with v = fes_[fv]
   void do_connect(int fa, int fv) {
     const int fb = fes_[fa].next;
@@ -895,31 +967,11 @@ private:
     ++ops_;
     const int front = fes_[fa].front;
     if (fv == fes_[fb].next) { // ear at b: a -> b -> v  becomes  a -> v
-      link(fa, fv);
-      fes_[fa].tn = tn;
-      kill_fe(fb);
-      --fronts_[front].size;
-      fronts_[front].head = fa;
-      edge_changed(fa);
-      if (!close_if_triangle(front)) {
-        touch(fv);
-        push_free(fa);
-        maybe_fill(front);
-      }
+      clip_ear(fa, fb, fv, tn);
       return;
     }
     if (fv == fes_[fa].prev) { // ear at a: v -> a -> b  becomes  v -> b
-      link(fv, fb);
-      fes_[fv].tn = tn;
-      kill_fe(fa);
-      --fronts_[front].size;
-      fronts_[front].head = fv;
-      edge_changed(fv);
-      if (!close_if_triangle(front)) {
-        touch(fb);
-        push_free(fv);
-        maybe_fill(front);
-      }
+      clip_ear(fv, fa, fb, tn);
       return;
     }
     // split (same front) or merge (different fronts):
@@ -1030,14 +1082,9 @@ private:
     if (!F.alive || F.size > opt_.fill_max_size || F.size < 4)
       return false;
     std::vector<int> ring;
-    int f = F.head;
-    do {
-      ring.push_back(f);
-      f = fes_[f].next;
-    } while (f != F.head && ring.size() <= static_cast<std::size_t>(F.size));
-    const int n = static_cast<int>(ring.size());
-    if (n != F.size)
+    if (!front_ring(front, ring))
       return false;
+    const int N = static_cast<int>(ring.size());
     double cx = 0, cy = 0, cz = 0, gmin = std::numeric_limits<double>::max();
     for (int e : ring) {
       const std::array<double, 3> p = arr(verts_[fes_[e].v].p);
@@ -1046,58 +1093,30 @@ private:
       cz += p[2];
       gmin = std::min(gmin, verts_[fes_[e].v].g);
     }
-    const Point_3 c(cx / n, cy / n, cz / n);
+    const Point_3 c(cx / N, cy / N, cz / N);
     for (int e : ring)
       if (dist(verts_[fes_[e].v].p, c) > opt_.fill_radius * gmin)
         return false;
-    // DP over the polygon ring[0..n-1]: best[i][j] = best min quality of triangulating i..j
-    const int N = n;
-    std::vector<double> best(N * N, -1.0);
-    std::vector<int> arg(N * N, -1);
-    for (int i = 0; i + 1 < N; ++i)
-      best[i * N + i + 1] = 2.0; // an edge: neutral
-    for (int gap = 2; gap < N; ++gap)
-      for (int i = 0; i + gap < N; ++i) {
-        const int j = i + gap;
-        for (int k = i + 1; k < j; ++k) {
-          const double bl = best[i * N + k], br = best[k * N + j];
-          if (bl < 0 || br < 0)
-            continue;
-          const int vi = fes_[ring[i]].v, vk = fes_[ring[k]].v, vj = fes_[ring[j]].v;
-          const Point_3 &pi = verts_[vi].p, &pk = verts_[vk].p, &pj = verts_[vj].p;
-          const double q = quality(pi, pk, pj);
-          const double val = std::min(q, std::min(bl, br));
-          if (val <= best[i * N + j])
-            continue;
+    auto V = [&](int i) { return fes_[ring[i]].v; };
+    auto P = [&](int i) -> const Point_3& { return verts_[V(i)].p; };
+    std::vector<int>& arg = dp_arg_;
+    const double q = polygon_dp(
+        N, [&](int i, int k, int j) { return quality(P(i), P(k), P(j)); },
+        [&](int i, int k, int j) {
           // the loop runs i -> k -> j with the free region on the left: triangle (i, k, j)
-          if (!triangle_valid({{pi, pk, pj}}, {{vi, vk, vj}}, {{ring[i], ring[k], ring[j]}},
-                              verts_[vi].n + verts_[vk].n + verts_[vj].n,
-                              (verts_[vi].g + verts_[vk].g + verts_[vj].g) / 3.0, 0.0))
-            continue;
-          best[i * N + j] = val;
-          arg[i * N + j] = k;
-        }
-      }
-    if (best[0 * N + N - 1] < 0.05)
+          return triangle_valid({{P(i), P(k), P(j)}}, {{V(i), V(k), V(j)}},
+                                {{ring[i], ring[k], ring[j]}},
+                                verts_[V(i)].n + verts_[V(k)].n + verts_[V(j)].n,
+                                (verts_[V(i)].g + verts_[V(k)].g + verts_[V(j)].g) / 3.0, 0.0);
+        },
+        arg);
+    if (q < 0.05)
       return false;
-    // emit
-    std::vector<std::pair<int, int>> stack{{0, N - 1}};
-    while (!stack.empty()) {
-      auto [i, j] = stack.back();
-      stack.pop_back();
-      if (j - i < 2)
-        continue;
-      const int k = arg[i * N + j];
-      emit_triangle(fes_[ring[i]].v, fes_[ring[k]].v, fes_[ring[j]].v, 5);
+    emit_dp(N, arg, [&](int i, int k, int j) {
+      emit_triangle(V(i), V(k), V(j), 5);
       ++stats_.polygon_fill_triangles;
-      stack.push_back({i, k});
-      stack.push_back({k, j});
-    }
-    ++ops_;
-    F.alive = false;
-    F.size = 0;
-    for (int e : ring)
-      kill_fe(e);
+    });
+    close_front(front, ring);
     return true;
   }
 
@@ -1121,11 +1140,7 @@ private:
     if (!F.alive || F.size > max_size)
       return false;
     std::vector<int> ring;
-    int f = F.head;
-    do {
-      ring.push_back(f);
-      f = fes_[f].next;
-    } while (f != F.head && static_cast<int>(ring.size()) <= F.size);
+    front_ring(front, ring);
     const int N = static_cast<int>(ring.size());
     for (int i = 0; i < N; ++i)
       for (int j = i + 1; j < N; ++j) {
@@ -1172,14 +1187,9 @@ private:
     if (!F.alive || F.size > max_size || F.size < 3)
       return false;
     std::vector<int> ring;
-    int f = F.head;
-    do {
-      ring.push_back(f);
-      f = fes_[f].next;
-    } while (f != F.head && static_cast<int>(ring.size()) <= F.size);
-    const int N = static_cast<int>(ring.size());
-    if (N != F.size)
+    if (!front_ring(front, ring))
       return false;
+    const int N = static_cast<int>(ring.size());
     Vector_3 nn(0, 0, 0);
     for (int i = 0; i < N; ++i) {
       const Point_3& p = verts_[fes_[ring[i]].v].p;
@@ -1225,32 +1235,19 @@ private:
           return false;
         }
       }
-    std::vector<double> best(N * N, -1.0);
-    std::vector<int> arg(N * N, -1);
-    for (int i = 0; i + 1 < N; ++i)
-      best[i * N + i + 1] = 2.0;
-    for (int gap = 2; gap < N; ++gap)
-      for (int i = 0; i + gap < N; ++i) {
-        const int j = i + gap;
-        for (int k = i + 1; k < j; ++k) {
-          const double bl = best[i * N + k], br = best[k * N + j];
-          if (bl < 0 || br < 0)
-            continue;
-          const double val = std::min(quality(P(i), P(k), P(j)), std::min(bl, br));
-          if (val <= best[i * N + j])
-            continue;
+    std::vector<int>& arg = dp_arg_;
+    const double best = polygon_dp(
+        N, [&](int i, int k, int j) { return quality(P(i), P(k), P(j)); },
+        [&](int i, int k, int j) {
           if (V(i) == V(k) || V(k) == V(j) || V(i) == V(j))
-            continue;
+            return false;
           const double gbar = (verts_[V(i)].g + verts_[V(k)].g + verts_[V(j)].g) / 3.0;
-          if (!triangle_valid({{P(i), P(k), P(j)}}, {{V(i), V(k), V(j)}},
-                              {{ring[i], ring[k], ring[j]}}, nn, gbar, 0.0, false,
-                              pinched ? -1 : front))
-            continue;
-          best[i * N + j] = val;
-          arg[i * N + j] = k;
-        }
-      }
-    if (!(best[N - 1] > 0)) {
+          return triangle_valid({{P(i), P(k), P(j)}}, {{V(i), V(k), V(j)}},
+                                {{ring[i], ring[k], ring[j]}}, nn, gbar, 0.0, false,
+                                pinched ? -1 : front);
+        },
+        arg);
+    if (!(best > 0)) {
 #ifdef CGAL_AFM_DEBUG_TRIANGLES
       std::cerr << "rescue: no triangulation " << N << "\n";
       for (int i = 0; i < N; ++i) {
@@ -1267,24 +1264,12 @@ private:
 #endif
       return false;
     }
-    std::vector<std::pair<int, int>> stack{{0, N - 1}};
-    while (!stack.empty()) {
-      auto [i, j] = stack.back();
-      stack.pop_back();
-      if (j - i < 2)
-        continue;
-      const int k = arg[i * N + j];
+    emit_dp(N, arg, [&](int i, int k, int j) {
       emit_triangle(V(i), V(k), V(j), 6);
       ++stats_.polygon_fill_triangles;
-      stack.push_back({i, k});
-      stack.push_back({k, j});
-    }
-    ++ops_;
+    });
     ++stats_.rescued_fronts;
-    F.alive = false;
-    F.size = 0;
-    for (int e : ring)
-      kill_fe(e);
+    close_front(front, ring);
     return true;
   }
 
@@ -1300,14 +1285,9 @@ private:
     if (!F.alive)
       return true;
     std::vector<int> ring;
-    int f = F.head;
-    do {
-      ring.push_back(f);
-      f = fes_[f].next;
-    } while (f != F.head && static_cast<int>(ring.size()) <= F.size);
-    const int N = static_cast<int>(ring.size());
-    if (N != F.size)
+    if (!front_ring(front, ring))
       return false;
+    const int N = static_cast<int>(ring.size());
     bool pinched = false;
     for (int i = 0; i < N; ++i)
       for (int j = i + 1; j < N; ++j)
@@ -1335,11 +1315,7 @@ private:
           for (int i = 0; i < N; ++i)
             emit_triangle(fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, vc, 7);
           stats_.forced_triangles += N;
-          ++ops_;
-          F.alive = false;
-          F.size = 0;
-          for (int e : ring)
-            kill_fe(e);
+          close_front(front, ring);
           out_.finalize_vertex(static_cast<std::size_t>(vc));
           std::vector<int>().swap(adj_[vc]);
           return true;
@@ -1519,7 +1495,7 @@ private:
   Meshing_statistics stats_;
   std::vector<int> candidates_, near_;
   std::vector<Cand> conn_cands_;
-  mutable std::vector<int> poly_;
+  mutable std::vector<int> poly_, dp_arg_;
 #ifdef CGAL_AFM_DEBUG_TRIANGLES
   int debug_relax_ = 0;
   std::size_t debug_pops_ = 0;
