@@ -333,6 +333,25 @@ static void test_parameters(const Mesh& sphere) {
     CHECK(phases >= 3, "visitor phases " << phases);
     CHECK(progress >= 1, "visitor progress " << progress);
   }
+  // working areas (Section 4.8.1) keep the fronts short
+  {
+    const Mesh torus = grid(192, 96, true, true, [](double u, double v) {
+      const double a = 6.283185307179586 * u, b = 6.283185307179586 * v;
+      return Point((1 + 0.4 * std::cos(b)) * std::cos(a), (1 + 0.4 * std::cos(b)) * std::sin(a),
+                   0.4 * std::sin(b));
+    });
+    AFM::Meshing_statistics off = AFM::remesh(torus, out, P::rho(0.15));
+    AFM::Meshing_statistics on = AFM::remesh(torus, out, P::combine(P::rho(0.15), P::working_area(8.0)));
+    const Topology t = topology(out);
+    CHECK(CGAL::is_valid_polygon_mesh(out) && t.closed && t.chi == 0 && t.components == 1,
+          "working_area: torus topology");
+    CHECK(2 * on.max_front_size < off.max_front_size,
+          "working_area: fronts " << on.max_front_size << " vs " << off.max_front_size);
+    std::cout << "working areas: largest front " << on.max_front_size << " vertices (off: "
+              << off.max_front_size << ") of " << on.vertices << "\n";
+    expect_throw("working_area 1", AFM::Error_code::INVALID_PARAMETER,
+                 [&] { AFM::remesh(torus, out, P::working_area(1.0)); });
+  }
   // output must not be the input
   expect_throw("in == out", AFM::Error_code::INVALID_PARAMETER,
                [&] { AFM::remesh(sphere, const_cast<Mesh&>(sphere)); });

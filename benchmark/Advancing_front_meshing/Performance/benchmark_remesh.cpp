@@ -134,6 +134,24 @@ struct Run_numbers {
   double error_bound = 0;                  // this package's a-priori bound (absolute)
   double faces = 0, samples = 0, samples_trimmed = 0;
   double forced_fronts = 0, rescued_fronts = 0, polygon_fill_triangles = 0;
+  // this package's memory by phase (kB): peak of the surface set-up, resident after it, resident
+  // after the guidance field and its trimming
+  double setup_peak_kb = 0, setup_rss_kb = 0, field_rss_kb = 0;
+};
+
+// Records the resident set between the phases of this package (progress report only).
+struct Memory_visitor {
+  Run_numbers* n;
+  void start_phase(AFM::Phase p) {
+    if (p == AFM::Phase::GUIDANCE_FIELD) {
+      n->setup_peak_kb = double(status_kb("VmHWM"));
+      n->setup_rss_kb = double(status_kb("VmRSS"));
+    }
+  }
+  void end_phase(AFM::Phase p, double) {
+    if (p == AFM::Phase::TRIMMING)
+      n->field_rss_kb = double(status_kb("VmRSS"));
+  }
 };
 
 struct Run {
@@ -378,7 +396,8 @@ struct Model_summary {
   std::size_t input_faces = 0;
   double input_mb = 0;
   Row afm, iso, m3;
-  bool has_m3 = false;
+  Row m3_accurate; // fewest-faces Mesh_3 trial at most as far as this package's error
+  bool has_m3_accurate = false;
 };
 
 double hausdorff(const Mesh& a, const Mesh& b, double diag) {
@@ -453,7 +472,9 @@ Row run_this(const Model& model, const Options& opt) {
   const double rho = opt.rho, eta = opt.eta;
   Run run = run_forked(
       [&](Run_numbers& n, Mesh& out) -> const Mesh* {
-        const AFM::Meshing_statistics s = AFM::remesh(in, out, P::combine(P::rho(rho), P::eta(eta)));
+        Memory_visitor vis{&n};
+        const AFM::Meshing_statistics s =
+            AFM::remesh(in, out, P::combine(P::rho(rho), P::eta(eta), P::visitor(std::ref(vis))));
         n.t_curv = s.time_curvature;
         n.t_guid = s.time_guidance_field;
         n.t_trim = s.time_trimming;
@@ -476,7 +497,10 @@ Row run_this(const Model& model, const Options& opt) {
               << std::size_t(row.n.samples) << " -> " << std::size_t(row.n.samples_trimmed)
               << ", polygon-fill triangles " << std::size_t(row.n.polygon_fill_triangles)
               << ", rescued fronts " << std::size_t(row.n.rescued_fronts) << ", forced fronts "
-              << std::size_t(row.n.forced_fronts) << "\n";
+              << std::size_t(row.n.forced_fronts) << "; memory: start " << mb(row.n.base_kb)
+              << " MB, surface set-up peak " << mb(row.n.setup_peak_kb) << " MB (resident after "
+              << mb(row.n.setup_rss_kb) << "), after guidance field " << mb(row.n.field_rss_kb)
+              << " MB, peak " << mb(row.n.peak_kb) << " MB\n";
   else
     std::cerr << " failed: " << row.message << "\n";
   return row;
@@ -546,7 +570,12 @@ Run run_mesh3_once(const Model& model, double fd, unsigned timeout) {
       timeout);
 }
 
-Row run_mesh3(const Model& model, double target_hausdorff, const Options& opt) {
+// The Mesh_3 trial whose error is closest to the target; when it is more than 10% off (the
+// error of Mesh_3 jumps between plateaus on some models), `accurate` receives the trial with the
+// fewest faces among those with an error at most the target.
+Row run_mesh3(const Model& model, double target_hausdorff, const Options& opt, Row& accurate,
+              bool& has_accurate) {
+  has_accurate = false;
   Row row;
   row.model = model.name;
   row.method = "Mesh_3";
@@ -585,6 +614,13 @@ Row run_mesh3(const Model& model, double target_hausdorff, const Options& opt) {
       best = r;
       best_d = d;
     }
+    if (r.hausdorff <= target_hausdorff && (!has_accurate || r.q.faces < accurate.q.faces)) {
+      accurate = r;
+      accurate.model = model.name;
+      accurate.method = "Mesh_3 (facet_distance " + fixed(100 * d / model.diag, 3) +
+                        "%, error <= this package's)";
+      has_accurate = true;
+    }
     if (err <= std::log(1.05))
       break;
     if (r.hausdorff <= target_hausdorff)
@@ -598,6 +634,8 @@ Row run_mesh3(const Model& model, double target_hausdorff, const Options& opt) {
   }
   row = best;
   row.model = model.name;
+  if (has_accurate && (best_err <= std::log(1.10) || accurate.q.faces == best.q.faces))
+    has_accurate = false;
   row.method = "Mesh_3 (facet_distance " + fixed(100 * best_d / model.diag, 3) + "%)";
   return row;
 }
@@ -748,16 +786,17 @@ int main(int argc, char** argv) {
     sum.iso = run_iso(model, target_faces, opt);
     const double target_h = sum.afm.ok ? sum.afm.hausdorff : sum.iso.ok ? sum.iso.hausdorff : -1;
     if (target_h > 0 || !model.closed) {
-      sum.m3 = run_mesh3(model, target_h, opt);
+      sum.m3 = run_mesh3(model, target_h, opt, sum.m3_accurate, sum.has_m3_accurate);
     } else {
       sum.m3.model = name;
       sum.m3.method = "Mesh_3";
       sum.m3.message = "no error to match (the other methods failed)";
     }
-    sum.has_m3 = sum.m3.ok;
     rows.emplace_back(sum.afm, &model);
     rows.emplace_back(sum.iso, &model);
     rows.emplace_back(sum.m3, &model);
+    if (sum.has_m3_accurate)
+      rows.emplace_back(sum.m3_accurate, &model);
     summaries.push_back(sum);
     model.mesh = Mesh(); // keep the parent small for the next children
   }
@@ -800,8 +839,15 @@ int main(int argc, char** argv) {
     const Row &a = s.afm, &i = s.iso, &m = s.m3;
     out << "| " << s.model << " | " << s.input_faces << " | " << fixed(s.input_mb, 1) << " | "
         << ratio(a.ok && i.ok, a.n.wall, i.n.wall, 2) << " | "
-        << ratio(a.ok && m.ok, double(a.q.faces), double(m.q.faces), 2) << " | "
-        << ratio(a.ok && m.ok, a.hausdorff, m.hausdorff, 2) << " | "
+        << ratio(a.ok && m.ok, double(a.q.faces), double(m.q.faces), 2)
+        << (s.has_m3_accurate
+                ? " (" + ratio(a.ok, double(a.q.faces), double(s.m3_accurate.q.faces), 2) + ")"
+                : std::string())
+        << " | " << ratio(a.ok && m.ok, a.hausdorff, m.hausdorff, 2)
+        << (s.has_m3_accurate
+                ? " (" + ratio(a.ok, a.hausdorff, s.m3_accurate.hausdorff, 2) + ")"
+                : std::string())
+        << " | "
         << ratio(a.ok && i.ok, a.hausdorff, i.hausdorff, 2) << " | "
         << (a.ok && a.n.t_tri > 0 ? fixed(double(a.q.faces) / a.n.t_tri, 0) : std::string(dash))
         << " | " << memory(a) << " | " << memory(i) << " | " << memory(m) << " |\n";
@@ -814,7 +860,10 @@ int main(int argc, char** argv) {
          "a-priori bound. q = 2 inradius/circumradius. isotropic_remeshing: 5 iterations, target "
          "length L (in % of the diagonal) matching this package's face count. Mesh_3: "
          "Polyhedral_mesh_domain_3, facet_angle 25, no facet_size, facet_distance (in % of the "
-         "diagonal) matching this package's Hausdorff error. Input MB: resident-set growth of a "
+         "diagonal) searched (up to 6 trials) to match this package's Hausdorff error; when the closest "
+         "trial is more than 10% off, the extra row and the ratios in parentheses use the Mesh_3 "
+         "trial with the fewest faces among those at most as far as this package. When this package fails on a model, isotropic_remeshing targets half "
+         "the input's face count and Mesh_3 isotropic_remeshing's error. Input MB: resident-set growth of a "
          "copy of the input Surface_mesh; memory/input = (peak - resident set at start + input) "
          "/ input.\n";
   return 0;

@@ -173,6 +173,16 @@ void check_parameters(double rho, double eta, double lmin, double lmax, int fit)
 ///     \cgalParamType{int >= 1}
 ///     \cgalParamDefault{3}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{working_area}
+///     \cgalParamDescription{radius, in units of the guidance field, of the working areas of
+///       Section 4.8.1: all triangles (free and connection) are built inside one area before
+///       the triangulation moves on, which keeps the fronts (and the memory) small. 0 turns
+///       them off: then connections wait until no free triangle is possible anywhere. Off by
+///       default in this version: on noisy inputs the different order still meets stuck
+///       configurations more often (see the manual).}
+///     \cgalParamType{double, 0 or >= 2}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{visitor}
 ///     \cgalParamDescription{receives `start_phase(Phase)`, `end_phase(Phase, double seconds)`
 ///       and `progress(std::size_t triangles, double area_fraction)`, each optional; the
@@ -204,7 +214,11 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   const bool flips = choose_parameter(get_parameter(np, internal_np::edge_flips_v), true);
   const bool trim = choose_parameter(get_parameter(np, internal_np::trim_guidance_field_v), true);
   const int fit = choose_parameter(get_parameter(np, internal_np::boundary_fit_size_v), 3);
+  const double area = choose_parameter(get_parameter(np, internal_np::working_area_v), 0.);
   internal::check_parameters<NamedParameters>(rho, eta, lmin, lmax, fit);
+  if (!(area == 0 || area >= 2))
+    throw Meshing_error(Error_code::INVALID_PARAMETER,
+                        "working_area must be 0 (off) or at least 2 (in units of g)");
   auto user_visitor = choose_parameter(get_parameter(np, internal_np::visitor_v), Default_visitor());
   internal::Visitor_ref<std::remove_reference_t<decltype(internal::unwrap(user_visitor))>> visitor{
       internal::unwrap(user_visitor)};
@@ -270,6 +284,7 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   internal::Triangulator_options opt;
   opt.rho = rho;
   opt.eta = eta;
+  opt.area_factor = area;
   internal::Triangulator<Surface, Guidance_field<K>, internal::Timed_output<Band>,
                          decltype(visitor)>
       triangulator(surface, field, timed, visitor, opt);

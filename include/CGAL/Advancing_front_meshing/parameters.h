@@ -24,6 +24,7 @@
   X(edge_flips_t, edge_flips_v, edge_flips)                                                      \
   X(trim_guidance_field_t, trim_guidance_field_v, trim_guidance_field)                           \
   X(boundary_fit_size_t, boundary_fit_size_v, boundary_fit_size)                                 \
+  X(working_area_t, working_area_v, working_area)                                                \
   X(visitor_t, visitor_v, visitor)
 
 namespace CGAL {

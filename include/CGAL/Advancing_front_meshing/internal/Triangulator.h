@@ -49,6 +49,8 @@ struct Triangulator_options {
   // fronts this small whose vertices are all within `fill_radius` * g of their centroid are
   // filled by the optimal (max-min quality) polygon triangulation
   int fill_max_size = 6;
+  // radius of the working areas in units of the guidance field at their center (0: off)
+  double area_factor = 0.0;
   double fill_radius = 0.9;
 };
 
@@ -131,6 +133,9 @@ public:
                                   CGAL::square(bbox[5] - bbox[2]));
     grid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
     vgrid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
+#ifdef CGAL_AFM_DEBUG_INTERSECTIONS
+    dbg_grid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
+#endif
 
     for (const auto& loop : loops)
       init_boundary_front(loop);
@@ -275,7 +280,64 @@ private:
     en.stamp = e.heap_stamp;
     en.target = -1;
     en.ops = ops_;
-    heap_.push(en);
+    push(en);
+  }
+
+  // ---------------------------------------------------------------- working areas
+  // Section 4.8.1: all triangles, free and connection, are built inside a working area (a ball
+  // of radius area_factor * g around its center) before the triangulation moves on, which keeps
+  // the fronts short: without it every connection waits until the whole surface is covered by
+  // free triangles and the fronts hold about half of the vertices. Entries of edges inside the
+  // area go to the local heap, the others to the global heap.
+  bool in_area(int f) const {
+    if (area_disabled_)
+      return true;
+    const Point_3& a = verts_[fes_[f].v].p;
+    const Point_3& b = verts_[fes_[fes_[f].next].v].p;
+    return CGAL::to_double(CGAL::squared_distance(CGAL::midpoint(a, b), area_center_)) <=
+           area_radius_ * area_radius_;
+  }
+  void push(const Entry& en) {
+    if (in_area(en.fe))
+      heap_.push(en);
+    else
+      global_.push(en);
+  }
+  bool entry_valid(const Entry& en) const {
+    return fes_[en.fe].alive && fes_[en.fe].heap_stamp == en.stamp &&
+           fronts_[fes_[en.fe].front].alive;
+  }
+  // moves the working area to the best edge outside it; false if there is none
+  bool move_area() {
+    while (!heap_.empty()) {
+      if (entry_valid(heap_.top()))
+        global_.push(heap_.top());
+      heap_.pop();
+    }
+    while (!global_.empty() && !entry_valid(global_.top()))
+      global_.pop();
+    if (global_.empty())
+      return false;
+    const int f = global_.top().fe;
+    area_center_ = CGAL::midpoint(verts_[fes_[f].v].p, verts_[fes_[fes_[f].next].v].p);
+    area_radius_ = opt_.area_factor * verts_[fes_[f].v].g;
+    std::vector<Entry> outside;
+    while (!global_.empty()) {
+      const Entry en = global_.top();
+      global_.pop();
+      if (!entry_valid(en))
+        continue;
+      if (in_area(en.fe))
+        heap_.push(en);
+      else
+        outside.push_back(en);
+    }
+    global_ = std::priority_queue<Entry>(std::less<Entry>(), std::move(outside));
+    return true;
+  }
+  // the top of the local heap can do nothing until something changes
+  bool local_stuck() const {
+    return heap_.empty() || (heap_.top().cls == RETRY && heap_.top().ops == ops_);
   }
   // the FE f and its neighbours changed: their edges must be re-evaluated
   void touch(int f) {
@@ -481,6 +543,30 @@ private:
     }
 #endif
     (void)kind;
+#ifdef CGAL_AFM_DEBUG_INTERSECTIONS
+    {
+      const int id = static_cast<int>(dbg_tris_.size());
+      dbg_tris_.push_back({{a, b, c}});
+      const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
+      const double e = std::max(dist(pa, pb), std::max(dist(pb, pc), dist(pc, pa)));
+      const std::array<double, 3> cc = arr(CGAL::centroid(pa, pb, pc));
+      typename K::Triangle_3 t(pa, pb, pc);
+      dbg_grid_.query(cc, 2 * e, [](int, unsigned) { return true; }, [&](int o) {
+        const auto& T = dbg_tris_[o];
+        int shared = 0;
+        for (int x : T)
+          if (x == a || x == b || x == c)
+            ++shared;
+        if (shared > 0)
+          return;
+        if (CGAL::do_intersect(t, typename K::Triangle_3(verts_[T[0]].p, verts_[T[1]].p,
+                                                          verts_[T[2]].p)))
+          std::cerr << "INTERSECTION new triangle kind " << kind << " relax " << debug_relax_
+                    << " with triangle " << o << " of " << id << " at " << pa << "\n";
+      });
+      dbg_grid_.insert(id, 0, cc, e);
+    }
+#endif
     out_.add_triangle(static_cast<std::size_t>(a), static_cast<std::size_t>(b),
                       static_cast<std::size_t>(c));
     ++stats_.faces;
@@ -1371,7 +1457,28 @@ private:
   // ---------------------------------------------------------------- main loop
   void main_loop() {
     std::size_t stuck = 0;
-    while (!heap_.empty()) {
+    area_disabled_ = opt_.area_factor <= 0;
+    std::uint64_t ops_at_last_move = ops_;
+    std::size_t idle_moves = 0;
+    if (!area_disabled_ && !move_area())
+      return;
+    while (true) {
+      if (!area_disabled_ && local_stuck()) {
+        // the area is done (or stuck): move on; when the area keeps moving without any
+        // progress, give up the areas and let the stuck handling below see every front
+        idle_moves = ops_ == ops_at_last_move ? idle_moves + 1 : 0;
+        ops_at_last_move = ops_;
+        if (idle_moves > global_.size() + 2 || !move_area()) {
+          area_disabled_ = true;
+          while (!global_.empty()) {
+            heap_.push(global_.top());
+            global_.pop();
+          }
+        }
+        continue;
+      }
+      if (heap_.empty())
+        break;
       Entry en = heap_.top();
       heap_.pop();
       const int fa = en.fe;
@@ -1454,7 +1561,7 @@ private:
           c.key = static_cast<float>(quality(va.p, vb.p, verts_[fes_[fv].v].p));
           c.target = fv;
           c.seq = seq_++;
-          heap_.push(c);
+          push(c);
         } else {
           do_connect(fa, fv);
           stuck = 0;
@@ -1467,7 +1574,7 @@ private:
       r.key = 0;
       r.seq = seq_++;
       r.ops = ops_;
-      heap_.push(r);
+      push(r);
     }
   }
 
@@ -1486,7 +1593,11 @@ private:
   std::vector<std::vector<int>> adj_; // output edges at vertices still on a front
   std::vector<FE> fes_;
   std::vector<Front> fronts_;
-  std::priority_queue<Entry> heap_;
+  std::priority_queue<Entry> heap_;   // working area
+  std::priority_queue<Entry> global_; // outside the working area
+  Point_3 area_center_;
+  double area_radius_ = 0;
+  bool area_disabled_ = true;
   Front_grid grid_;  // front edges
   Front_grid vgrid_; // all output vertices (at the level of their guidance value)
   std::uint64_t seq_ = 0, ops_ = 0;
@@ -1498,6 +1609,10 @@ private:
   mutable std::vector<int> poly_, dp_arg_;
 #ifdef CGAL_AFM_DEBUG_TRIANGLES
   int debug_relax_ = 0;
+#ifdef CGAL_AFM_DEBUG_INTERSECTIONS
+  std::vector<std::array<int, 3>> dbg_tris_;
+  Front_grid dbg_grid_{1e-9};
+#endif
   std::size_t debug_pops_ = 0;
 #endif
 };
