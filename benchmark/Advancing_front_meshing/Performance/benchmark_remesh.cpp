@@ -128,10 +128,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Plain numbers sent from the child to the parent.
 struct Run_numbers {
   int ok = 0;
-  double wall = 0, cpu = 0;                                         // seconds of the method
+  double wall = 0, cpu = 0;                                          // seconds of the method
   double t_curv = 0, t_guid = 0, t_trim = 0, t_tri = 0, t_flips = 0; // this package's phases
-  double base_kb = 0, peak_kb = 0;         // RSS when the method starts, VmHWM when it ends
-  double error_bound = 0;                  // this package's a-priori bound (absolute)
+  double base_kb = 0, peak_kb = 0; // RSS when the method starts, VmHWM when it ends
+  double error_bound = 0;          // this package's a-priori bound (absolute)
   double faces = 0, samples = 0, samples_trimmed = 0;
   double forced_fronts = 0, rescued_fronts = 0, polygon_fill_triangles = 0;
   // this package's memory by phase (kB): peak of the surface set-up, resident after it, resident
@@ -458,8 +458,8 @@ struct Options {
   double rho = 0.5, eta = 1.25;
   bool big = false;
   unsigned timeout = 900;
-  std::vector<std::string> models{"bunny00", "armadillo", "bear", "eight", "mesh_with_border",
-                                  "elephant-with-holes", "fandisk"};
+  std::vector<std::string> models{"bunny00",          "armadillo",           "bear",   "eight",
+                                  "mesh_with_border", "elephant-with-holes", "fandisk"};
 };
 
 Row run_this(const Model& model, const Options& opt) {
@@ -740,6 +740,7 @@ int main(int argc, char** argv) {
   models.reserve(names.size());
   const auto t_start = std::chrono::steady_clock::now();
   const std::string load_start = load_average();
+  bool unreadable = false;
 
   for (const std::string& name : names) {
     models.emplace_back();
@@ -756,6 +757,7 @@ int main(int argc, char** argv) {
       r.method = dash;
       r.message = "cannot read " + file;
       rows.emplace_back(r, &model);
+      unreadable = true;
       continue;
     }
     if (is_big) {
@@ -767,9 +769,9 @@ int main(int argc, char** argv) {
     loaded = Mesh();
     model.closed = CGAL::is_closed(model.mesh);
     const CGAL::Bbox_3 bb = PMP::bbox(model.mesh);
-    model.diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) +
-                           CGAL::square(bb.ymax() - bb.ymin()) +
-                           CGAL::square(bb.zmax() - bb.zmin()));
+    model.diag =
+        std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                  CGAL::square(bb.zmax() - bb.zmin()));
     model.area = CGAL::to_double(PMP::area(model.mesh));
 
     Model_summary sum;
@@ -844,11 +846,9 @@ int main(int argc, char** argv) {
                 ? " (" + ratio(a.ok, double(a.q.faces), double(s.m3_accurate.q.faces), 2) + ")"
                 : std::string())
         << " | " << ratio(a.ok && m.ok, a.hausdorff, m.hausdorff, 2)
-        << (s.has_m3_accurate
-                ? " (" + ratio(a.ok, a.hausdorff, s.m3_accurate.hausdorff, 2) + ")"
-                : std::string())
-        << " | "
-        << ratio(a.ok && i.ok, a.hausdorff, i.hausdorff, 2) << " | "
+        << (s.has_m3_accurate ? " (" + ratio(a.ok, a.hausdorff, s.m3_accurate.hausdorff, 2) + ")"
+                              : std::string())
+        << " | " << ratio(a.ok && i.ok, a.hausdorff, i.hausdorff, 2) << " | "
         << (a.ok && a.n.t_tri > 0 ? fixed(double(a.q.faces) / a.n.t_tri, 0) : std::string(dash))
         << " | " << memory(a) << " | " << memory(i) << " | " << memory(m) << " |\n";
   }
@@ -860,11 +860,14 @@ int main(int argc, char** argv) {
          "a-priori bound. q = 2 inradius/circumradius. isotropic_remeshing: 5 iterations, target "
          "length L (in % of the diagonal) matching this package's face count. Mesh_3: "
          "Polyhedral_mesh_domain_3, facet_angle 25, no facet_size, facet_distance (in % of the "
-         "diagonal) searched (up to 6 trials) to match this package's Hausdorff error; when the closest "
+         "diagonal) searched (up to 6 trials) to match this package's Hausdorff error; when the "
+         "closest "
          "trial is more than 10% off, the extra row and the ratios in parentheses use the Mesh_3 "
-         "trial with the fewest faces among those at most as far as this package. When this package fails on a model, isotropic_remeshing targets half "
-         "the input's face count and Mesh_3 isotropic_remeshing's error. Input MB: resident-set growth of a "
+         "trial with the fewest faces among those at most as far as this package. When this "
+         "package fails on a model, isotropic_remeshing targets half "
+         "the input's face count and Mesh_3 isotropic_remeshing's error. Input MB: resident-set "
+         "growth of a "
          "copy of the input Surface_mesh; memory/input = (peak - resident set at start + input) "
          "/ input.\n";
-  return 0;
+  return unreadable ? 1 : 0; // a missing model is an error; failed meshings are results
 }

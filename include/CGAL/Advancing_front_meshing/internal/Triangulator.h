@@ -811,7 +811,9 @@ private:
   }
 
   // the best connection triangle (a, b, v) for edge fa -> next(fa); returns the FE of v or -1
-  int connection_candidate(int fa, double radius_scale) {
+  // (with `allow_merge` false, only vertices of the same front: the relaxed tests of a stuck
+  // triangulation must not join two fronts, which could bridge two free regions)
+  int connection_candidate(int fa, double radius_scale, bool allow_merge = true) {
     const FE& a = fes_[fa];
     const int fb = a.next;
     const Vertex& va = verts_[a.v];
@@ -832,7 +834,7 @@ private:
       // both endpoints of each nearby edge are candidate vertices
       for (int g : {f, fes_[f].next}) {
         const int v = fes_[g].v;
-        if (v == a.v || v == fes_[fb].v)
+        if (v == a.v || v == fes_[fb].v || (!allow_merge && fes_[g].front != a.front))
           continue;
         const Point_3& pv = verts_[v].p;
         if (dist(pv, m) > R || !(CGAL::to_double(verts_[v].n * nbar) > 0))
@@ -1109,6 +1111,11 @@ private:
       (void)ny;
     } else {
       // merge: relabel the smaller front
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+      std::cerr << "MERGE fronts " << front << " (" << fronts_[front].size << ") and " << other
+                << " (" << fronts_[other].size << ") at " << verts_[fes_[fa].v].p << " relax "
+                << debug_relax_ << " lobes " << debug_lobes_ << "\n";
+#endif
       const int big = fronts_[front].size >= fronts_[other].size ? front : other;
       const int small = big == front ? other : front;
       // the merged loop is  a -> v ... u -> v' -> b ... a : the old front of a is the part
@@ -1236,6 +1243,9 @@ private:
         const int b = fes_[f2].prev, d = fes_[f1].prev;
         if (!in_sector(f1, verts_[fes_[b].v].p))
           continue; // pinched annulus
+#ifdef CGAL_AFM_DEBUG_TRIANGLES
+        ++debug_lobes_;
+#endif
         link(b, f1);
         link(d, f2);
         edge_changed(b);
@@ -1551,7 +1561,8 @@ private:
         stuck = 0;
         continue;
       }
-      const int fv = connection_candidate(fa, relax == 0 ? 1.0 : (relax == 1 ? 2.0 : 4.0));
+      const int fv =
+          connection_candidate(fa, relax == 0 ? 1.0 : (relax == 1 ? 2.0 : 4.0), relax == 0);
       if (fv >= 0) {
         if (en.cls == FREE) {
           Entry c = en;
@@ -1614,6 +1625,7 @@ private:
   Front_grid dbg_grid_{1e-9};
 #endif
   std::size_t debug_pops_ = 0;
+  int debug_lobes_ = 0;
 #endif
 };
 
