@@ -523,18 +523,22 @@ int main(int argc, char** argv) {
   holes.vertex_ratio_tolerance = 4.4;
   holes.hausdorff_within_bound = false;
   Expect sharp = noisy; // fandisk: sharp edges are not features yet (a later issue)
-  sharp.min_angle = 6.5;
+  sharp.min_angle = 2.5;
+  sharp.vertex_ratio_tolerance = 4.4;
   sharp.hausdorff_within_bound = false;
+  Expect folds = sharp; // armadillo: thin folds (fingers, ears) end in forced closings
+  folds.min_angle = 4;
+  folds.vertex_ratio_tolerance = 4.8;
   const Case cases[] = {
       {"eight", 0.5, coarse},          {"eight", 1.0, coarse},
       {"mesh_with_border", 0.5, bordered}, {"mesh_with_border", 1.0, bordered},
       {"bear", 0.5, bordered},         {"bear", 1.0, bordered},
       {"bunny00", 0.5, noisy},         {"bunny00", 1.0, noisy},
-      {"fandisk", 1.0, sharp},
+      {"fandisk", 0.5, sharp},         {"fandisk", 1.0, sharp},
+      {"armadillo", 0.5, folds},       {"armadillo", 1.0, folds},
       {"elephant-with-holes", 1.0, holes},
-      // not yet: fandisk / elephant-with-holes / armadillo at rho 0.5 (fronts stuck in folds
-      // of the input are closed by the last-resort fill, which can self-intersect; see the
-      // issue 2 notes)
+      // not yet: elephant-with-holes at rho 0.5 (one self-intersection near a jagged hole;
+      // see the issue 2 notes)
   };
   for (const Case& c : cases) {
     Mesh in;

@@ -133,9 +133,7 @@ public:
                                   CGAL::square(bbox[5] - bbox[2]));
     grid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
     vgrid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
-#ifdef CGAL_AFM_DEBUG_INTERSECTIONS
-    dbg_grid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
-#endif
+    tgrid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
 
     for (const auto& loop : loops)
       init_boundary_front(loop);
@@ -543,30 +541,13 @@ private:
     }
 #endif
     (void)kind;
-#ifdef CGAL_AFM_DEBUG_INTERSECTIONS
     {
-      const int id = static_cast<int>(dbg_tris_.size());
-      dbg_tris_.push_back({{a, b, c}});
+      // register the triangle for the intersection guard
       const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
       const double e = std::max(dist(pa, pb), std::max(dist(pb, pc), dist(pc, pa)));
-      const std::array<double, 3> cc = arr(CGAL::centroid(pa, pb, pc));
-      typename K::Triangle_3 t(pa, pb, pc);
-      dbg_grid_.query(cc, 2 * e, [](int, unsigned) { return true; }, [&](int o) {
-        const auto& T = dbg_tris_[o];
-        int shared = 0;
-        for (int x : T)
-          if (x == a || x == b || x == c)
-            ++shared;
-        if (shared > 0)
-          return;
-        if (CGAL::do_intersect(t, typename K::Triangle_3(verts_[T[0]].p, verts_[T[1]].p,
-                                                          verts_[T[2]].p)))
-          std::cerr << "INTERSECTION new triangle kind " << kind << " relax " << debug_relax_
-                    << " with triangle " << o << " of " << id << " at " << pa << "\n";
-      });
-      dbg_grid_.insert(id, 0, cc, e);
+      tris_.push_back({{a, b, c}});
+      tgrid_.insert(static_cast<int>(tris_.size()) - 1, 0, arr(CGAL::centroid(pa, pb, pc)), e);
     }
-#endif
     out_.add_triangle(static_cast<std::size_t>(a), static_cast<std::size_t>(b),
                       static_cast<std::size_t>(c));
     ++stats_.faces;
@@ -704,7 +685,49 @@ private:
           return false;
       }
     }
-    return true;
+    return !meets_output(P, vid);
+  }
+
+  // Intersection guard: does the candidate triangle meet an output triangle improperly? The
+  // fences only stand along the fronts; across sharp creases and folds of the input a
+  // triangle can pass beside a fence into the meshed region. Exact tests: triangles sharing no
+  // vertex must be disjoint; triangles sharing one vertex must not have the opposite side of
+  // one meet the other.
+  bool meets_output(const std::array<Point_3, 3>& P, const std::array<int, 3>& vid) {
+    const std::array<double, 3> c = arr(CGAL::centroid(P[0], P[1], P[2]));
+    double R = 0;
+    for (int i = 0; i < 3; ++i)
+      R = std::max(R, dist(P[i], Point_3(c[0], c[1], c[2])));
+    const std::array<double, 6> tb = bbox_of(P[0], P[1], P[2]);
+    bool hit = false;
+    tgrid_.query(c, R, [](int, unsigned) { return true; }, [&](int t) {
+      if (hit)
+        return;
+      const std::array<int, 3>& T = tris_[t];
+      const Point_3 &q0 = verts_[T[0]].p, &q1 = verts_[T[1]].p, &q2 = verts_[T[2]].p;
+      if (!overlap(tb, bbox_of(q0, q1, q2)))
+        return;
+      int shared = 0, si = -1, sj = -1;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          if (vid[i] >= 0 && vid[i] == T[j]) {
+            ++shared;
+            si = i;
+            sj = j;
+          }
+      if (shared >= 2)
+        return;
+      if (shared == 0) {
+        hit = CGAL::do_intersect(typename K::Triangle_3(P[0], P[1], P[2]),
+                                 typename K::Triangle_3(q0, q1, q2));
+        return;
+      }
+      const Point_3 Q[3] = {q0, q1, q2};
+      hit = pred_.segment_triangle_intersection(P[(si + 1) % 3], P[(si + 2) % 3], q0, q1, q2) ||
+            pred_.segment_triangle_intersection(Q[(sj + 1) % 3], Q[(sj + 2) % 3], P[0], P[1],
+                                                P[2]);
+    });
+    return hit;
   }
 
   auto alive_edge() const {
@@ -1404,7 +1427,9 @@ private:
         for (int i = 0; i < N && ok; ++i) {
           const Point_3& p = verts_[fes_[ring[i]].v].p;
           const Point_3& q = verts_[fes_[ring[(i + 1) % N]].v].p;
-          ok = pred_.positive_triangle(p, q, c, c + nc) && quality(p, q, c) > 0.01;
+          ok = pred_.positive_triangle(p, q, c, c + nc) && quality(p, q, c) > 0.01 &&
+               !meets_output({{p, q, c}},
+                             {{fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, -1}});
         }
         if (ok) {
           const int vc = new_vertex(c, nc);
@@ -1433,6 +1458,8 @@ private:
         double score = quality(pp, px, pn);
         if (!pred_.positive_triangle(pp, px, pn, pp + ref))
           score -= 2.0;
+        if (meets_output({{pp, px, pn}}, {{vp, vx, vn}}))
+          score -= 4.0;
         if (score > best_score) {
           best_score = score;
           best = x;
@@ -1611,6 +1638,8 @@ private:
   bool area_disabled_ = true;
   Front_grid grid_;  // front edges
   Front_grid vgrid_; // all output vertices (at the level of their guidance value)
+  Front_grid tgrid_; // all output triangles, for the intersection guard
+  std::vector<std::array<int, 3>> tris_;
   std::uint64_t seq_ = 0, ops_ = 0;
   std::size_t front_vertices_ = 0;
   std::size_t open_fronts_ = 0;
@@ -1620,10 +1649,7 @@ private:
   mutable std::vector<int> poly_, dp_arg_;
 #ifdef CGAL_AFM_DEBUG_TRIANGLES
   int debug_relax_ = 0;
-#ifdef CGAL_AFM_DEBUG_INTERSECTIONS
-  std::vector<std::array<int, 3>> dbg_tris_;
-  Front_grid dbg_grid_{1e-9};
-#endif
+
   std::size_t debug_pops_ = 0;
   int debug_lobes_ = 0;
 #endif
