@@ -45,8 +45,8 @@ void expect(const char* what, A got, B exact, bool naive) {
 int main() {
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> U(-1, 1);
-  AP::Exact_predicates<K> fast;   // direct (Epick's static + interval + exact filters)
-  AP::Exact_predicates<DK> wrap;  // Filtered_predicate<Pred<EK>, Pred<Interval>, ...>
+  AP::Exact_predicates<K> fast;  // direct (Epick's static + interval + exact filters)
+  AP::Exact_predicates<DK> wrap; // Filtered_predicate<Pred<EK>, Pred<Interval>, ...>
   AP::Sector_contains<QK> sector_q;
   AP::Positive_triangle<QK> positive_q;
   AP::Triangle_fence_intersection<QK> tf_q;
@@ -126,8 +126,8 @@ int main() {
   const P o(0, 0, 0), z(0, 0, 1), ex(1, 0, 0), ey(0, 1, 0);
   if (!fast.sector_contains(o, z, ex, ey, P(1, 1, 0)) ||
       fast.sector_contains(o, z, ex, ey, P(-1, 1, 0)) ||
-      !fast.sector_contains(o, z, ey, ex, P(-1, 1, 0)) || // reflex sector
-      fast.sector_contains(o, z, ex, ey, P(2, 0, 0)) ||   // on a side: not strictly inside
+      !fast.sector_contains(o, z, ey, ex, P(-1, 1, 0)) ||         // reflex sector
+      fast.sector_contains(o, z, ex, ey, P(2, 0, 0)) ||           // on a side: not strictly inside
       !fast.sector_contains(o, z, ex, P(-1, 0, 0), P(0, 1, 0)) || // half turn
       fast.sector_contains(o, z, ex, P(-1, 0, 0), P(0, -1, 0)) ||
       !fast.sector_contains(o, z, ex, ex, P(0, -1, 0))) { // full turn (spike)

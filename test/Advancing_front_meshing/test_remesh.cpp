@@ -39,19 +39,19 @@ typedef K::Vector_3 Vector;
 typedef CGAL::Surface_mesh<Point> Mesh;
 
 static int failures = 0;
-#define CHECK(cond, msg)                                                                          \
-  do {                                                                                           \
-    if (!(cond)) {                                                                               \
-      ++failures;                                                                                \
-      std::cerr << "FAIL " << msg << "  [" #cond "]\n";                                          \
-    }                                                                                            \
+#define CHECK(cond, msg)                                                                           \
+  do {                                                                                             \
+    if (!(cond)) {                                                                                 \
+      ++failures;                                                                                  \
+      std::cerr << "FAIL " << msg << "  [" #cond "]\n";                                            \
+    }                                                                                              \
   } while (0)
 
 // ------------------------------------------------------------------ generated shapes
 static Mesh icosphere(double R, int levels, const Vector& shift = Vector(0, 0, 0)) {
   const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Point> v{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                       {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Point> v{{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                       {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   std::vector<std::array<int, 3>> f{{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                     {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                                     {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
@@ -170,8 +170,8 @@ static Mesh check_remesh(const std::string& name, const Mesh& in, double rho, do
   CHECK(CGAL::is_valid_polygon_mesh(out) && CGAL::is_triangle_mesh(out), tag << ": valid");
   const Topology ti = topology(in), to = topology(out);
   CHECK(to.closed == ti.closed, tag << ": closed iff input closed");
-  CHECK(to.components == ti.components, tag << ": components " << to.components << " vs "
-                                            << ti.components);
+  CHECK(to.components == ti.components,
+        tag << ": components " << to.components << " vs " << ti.components);
   CHECK(to.loops == ti.loops, tag << ": boundary loops " << to.loops << " vs " << ti.loops);
   CHECK(to.chi == ti.chi, tag << ": Euler characteristic (genus) " << to.chi << " vs " << ti.chi);
   if (ti.closed && ti.components == 1) {
@@ -191,21 +191,20 @@ static Mesh check_remesh(const std::string& name, const Mesh& in, double rho, do
   const double vr = max_vertex_edge_ratio(out);
   CHECK(vr <= eta * ex.vertex_ratio_tolerance, tag << ": vertex edge ratio " << vr);
   const double diag = AFM::compute_quality(in).bbox_diagonal;
-  const double h1 = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(out, in,
-                                                                                 1e-4 * diag);
-  const double h2 = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(in, out,
-                                                                                 1e-4 * diag);
+  const double h1 =
+      PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(out, in, 1e-4 * diag);
+  const double h2 =
+      PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(in, out, 1e-4 * diag);
   const double h = std::max(h1, h2);
   if (ex.hausdorff_within_bound)
-    CHECK(h <= st.error_bound + 1e-4 * diag,
-        tag << ": Hausdorff " << h / diag * 100 << "% > bound " << st.error_bound / diag * 100
-            << "%");
+    CHECK(h <= st.error_bound + 1e-4 * diag, tag << ": Hausdorff " << h / diag * 100 << "% > bound "
+                                                 << st.error_bound / diag * 100 << "%");
   std::cout << tag << ": faces " << st.faces << " min_angle " << q.min_angle_deg << " q05 "
-            << q.q_p05 << " q_median " << q.q_median << " below_half "
-            << q.fraction_q_below_half << " vertex_ratio " << vr << " hausdorff "
-            << h / diag * 100 << "% bound " << st.error_bound / diag * 100 << "% samples "
-            << st.samples << "->" << st.samples_trimmed << " rescued " << st.rescued_fronts
-            << " forced " << st.forced_fronts << " time " << st.time_total << "s\n";
+            << q.q_p05 << " q_median " << q.q_median << " below_half " << q.fraction_q_below_half
+            << " vertex_ratio " << vr << " hausdorff " << h / diag * 100 << "% bound "
+            << st.error_bound / diag * 100 << "% samples " << st.samples << "->"
+            << st.samples_trimmed << " rescued " << st.rescued_fronts << " forced "
+            << st.forced_fronts << " time " << st.time_total << "s\n";
   return out;
 }
 
@@ -261,8 +260,7 @@ static void test_parameters(const Mesh& sphere) {
     CHECK(std::abs(q.mean_edge - g) < 0.12 * g,
           "rho " << rho << ": mean edge " << q.mean_edge << " vs " << g);
     CHECK(st.faces == num_faces(out) && st.vertices == num_vertices(out), "stats counts");
-    CHECK(std::abs(st.error_bound - st.max_edge_length * AFM::Guidance_field<K>::xi(rho)) <
-              1e-12,
+    CHECK(std::abs(st.error_bound - st.max_edge_length * AFM::Guidance_field<K>::xi(rho)) < 1e-12,
           "error bound = e_max xi(rho)");
   }
   // eta accepted close to its limits
@@ -282,21 +280,27 @@ static void test_parameters(const Mesh& sphere) {
   }
   // edge_flips, trim_guidance_field
   {
-    AFM::Meshing_statistics a = AFM::remesh(sphere, out, P::combine(P::rho(0.4), P::edge_flips(false)));
+    AFM::Meshing_statistics a =
+        AFM::remesh(sphere, out, P::combine(P::rho(0.4), P::edge_flips(false)));
     CHECK(a.flips == 0, "edge_flips(false): " << a.flips << " flips");
-    AFM::Meshing_statistics b = AFM::remesh(sphere, out, P::combine(P::rho(0.4), P::trim_guidance_field(false)));
+    AFM::Meshing_statistics b =
+        AFM::remesh(sphere, out, P::combine(P::rho(0.4), P::trim_guidance_field(false)));
     CHECK(b.samples_trimmed == b.samples, "trim_guidance_field(false)");
     AFM::Meshing_statistics c = AFM::remesh(sphere, out, P::rho(0.4));
     CHECK(c.samples_trimmed == c.samples, "constant curvature: no sample dominates another");
-    CHECK(c.faces == b.faces, "trimming does not change the result: " << c.faces << " vs " << b.faces);
+    CHECK(c.faces == b.faces,
+          "trimming does not change the result: " << c.faces << " vs " << b.faces);
     const Mesh wavy = grid(60, 60, false, false, [](double u, double v) {
       return Point(u, v, 0.05 * std::sin(6 * u) * std::cos(4 * v));
     });
     Mesh o1, o2;
     AFM::Meshing_statistics d = AFM::remesh(wavy, o1, P::rho(0.5));
-    AFM::Meshing_statistics e = AFM::remesh(wavy, o2, P::combine(P::rho(0.5), P::trim_guidance_field(false)));
-    CHECK(d.samples_trimmed < d.samples / 10, "trimming on a wavy sheet: " << d.samples << " -> " << d.samples_trimmed);
-    CHECK(d.faces == e.faces, "trimming does not change the result (wavy): " << d.faces << " vs " << e.faces);
+    AFM::Meshing_statistics e =
+        AFM::remesh(wavy, o2, P::combine(P::rho(0.5), P::trim_guidance_field(false)));
+    CHECK(d.samples_trimmed < d.samples / 10,
+          "trimming on a wavy sheet: " << d.samples << " -> " << d.samples_trimmed);
+    CHECK(d.faces == e.faces,
+          "trimming does not change the result (wavy): " << d.faces << " vs " << e.faces);
   }
   // curvature_ring_size changes the curvature estimate (and so the output) on a noisy mesh
   {
@@ -307,10 +311,12 @@ static void test_parameters(const Mesh& sphere) {
       const double r = 1 + 0.004 * (double((seed >> 8) % 1000) / 1000.0 - 0.5);
       noisy.point(v) = CGAL::ORIGIN + (noisy.point(v) - CGAL::ORIGIN) * r;
     }
-    AFM::Meshing_statistics s1 = AFM::remesh(noisy, out, P::combine(P::rho(0.5), P::curvature_ring_size(1)));
-    AFM::Meshing_statistics s3 = AFM::remesh(noisy, out, P::combine(P::rho(0.5), P::curvature_ring_size(4)));
-    CHECK(s1.faces > s3.faces, "small rings overestimate curvature on noise: " << s1.faces
-                                                                             << " vs " << s3.faces);
+    AFM::Meshing_statistics s1 =
+        AFM::remesh(noisy, out, P::combine(P::rho(0.5), P::curvature_ring_size(1)));
+    AFM::Meshing_statistics s3 =
+        AFM::remesh(noisy, out, P::combine(P::rho(0.5), P::curvature_ring_size(4)));
+    CHECK(s1.faces > s3.faces,
+          "small rings overestimate curvature on noise: " << s1.faces << " vs " << s3.faces);
   }
   // geom_traits and a custom vertex_point_map (scaling by 2 doubles the edges)
   {
@@ -318,8 +324,9 @@ static void test_parameters(const Mesh& sphere) {
         const_cast<Mesh&>(sphere).add_property_map<Mesh::Vertex_index, Point>("v:scaled").first;
     for (auto v : vertices(sphere))
       put(scaled, v, CGAL::ORIGIN + 2.0 * (sphere.point(v) - CGAL::ORIGIN));
-    AFM::remesh(sphere, out,
-                P::combine(P::rho(0.6), CGAL::parameters::vertex_point_map(scaled).geom_traits(K())));
+    AFM::remesh(
+        sphere, out,
+        P::combine(P::rho(0.6), CGAL::parameters::vertex_point_map(scaled).geom_traits(K())));
     const AFM::Quality_report q = AFM::compute_quality(out);
     const double g = 2 * 2 * std::sin(0.3) / 1.2;
     CHECK(std::abs(q.mean_edge - g) < 0.12 * g, "vertex_point_map: mean edge " << q.mean_edge);
@@ -341,14 +348,15 @@ static void test_parameters(const Mesh& sphere) {
                    0.4 * std::sin(b));
     });
     AFM::Meshing_statistics off = AFM::remesh(torus, out, P::rho(0.15));
-    AFM::Meshing_statistics on = AFM::remesh(torus, out, P::combine(P::rho(0.15), P::working_area(8.0)));
+    AFM::Meshing_statistics on =
+        AFM::remesh(torus, out, P::combine(P::rho(0.15), P::working_area(8.0)));
     const Topology t = topology(out);
     CHECK(CGAL::is_valid_polygon_mesh(out) && t.closed && t.chi == 0 && t.components == 1,
           "working_area: torus topology");
     CHECK(2 * on.max_front_size < off.max_front_size,
           "working_area: fronts " << on.max_front_size << " vs " << off.max_front_size);
-    std::cout << "working areas: largest front " << on.max_front_size << " vertices (off: "
-              << off.max_front_size << ") of " << on.vertices << "\n";
+    std::cout << "working areas: largest front " << on.max_front_size
+              << " vertices (off: " << off.max_front_size << ") of " << on.vertices << "\n";
     expect_throw("working_area 1", AFM::Error_code::INVALID_PARAMETER,
                  [&] { AFM::remesh(torus, out, P::working_area(1.0)); });
   }
@@ -451,7 +459,8 @@ static void test_analytic_and_stream() {
     (m.is_border(v) ? worst_border : worst) = std::max(m.is_border(v) ? worst_border : worst, e);
   }
   CHECK(worst < 1e-12, "capped sphere: interior vertices on the sphere (" << worst << ")");
-  CHECK(worst_border < 2e-5, "capped sphere: boundary vertices on the circle (" << worst_border << ")");
+  CHECK(worst_border < 2e-5,
+        "capped sphere: boundary vertices on the circle (" << worst_border << ")");
   const AFM::Quality_report q = AFM::compute_quality(m);
   CHECK(q.min_angle_deg >= 15 && q.fraction_q_below_half <= 0.005 && q.q_median >= 0.95,
         "capped sphere quality: " << q.min_angle_deg << " " << q.fraction_q_below_half << " "
@@ -530,12 +539,18 @@ int main(int argc, char** argv) {
   folds.min_angle = 4;
   folds.vertex_ratio_tolerance = 4.8;
   const Case cases[] = {
-      {"eight", 0.5, coarse},          {"eight", 1.0, coarse},
-      {"mesh_with_border", 0.5, bordered}, {"mesh_with_border", 1.0, bordered},
-      {"bear", 0.5, bordered},         {"bear", 1.0, bordered},
-      {"bunny00", 0.5, noisy},         {"bunny00", 1.0, noisy},
-      {"fandisk", 0.5, sharp},         {"fandisk", 1.0, sharp},
-      {"armadillo", 0.5, folds},       {"armadillo", 1.0, folds},
+      {"eight", 0.5, coarse},
+      {"eight", 1.0, coarse},
+      {"mesh_with_border", 0.5, bordered},
+      {"mesh_with_border", 1.0, bordered},
+      {"bear", 0.5, bordered},
+      {"bear", 1.0, bordered},
+      {"bunny00", 0.5, noisy},
+      {"bunny00", 1.0, noisy},
+      {"fandisk", 0.5, sharp},
+      {"fandisk", 1.0, sharp},
+      {"armadillo", 0.5, folds},
+      {"armadillo", 1.0, folds},
       {"elephant-with-holes", 1.0, holes},
       // not yet: elephant-with-holes at rho 0.5 (one self-intersection near a jagged hole;
       // see the issue 2 notes)
@@ -554,7 +569,8 @@ int main(int argc, char** argv) {
     Polyhedron in, out;
     if (CGAL::IO::read_OFF(dir + "/eight.off", in)) {
       AFM::Meshing_statistics st = AFM::remesh(in, out, P::rho(0.5));
-      CHECK(CGAL::is_valid_polygon_mesh(out) && CGAL::is_closed(out), "Polyhedron_3: valid, closed");
+      CHECK(CGAL::is_valid_polygon_mesh(out) && CGAL::is_closed(out),
+            "Polyhedron_3: valid, closed");
       CHECK(long(num_vertices(out)) - long(num_edges(out)) + long(num_faces(out)) == -2,
             "Polyhedron_3: genus 2");
       CHECK(st.faces == num_faces(out), "Polyhedron_3: counts");

@@ -15,8 +15,9 @@ namespace Advancing_front_meshing {
 /// What went wrong, carried by `Meshing_error`.
 enum class Error_code {
   INVALID_PARAMETER, ///< a named parameter is out of its documented range
-  INVALID_INPUT,     ///< the input surface cannot be meshed (empty, non-triangle, non-manifold, NaN, ...)
-  MESHING_FAILED     ///< the triangulator could not close all fronts
+  INVALID_INPUT, ///< the input surface cannot be meshed (empty, non-triangle, non-manifold, NaN,
+                 ///< ...)
+  MESHING_FAILED ///< the triangulator could not close all fronts
 };
 
 /// \ingroup PkgAdvancingFrontMeshingRef

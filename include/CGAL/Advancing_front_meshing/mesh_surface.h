@@ -106,8 +106,8 @@ void check_parameters(double rho, double eta, double lmin, double lmax, int fit)
   }
   if (!(lmin >= 0) || std::isnan(lmax) || !(lmax > 0) || lmin > lmax) {
     std::ostringstream s;
-    s << "edge length clamps must satisfy 0 <= minimum <= maximum, maximum > 0; got ["
-      << lmin << ", " << lmax << "]";
+    s << "edge length clamps must satisfy 0 <= minimum <= maximum, maximum > 0; got [" << lmin
+      << ", " << lmax << "]";
     fail(s.str());
   }
   if (fit < 1)
@@ -219,7 +219,8 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   if (!(area == 0 || area >= 2))
     throw Meshing_error(Error_code::INVALID_PARAMETER,
                         "working_area must be 0 (off) or at least 2 (in units of g)");
-  auto user_visitor = choose_parameter(get_parameter(np, internal_np::visitor_v), Default_visitor());
+  auto user_visitor =
+      choose_parameter(get_parameter(np, internal_np::visitor_v), Default_visitor());
   internal::Visitor_ref<std::remove_reference_t<decltype(internal::unwrap(user_visitor))>> visitor{
       internal::unwrap(user_visitor)};
 
@@ -229,9 +230,10 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   visitor.start_phase(Phase::GUIDANCE_FIELD);
   auto t0 = std::chrono::steady_clock::now();
   Guidance_field<K> field{FT(rho), FT(eta), FT(lmin), FT(lmax)};
-  std::array<double, 6> bbox{{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-                              std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
-                              -std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()}};
+  std::array<double, 6> bbox{
+      {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+       std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+       -std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()}};
   auto extend = [&bbox](const Point_3& p) {
     const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
     for (int d = 0; d < 3; ++d) {
@@ -314,8 +316,7 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   stats.time_total = internal::seconds_since(t_start);
   if (triangulator.number_of_open_fronts() > 0) {
     std::ostringstream s;
-    s << "advancing front failed to close " << triangulator.number_of_open_fronts()
-      << " front(s)";
+    s << "advancing front failed to close " << triangulator.number_of_open_fronts() << " front(s)";
     throw Meshing_error(Error_code::MESHING_FAILED, s.str());
   }
   return stats;

@@ -15,16 +15,16 @@
 // (`rho(0.5).geom_traits(k)`) and can be joined with `combine()`.
 //
 // X-macro list: (tag type, tag value, builder name)
-#define CGAL_AFM_NAMED_PARAMETERS(X)                                                            \
-  X(rho_t, rho_v, rho)                                                                           \
-  X(eta_t, eta_v, eta)                                                                           \
-  X(minimum_edge_length_t, minimum_edge_length_v, minimum_edge_length)                           \
-  X(maximum_edge_length_t, maximum_edge_length_v, maximum_edge_length)                           \
-  X(curvature_ring_size_t, curvature_ring_size_v, curvature_ring_size)                           \
-  X(edge_flips_t, edge_flips_v, edge_flips)                                                      \
-  X(trim_guidance_field_t, trim_guidance_field_v, trim_guidance_field)                           \
-  X(boundary_fit_size_t, boundary_fit_size_v, boundary_fit_size)                                 \
-  X(working_area_t, working_area_v, working_area)                                                \
+#define CGAL_AFM_NAMED_PARAMETERS(X)                                                               \
+  X(rho_t, rho_v, rho)                                                                             \
+  X(eta_t, eta_v, eta)                                                                             \
+  X(minimum_edge_length_t, minimum_edge_length_v, minimum_edge_length)                             \
+  X(maximum_edge_length_t, maximum_edge_length_v, maximum_edge_length)                             \
+  X(curvature_ring_size_t, curvature_ring_size_v, curvature_ring_size)                             \
+  X(edge_flips_t, edge_flips_v, edge_flips)                                                        \
+  X(trim_guidance_field_t, trim_guidance_field_v, trim_guidance_field)                             \
+  X(boundary_fit_size_t, boundary_fit_size_v, boundary_fit_size)                                   \
+  X(working_area_t, working_area_v, working_area)                                                  \
   X(visitor_t, visitor_v, visitor)
 
 namespace CGAL {
@@ -40,18 +40,18 @@ CGAL_AFM_NAMED_PARAMETERS(CGAL_AFM_DECLARE_TAG)
 /// prepends to an existing pack `np` (of this package or of CGAL).
 namespace parameters {
 
-#define CGAL_AFM_DECLARE_BUILDER(T, V, N)                                                        \
-  template <typename K>                                                                          \
-  CGAL::Named_function_parameters<K, internal_np::T> N(const K& k) {                             \
-    return CGAL::Named_function_parameters<K, internal_np::T>(k);                                \
-  }                                                                                              \
-  template <typename K, typename T2, typename Tag2, typename Base2>                              \
-  CGAL::Named_function_parameters<K, internal_np::T,                                             \
-                                  CGAL::Named_function_parameters<T2, Tag2, Base2>>              \
-  N(const K& k, const CGAL::Named_function_parameters<T2, Tag2, Base2>& np) {                    \
-    return CGAL::Named_function_parameters<K, internal_np::T,                                    \
-                                           CGAL::Named_function_parameters<T2, Tag2, Base2>>(    \
-        k, np);                                                                                  \
+#define CGAL_AFM_DECLARE_BUILDER(T, V, N)                                                          \
+  template <typename K>                                                                            \
+  CGAL::Named_function_parameters<K, internal_np::T> N(const K& k) {                               \
+    return CGAL::Named_function_parameters<K, internal_np::T>(k);                                  \
+  }                                                                                                \
+  template <typename K, typename T2, typename Tag2, typename Base2>                                \
+  CGAL::Named_function_parameters<K, internal_np::T,                                               \
+                                  CGAL::Named_function_parameters<T2, Tag2, Base2>>                \
+  N(const K& k, const CGAL::Named_function_parameters<T2, Tag2, Base2>& np) {                      \
+    return CGAL::Named_function_parameters<K, internal_np::T,                                      \
+                                           CGAL::Named_function_parameters<T2, Tag2, Base2>>(k,    \
+                                                                                             np);  \
   }
 CGAL_AFM_NAMED_PARAMETERS(CGAL_AFM_DECLARE_BUILDER)
 #undef CGAL_AFM_DECLARE_BUILDER

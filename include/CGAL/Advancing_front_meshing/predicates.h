@@ -98,8 +98,7 @@ template <class K>
 struct Positive_triangle {
   typedef bool result_type;
   typedef typename K::Point_3 Point_3;
-  bool operator()(const Point_3& a, const Point_3& b, const Point_3& c,
-                  const Point_3& axis) const {
+  bool operator()(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& axis) const {
     return K().orientation_3_object()(a, b, c, axis) == CGAL::POSITIVE;
   }
 };
@@ -126,8 +125,7 @@ template <class K, bool direct = K::Has_filtered_predicates>
 struct Exact_predicates {
   typename internal::Filtered<K, Triangle_fence_intersection>::type triangle_fence_intersection;
   typename internal::Filtered<K, Segment_fence_intersection>::type segment_fence_intersection;
-  typename internal::Filtered<K, Segment_triangle_intersection>::type
-      segment_triangle_intersection;
+  typename internal::Filtered<K, Segment_triangle_intersection>::type segment_triangle_intersection;
   typename internal::Filtered<K, Sector_contains>::type sector_contains;
   typename internal::Filtered<K, Positive_triangle>::type positive_triangle;
 };

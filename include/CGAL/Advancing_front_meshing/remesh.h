@@ -9,8 +9,8 @@
 #include <CGAL/Advancing_front_meshing/Triangle_mesh_surface.h>
 #include <CGAL/Advancing_front_meshing/mesh_surface.h>
 
-#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <chrono>
 #include <cmath>

@@ -20,9 +20,9 @@ namespace internal {
 // of radius R visits about ((2R + L) / cell + 1)^3 cells per non-empty level. Because the
 // guidance field is Lipschitz, the edges near a point have comparable lengths and only a few
 // levels are populated near any query. (Level counts only grow: a level once used stays
-// visited, so a hash collision can never hide a live edge.) Entries are removed lazily: an entry (edge, stamp) is
-// alive while the caller's `is_alive(edge, stamp)` says so; dead entries are compacted when
-// their cell is visited.
+// visited, so a hash collision can never hide a live edge.) Entries are removed lazily: an entry
+// (edge, stamp) is alive while the caller's `is_alive(edge, stamp)` says so; dead entries are
+// compacted when their cell is visited.
 class Front_grid {
 public:
   struct Item {
@@ -73,8 +73,8 @@ public:
           f(items[r].id);
       };
       auto& level = cells_[k];
-      const double ncells = double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) *
-                            double(hi[2] - lo[2] + 1);
+      const double ncells =
+          double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
       if (ncells > double(level.size())) {
         // the ball covers more cells than the level holds: scan the level instead
         for (auto& cell : level)

@@ -90,12 +90,12 @@ class Triangulator {
   enum Class : unsigned char { FREE = 0, CONNECT = 1, RETRY = 2 };
   struct Entry {
     unsigned char cls;
-    float key;          // higher is better
-    std::uint64_t seq;  // older first
+    float key;         // higher is better
+    std::uint64_t seq; // older first
     int fe;
     unsigned stamp;
-    int target;         // FE to connect to (CONNECT)
-    std::uint64_t ops;  // number of operations when pushed (RETRY)
+    int target;                            // FE to connect to (CONNECT)
+    std::uint64_t ops;                     // number of operations when pushed (RETRY)
     bool operator<(const Entry& o) const { // std::priority_queue pops the largest
       if (cls != o.cls)
         return cls > o.cls;
@@ -128,9 +128,9 @@ public:
   // seeds
   void run(const std::vector<std::vector<Point_3>>& loops, const std::vector<Point_3>& seeds,
            const std::array<double, 6>& bbox) {
-    const double diag = std::sqrt(CGAL::square(bbox[3] - bbox[0]) +
-                                  CGAL::square(bbox[4] - bbox[1]) +
-                                  CGAL::square(bbox[5] - bbox[2]));
+    const double diag =
+        std::sqrt(CGAL::square(bbox[3] - bbox[0]) + CGAL::square(bbox[4] - bbox[1]) +
+                  CGAL::square(bbox[5] - bbox[2]));
     grid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
     vgrid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
     tgrid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
@@ -479,9 +479,8 @@ private:
     n = unit(n);
     const double g = CGAL::to_double(field_(q));
     // tangent frame
-    Vector_3 t1 = CGAL::cross_product(n, std::abs(CGAL::to_double(n.x())) < 0.6
-                                             ? Vector_3(1, 0, 0)
-                                             : Vector_3(0, 1, 0));
+    Vector_3 t1 = CGAL::cross_product(
+        n, std::abs(CGAL::to_double(n.x())) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0));
     t1 = unit(t1);
     Point_3 p1;
     Vector_3 n1;
@@ -552,13 +551,11 @@ private:
                       static_cast<std::size_t>(c));
     ++stats_.faces;
     const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
-    stats_.max_edge_length =
-        std::max(stats_.max_edge_length, std::max(dist(pa, pb), std::max(dist(pb, pc),
-                                                                           dist(pc, pa))));
+    stats_.max_edge_length = std::max(stats_.max_edge_length,
+                                      std::max(dist(pa, pb), std::max(dist(pb, pc), dist(pc, pa))));
     area_done_ += 0.5 * len(CGAL::cross_product(pb - pa, pc - pa));
     if ((stats_.faces & 4095) == 0)
-      call_progress(visitor_, stats_.faces, total_area_ > 0 ? area_done_ / total_area_ : -1.0,
-                    0);
+      call_progress(visitor_, stats_.faces, total_area_ > 0 ? area_done_ / total_area_ : -1.0, 0);
   }
 
   // ---------------------------------------------------------------- validity tests
@@ -625,8 +622,9 @@ private:
     // edges farther than the fence heights (bounded through the Lipschitz guidance field) and
     // the clearances cannot interfere
     const double Rq =
-        R + gbar * std::max(2.0 * fence_factor_,
-                            clearance * std::max(opt_.vertex_clearance, opt_.edge_clearance)) +
+        R +
+        gbar * std::max(2.0 * fence_factor_,
+                        clearance * std::max(opt_.vertex_clearance, opt_.edge_clearance)) +
         1e-12;
     candidates_.clear();
     grid_.query(c, Rq, alive_edge(), [&](int f) { candidates_.push_back(f); });
@@ -700,40 +698,40 @@ private:
       R = std::max(R, dist(P[i], Point_3(c[0], c[1], c[2])));
     const std::array<double, 6> tb = bbox_of(P[0], P[1], P[2]);
     bool hit = false;
-    tgrid_.query(c, R, [](int, unsigned) { return true; }, [&](int t) {
-      if (hit)
-        return;
-      const std::array<int, 3>& T = tris_[t];
-      const Point_3 &q0 = verts_[T[0]].p, &q1 = verts_[T[1]].p, &q2 = verts_[T[2]].p;
-      if (!overlap(tb, bbox_of(q0, q1, q2)))
-        return;
-      int shared = 0, si = -1, sj = -1;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          if (vid[i] >= 0 && vid[i] == T[j]) {
-            ++shared;
-            si = i;
-            sj = j;
+    tgrid_.query(
+        c, R, [](int, unsigned) { return true; },
+        [&](int t) {
+          if (hit)
+            return;
+          const std::array<int, 3>& T = tris_[t];
+          const Point_3 &q0 = verts_[T[0]].p, &q1 = verts_[T[1]].p, &q2 = verts_[T[2]].p;
+          if (!overlap(tb, bbox_of(q0, q1, q2)))
+            return;
+          int shared = 0, si = -1, sj = -1;
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+              if (vid[i] >= 0 && vid[i] == T[j]) {
+                ++shared;
+                si = i;
+                sj = j;
+              }
+          if (shared >= 2)
+            return;
+          if (shared == 0) {
+            hit = CGAL::do_intersect(typename K::Triangle_3(P[0], P[1], P[2]),
+                                     typename K::Triangle_3(q0, q1, q2));
+            return;
           }
-      if (shared >= 2)
-        return;
-      if (shared == 0) {
-        hit = CGAL::do_intersect(typename K::Triangle_3(P[0], P[1], P[2]),
-                                 typename K::Triangle_3(q0, q1, q2));
-        return;
-      }
-      const Point_3 Q[3] = {q0, q1, q2};
-      hit = pred_.segment_triangle_intersection(P[(si + 1) % 3], P[(si + 2) % 3], q0, q1, q2) ||
-            pred_.segment_triangle_intersection(Q[(sj + 1) % 3], Q[(sj + 2) % 3], P[0], P[1],
-                                                P[2]);
-    });
+          const Point_3 Q[3] = {q0, q1, q2};
+          hit = pred_.segment_triangle_intersection(P[(si + 1) % 3], P[(si + 2) % 3], q0, q1, q2) ||
+                pred_.segment_triangle_intersection(Q[(sj + 1) % 3], Q[(sj + 2) % 3], P[0], P[1],
+                                                    P[2]);
+        });
     return hit;
   }
 
   auto alive_edge() const {
-    return [this](int f, unsigned stamp) {
-      return fes_[f].alive && fes_[f].edge_stamp == stamp;
-    };
+    return [this](int f, unsigned stamp) { return fes_[f].alive && fes_[f].edge_stamp == stamp; };
   }
   static std::array<double, 6> bbox_of(const Point_3& a, const Point_3& b, const Point_3& c) {
     std::array<double, 6> bb{{CGAL::to_double(a.x()), CGAL::to_double(a.y()),
@@ -744,8 +742,7 @@ private:
     return bb;
   }
   static void extend(std::array<double, 6>& bb, const Point_3& p) {
-    const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()),
-                         CGAL::to_double(p.z())};
+    const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
     for (int d = 0; d < 3; ++d) {
       bb[d] = std::min(bb[d], x[d]);
       bb[d + 3] = std::max(bb[d + 3], x[d]);
@@ -822,15 +819,17 @@ private:
       bool near = false;
       const double r = opt_.interior_clearance * gbar;
       const std::array<double, 3> pq = arr(q);
-      vgrid_.query(pq, r, [](int, unsigned) { return true; }, [&](int v) {
-        if (!near && v != a.v && v != fes_[fb].v && dist(verts_[v].p, q) < r)
-          near = true;
-      });
+      vgrid_.query(
+          pq, r, [](int, unsigned) { return true; },
+          [&](int v) {
+            if (!near && v != a.v && v != fes_[fb].v && dist(verts_[v].p, q) < r)
+              near = true;
+          });
       if (near)
         return false;
     }
-    return triangle_valid({{va.p, vb.p, q}}, {{a.v, fes_[fb].v, -1}}, {{fa, fb, -1}},
-                          nbar + nq, gbar, clearance);
+    return triangle_valid({{va.p, vb.p, q}}, {{a.v, fes_[fb].v, -1}}, {{fa, fb, -1}}, nbar + nq,
+                          gbar, clearance);
   }
 
   // the best connection triangle (a, b, v) for edge fa -> next(fa); returns the FE of v or -1
@@ -885,8 +884,8 @@ private:
       if (++tried > 12)
         break;
       const Vertex& vv = verts_[fes_[c.f].v];
-      if (triangle_valid({{va.p, vb.p, vv.p}}, {{a.v, fes_[fb].v, fes_[c.f].v}},
-                         {{fa, fb, c.f}}, nbar + unit(vv.n), 0.5 * (va.g + vb.g), 0.0))
+      if (triangle_valid({{va.p, vb.p, vv.p}}, {{a.v, fes_[fb].v, fes_[c.f].v}}, {{fa, fb, c.f}},
+                         nbar + unit(vv.n), 0.5 * (va.g + vb.g), 0.0))
         return c.f;
     }
     return -1;
@@ -1000,8 +999,8 @@ private:
       if (fronts_[front].size <= static_cast<int>(max_poly) + 1) {
         poly.clear();
         // the remaining loop: a -> v -> ... -> a   or   v -> b -> ... -> v
-        const bool ok = fv == fes_[fb].next ? collect(fv, fa, max_poly, poly)
-                                            : collect(fb, fv, max_poly, poly);
+        const bool ok =
+            fv == fes_[fb].next ? collect(fv, fa, max_poly, poly) : collect(fb, fv, max_poly, poly);
         if (ok && poly.size() >= 3 && poly.size() <= max_poly)
           q = std::min(q, small_polygon_quality(poly));
       }
@@ -1031,9 +1030,9 @@ private:
     ++stats_.free_triangles;
     const Point_3 &pa = verts_[fes_[fa].v].p, &pb = verts_[fes_[fb].v].p;
     const double e0 = dist(pa, pb), e1 = dist(pb, fc.p), e2 = dist(fc.p, pa);
-    stats_.max_free_edge_ratio = std::max(stats_.max_free_edge_ratio,
-                                          std::max(e0, std::max(e1, e2)) /
-                                              std::min(e0, std::min(e1, e2)));
+    stats_.max_free_edge_ratio =
+        std::max(stats_.max_free_edge_ratio,
+                 std::max(e0, std::max(e1, e2)) / std::min(e0, std::min(e1, e2)));
     const int fp = new_fe(v, front);
     const Vector_3 tn = triangle_normal(pa, pb, fc.p);
     link(fa, fp);
@@ -1376,8 +1375,7 @@ private:
                   << pred_.positive_triangle(P(i), P(j), P(k), P(i) + nn) << " adj diag "
                   << adjacent(V(i), V(k)) << " valid "
                   << triangle_valid({{P(i), P(j), P(k)}}, {{V(i), V(j), V(k)}},
-                                    {{ring[i], ring[j], ring[k]}}, nn, verts_[V(i)].g, 0.0,
-                                    false)
+                                    {{ring[i], ring[j], ring[k]}}, nn, verts_[V(i)].g, 0.0, false)
                   << "\n";
       }
 #endif
@@ -1428,8 +1426,7 @@ private:
           const Point_3& p = verts_[fes_[ring[i]].v].p;
           const Point_3& q = verts_[fes_[ring[(i + 1) % N]].v].p;
           ok = pred_.positive_triangle(p, q, c, c + nc) && quality(p, q, c) > 0.01 &&
-               !meets_output({{p, q, c}},
-                             {{fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, -1}});
+               !meets_output({{p, q, c}}, {{fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, -1}});
         }
         if (ok) {
           const int vc = new_vertex(c, nc);
@@ -1547,9 +1544,9 @@ private:
 #ifdef CGAL_AFM_DEBUG_TRIANGLES
       debug_relax_ = en.cls * 10;
       if ((++debug_pops_ & 0xFFFF) == 0)
-        std::cerr << "pops " << debug_pops_ << " faces " << stats_.faces << " heap "
-                  << heap_.size() << " cls " << int(en.cls) << " stuck " << stuck << " ops "
-                  << ops_ << " front vertices " << front_vertices_ << "\n";
+        std::cerr << "pops " << debug_pops_ << " faces " << stats_.faces << " heap " << heap_.size()
+                  << " cls " << int(en.cls) << " stuck " << stuck << " ops " << ops_
+                  << " front vertices " << front_vertices_ << "\n";
 #endif
       if (en.cls == RETRY) {
         if (en.ops == ops_) {
