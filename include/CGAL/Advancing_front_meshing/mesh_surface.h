@@ -90,8 +90,7 @@ struct Timed_output {
   }
 };
 
-template <class NP>
-void check_parameters(double rho, double eta, double lmin, double lmax, int fit) {
+inline void check_parameters(double rho, double eta, double lmin, double lmax, int fit) {
   auto fail = [](const std::string& m) { throw Meshing_error(Error_code::INVALID_PARAMETER, m); };
   const double pi = 3.14159265358979323846;
   if (!(rho > 0 && rho <= 2 * pi / 3 + 1e-12)) {
@@ -215,7 +214,7 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   const bool trim = choose_parameter(get_parameter(np, internal_np::trim_guidance_field_v), true);
   const int fit = choose_parameter(get_parameter(np, internal_np::boundary_fit_size_v), 3);
   const double area = choose_parameter(get_parameter(np, internal_np::working_area_v), 0.);
-  internal::check_parameters<NamedParameters>(rho, eta, lmin, lmax, fit);
+  internal::check_parameters(rho, eta, lmin, lmax, fit);
   if (!(area == 0 || area >= 2))
     throw Meshing_error(Error_code::INVALID_PARAMETER,
                         "working_area must be 0 (off) or at least 2 (in units of g)");

@@ -65,7 +65,7 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
   const double eta = CGAL::parameters::choose_parameter(
       CGAL::parameters::get_parameter(np, internal_np::eta_v), 1.2);
   // validate the parameters before the (long) surface set-up
-  internal::check_parameters<NamedParameters>(
+  internal::check_parameters(
       rho, eta,
       CGAL::parameters::choose_parameter(
           CGAL::parameters::get_parameter(np, internal_np::minimum_edge_length_v), 0.),
