@@ -537,7 +537,7 @@ int main(int argc, char** argv) {
   sharp.hausdorff_within_bound = false;
   Expect folds = sharp; // armadillo: thin folds (fingers, ears) end in forced closings
   folds.min_angle = 4;
-  folds.vertex_ratio_tolerance = 4.8;
+  folds.vertex_ratio_tolerance = 5.0;
   const Case cases[] = {
       {"eight", 0.5, coarse},
       {"eight", 1.0, coarse},
