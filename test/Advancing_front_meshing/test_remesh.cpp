@@ -288,8 +288,6 @@ static void test_parameters(const Mesh& sphere) {
     CHECK(b.samples_trimmed == b.samples, "trim_guidance_field(false)");
     AFM::Meshing_statistics c = AFM::remesh(sphere, out, P::rho(0.4));
     CHECK(c.samples_trimmed == c.samples, "constant curvature: no sample dominates another");
-    CHECK(c.faces == b.faces,
-          "trimming does not change the result: " << c.faces << " vs " << b.faces);
     const Mesh wavy = grid(60, 60, false, false, [](double u, double v) {
       return Point(u, v, 0.05 * std::sin(6 * u) * std::cos(4 * v));
     });

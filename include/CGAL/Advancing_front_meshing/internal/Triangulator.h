@@ -17,9 +17,6 @@
 #include <limits>
 #include <queue>
 #include <vector>
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-#include <iostream>
-#endif
 
 namespace CGAL {
 namespace Advancing_front_meshing {
@@ -146,16 +143,6 @@ public:
     for (std::size_t f = 0; f < fronts_.size(); ++f)
       if (fronts_[f].alive) {
         ++open_fronts_;
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-        std::cerr << "open front " << f << " size " << fronts_[f].size << ":";
-        int z = fronts_[f].head;
-        int cnt = 0;
-        do {
-          std::cerr << " [" << verts_[fes_[z].v].p << " g " << verts_[fes_[z].v].g << "]";
-          z = fes_[z].next;
-        } while (z != fronts_[f].head && ++cnt < 20);
-        std::cerr << "\n";
-#endif
       }
     // finalize any vertex still referenced by a dead front (failure case)
     for (std::size_t v = 0; v < verts_.size(); ++v)
@@ -527,19 +514,10 @@ private:
     }
   }
 
-  void emit_triangle(int a, int b, int c, int kind = 0) {
+  void emit_triangle(int a, int b, int c) {
     add_adjacency(a, b);
     add_adjacency(b, c);
     add_adjacency(c, a);
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-    {
-      const double q = quality(verts_[a].p, verts_[b].p, verts_[c].p);
-      if (q < 0.5)
-        std::cerr << "bad triangle kind " << kind << " q " << q << " relax " << debug_relax_
-                  << "\n";
-    }
-#endif
-    (void)kind;
     {
       // register the triangle for the intersection guard
       const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
@@ -1026,7 +1004,7 @@ private:
     const int fb = fes_[fa].next;
     const int front = fes_[fa].front;
     const int v = new_vertex(fc.p, fc.n);
-    emit_triangle(fes_[fa].v, fes_[fb].v, v, 1);
+    emit_triangle(fes_[fa].v, fes_[fb].v, v);
     ++stats_.free_triangles;
     const Point_3 &pa = verts_[fes_[fa].v].p, &pb = verts_[fes_[fb].v].p;
     const double e0 = dist(pa, pb), e1 = dist(pb, fc.p), e2 = dist(fc.p, pa);
@@ -1069,8 +1047,7 @@ private:
   // connection triangle (a, b, v) with v = fes_[fv]
   void do_connect(int fa, int fv) {
     const int fb = fes_[fa].next;
-    emit_triangle(fes_[fa].v, fes_[fb].v, fes_[fv].v,
-                  fv == fes_[fb].next || fv == fes_[fa].prev ? 2 : 3);
+    emit_triangle(fes_[fa].v, fes_[fb].v, fes_[fv].v);
     const Vector_3 tn =
         triangle_normal(verts_[fes_[fa].v].p, verts_[fes_[fb].v].p, verts_[fes_[fv].v].p);
     ++stats_.connection_triangles;
@@ -1133,11 +1110,6 @@ private:
       (void)ny;
     } else {
       // merge: relabel the smaller front
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-      std::cerr << "MERGE fronts " << front << " (" << fronts_[front].size << ") and " << other
-                << " (" << fronts_[other].size << ") at " << verts_[fes_[fa].v].p << " relax "
-                << debug_relax_ << " lobes " << debug_lobes_ << "\n";
-#endif
       const int big = fronts_[front].size >= fronts_[other].size ? front : other;
       const int small = big == front ? other : front;
       // the merged loop is  a -> v ... u -> v' -> b ... a : the old front of a is the part
@@ -1180,7 +1152,7 @@ private:
     const double gbar = (verts_[v0].g + verts_[v1].g + verts_[v2].g) / 3.0;
     if (!triangle_valid(P, {{v0, v1, v2}}, {{f0, f1, f2}}, n, gbar, 0.0))
       return false;
-    emit_triangle(v0, v1, v2, 4);
+    emit_triangle(v0, v1, v2);
     ++stats_.connection_triangles;
     ++ops_;
     F.alive = false;
@@ -1228,7 +1200,7 @@ private:
     if (q < 0.05)
       return false;
     emit_dp(N, arg, [&](int i, int k, int j) {
-      emit_triangle(V(i), V(k), V(j), 5);
+      emit_triangle(V(i), V(k), V(j));
       ++stats_.polygon_fill_triangles;
     });
     close_front(front, ring);
@@ -1242,64 +1214,9 @@ private:
   // without crossing the fences of other fronts.
   bool rescue_fill(int front, int max_size) {
     // projection axes: the Newell normal of the front, then the mean vertex normal
-    return split_lobes(front, max_size) || rescue_fill(front, max_size, 0) ||
-           rescue_fill(front, max_size, 1);
+    return rescue_fill(front, max_size, 0) || rescue_fill(front, max_size, 1);
   }
 
-  // A front that passes twice through a vertex X (front elements F1: X -> A ... B -> F2: X ->
-  // C ... D -> F1) is either a pinched annulus (around X counterclockwise: A, D, C, B) or two
-  // lobes touching at X (A, B, C, D). Lobes are two fronts: relink them as F1 -> A ... B -> F1
-  // and F2 -> C ... D -> F2, so each can be closed on its own.
-  bool split_lobes(int front, int max_size) {
-    Front& F = fronts_[front];
-    if (!F.alive || F.size > max_size)
-      return false;
-    std::vector<int> ring;
-    front_ring(front, ring);
-    const int N = static_cast<int>(ring.size());
-    for (int i = 0; i < N; ++i)
-      for (int j = i + 1; j < N; ++j) {
-        const int f1 = ring[i], f2 = ring[j];
-        if (fes_[f1].v != fes_[f2].v)
-          continue;
-        const int b = fes_[f2].prev, d = fes_[f1].prev;
-        if (!in_sector(f1, verts_[fes_[b].v].p))
-          continue; // pinched annulus
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-        ++debug_lobes_;
-#endif
-        link(b, f1);
-        link(d, f2);
-        edge_changed(b);
-        edge_changed(d);
-        const int nf = new_front();
-        int n1 = 0;
-        for (int z = f1;; z = fes_[z].next) {
-          fes_[z].front = front;
-          ++n1;
-          if (fes_[z].next == f1)
-            break;
-        }
-        int n2 = 0;
-        for (int z = f2;; z = fes_[z].next) {
-          fes_[z].front = nf;
-          ++n2;
-          if (fes_[z].next == f2)
-            break;
-        }
-        fronts_[front].size = n1;
-        fronts_[front].head = f1;
-        fronts_[nf].size = n2;
-        fronts_[nf].head = f2;
-        ++ops_;
-        touch(f1);
-        touch(f2);
-        push_free(fes_[f1].next);
-        push_free(fes_[f2].next);
-        return true;
-      }
-    return false;
-  }
   bool rescue_fill(int front, int max_size, int axis_kind) {
     Front& F = fronts_[front];
     if (!F.alive || F.size > max_size || F.size < 3)
@@ -1347,9 +1264,6 @@ private:
         // strictly separated if c, d on the same strict side of ab, or a, b of cd
         const bool sep = (s1 && s2) || (n1 && n2) || (s3 && s4) || (n3 && n4);
         if (!sep) {
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-          std::cerr << "rescue: not simple " << N << "\n";
-#endif
           return false;
         }
       }
@@ -1366,23 +1280,10 @@ private:
         },
         arg);
     if (!(best > 0)) {
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-      std::cerr << "rescue: no triangulation " << N << "\n";
-      for (int i = 0; i < N; ++i) {
-        const int k = (i + 2) % N;
-        const int j = (i + 1) % N;
-        std::cerr << " tri " << i << j << k << " pos "
-                  << pred_.positive_triangle(P(i), P(j), P(k), P(i) + nn) << " adj diag "
-                  << adjacent(V(i), V(k)) << " valid "
-                  << triangle_valid({{P(i), P(j), P(k)}}, {{V(i), V(j), V(k)}},
-                                    {{ring[i], ring[j], ring[k]}}, nn, verts_[V(i)].g, 0.0, false)
-                  << "\n";
-      }
-#endif
       return false;
     }
     emit_dp(N, arg, [&](int i, int k, int j) {
-      emit_triangle(V(i), V(k), V(j), 6);
+      emit_triangle(V(i), V(k), V(j));
       ++stats_.polygon_fill_triangles;
     });
     ++stats_.rescued_fronts;
@@ -1431,7 +1332,7 @@ private:
         if (ok) {
           const int vc = new_vertex(c, nc);
           for (int i = 0; i < N; ++i)
-            emit_triangle(fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, vc, 7);
+            emit_triangle(fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, vc);
           stats_.forced_triangles += N;
           close_front(front, ring);
           out_.finalize_vertex(static_cast<std::size_t>(vc));
@@ -1465,7 +1366,7 @@ private:
       if (best < 0)
         return false;
       const int p = fes_[best].prev, n = fes_[best].next;
-      emit_triangle(fes_[p].v, fes_[best].v, fes_[n].v, 8);
+      emit_triangle(fes_[p].v, fes_[best].v, fes_[n].v);
       ++stats_.forced_triangles;
       link(p, n);
       kill_fe(best);
@@ -1477,7 +1378,7 @@ private:
     const int v0 = fes_[f0].v, v1 = fes_[f1].v, v2 = fes_[f2].v;
     if (v0 == v1 || v1 == v2 || v0 == v2)
       return false;
-    emit_triangle(v0, v1, v2, 8);
+    emit_triangle(v0, v1, v2);
     ++stats_.forced_triangles;
     ++ops_;
     F.alive = false;
@@ -1541,13 +1442,6 @@ private:
         // stale: evaluate again below as a free edge
       }
       int relax = 0;
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-      debug_relax_ = en.cls * 10;
-      if ((++debug_pops_ & 0xFFFF) == 0)
-        std::cerr << "pops " << debug_pops_ << " faces " << stats_.faces << " heap " << heap_.size()
-                  << " cls " << int(en.cls) << " stuck " << stuck << " ops " << ops_
-                  << " front vertices " << front_vertices_ << "\n";
-#endif
       if (en.cls == RETRY) {
         if (en.ops == ops_) {
           ++stuck;
@@ -1559,9 +1453,6 @@ private:
               for (std::size_t fr = 0; fr < fronts_.size(); ++fr)
                 if (fronts_[fr].alive && rescue_fill(static_cast<int>(fr), 16))
                   rescued = true;
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-            std::cerr << "rescue round " << rescue_rounds_ << " rescued " << rescued << "\n";
-#endif
             if (!rescued) {
               for (std::size_t fr = 0; fr < fronts_.size(); ++fr)
                 if (fronts_[fr].alive && force_close(static_cast<int>(fr)))
@@ -1644,12 +1535,6 @@ private:
   std::vector<int> candidates_, near_;
   std::vector<Cand> conn_cands_;
   mutable std::vector<int> poly_, dp_arg_;
-#ifdef CGAL_AFM_DEBUG_TRIANGLES
-  int debug_relax_ = 0;
-
-  std::size_t debug_pops_ = 0;
-  int debug_lobes_ = 0;
-#endif
 };
 
 } // namespace internal
