@@ -37,3 +37,12 @@ else()
   add_executable(remesh remesh.cpp)
   target_link_libraries(remesh PRIVATE CGAL::Advancing_front_meshing)
 endif()
+
+# Isosurface tools (issue 4): mesh_implicit FUNCTION OUTPUT [options] and
+# mesh_isosurface VOLUME ISOVALUE OUTPUT [options]; tested by test/.../test_mesh_*_tool.cmake.
+foreach(_tool mesh_implicit mesh_isosurface)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_tool}.cpp)
+    add_executable(${_tool} ${_tool}.cpp)
+    target_link_libraries(${_tool} PRIVATE CGAL::Advancing_front_meshing)
+  endif()
+endforeach()

@@ -64,3 +64,20 @@ if(TARGET remesh)
     LABELS "Advancing_front_meshing;cli"
     TIMEOUT 600)
 endif()
+
+# ---------------------------------------------------------------------------------------------
+# Command-line tests of the isosurface tools
+# ---------------------------------------------------------------------------------------------
+foreach(_tool mesh_implicit mesh_isosurface)
+  if(TARGET ${_tool} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${_tool}_tool.cmake)
+    add_test(NAME test_${_tool}_tool
+      COMMAND ${CMAKE_COMMAND}
+              -DTOOL=$<TARGET_FILE:${_tool}>
+              -DDATA_DIR=${AFM_DATA_DIR}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${_tool}_tool
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/test_${_tool}_tool.cmake)
+    set_tests_properties(test_${_tool}_tool PROPERTIES
+      LABELS "Advancing_front_meshing;cli"
+      TIMEOUT 600)
+  endif()
+endforeach()

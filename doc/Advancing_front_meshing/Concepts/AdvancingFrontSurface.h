@@ -25,9 +25,13 @@ public:
 
   /// \name Guidance-field input
   /// @{
-  /// writes samples of the maximum absolute curvature as `std::pair<Point_3, FT>` (point on
-  /// the surface, \f$\kappa_{\max}\ge 0\f$) to `out`. The samples must be dense enough for the
-  /// guidance field to bound the ideal size from below (Section 4.3.2 of the reference).
+  /// writes samples of the maximum absolute curvature as `std::pair<Point_3, FT>` (a point on
+  /// or near the surface, \f$\kappa\ge 0\f$) to `out`. Each sample adds the cone
+  /// \f$ (1-\eta^{-1})|x-s| + l(\kappa)/\eta \f$ to the guidance field, so a sample need not
+  /// lie on the surface: a certified model writes, for each cell of a cover of the surface, a
+  /// point of the cell with an upper bound of \f$\kappa_{\max}\f$ over the cell. The samples must
+  /// be dense enough for the guidance field to bound the ideal size from below
+  /// (Section 4.3.2 of the reference).
   template <class OutputIterator> OutputIterator curvature_samples(OutputIterator out) const;
   /// @}
 
@@ -37,7 +41,10 @@ public:
   /// repeated) to `out`. Each loop is oriented so that the surface lies on its left seen from
   /// the normal side (the orientation of the halfedges of the faces incident to a mesh border).
   template <class OutputIterator> OutputIterator boundary_loops(OutputIterator out) const;
-  /// writes one `Point_3` on each connected component that has no boundary to `out`.
+  /// writes at least one `Point_3` on (or near: it is projected with `project()`) each
+  /// connected component that has no boundary to `out`. The triangulator takes the seeds one
+  /// at a time once everything started so far is meshed, and skips a seed that lies on the
+  /// output already, so several seeds per component are allowed (and cost little).
   template <class OutputIterator> OutputIterator seeds(OutputIterator out) const;
   /// an estimate of the total area of the surface, or 0 if unknown (used for progress only).
   FT area() const;

@@ -23,6 +23,7 @@ struct Meshing_statistics {
   std::size_t connection_triangles = 0;   ///< triangles joining existing front vertices
   std::size_t polygon_fill_triangles = 0; ///< triangles of optimally filled small fronts
   std::size_t seed_triangles = 0;         ///< one per closed component
+  std::size_t seeds_skipped = 0;          ///< seeds already on the output when their turn came
   std::size_t rescued_fronts = 0;         ///< small fronts closed by the last-resort polygon fill
   std::size_t forced_fronts = 0;          ///< stuck fronts closed combinatorially (fan or ears)
   std::size_t forced_triangles = 0;       ///< triangles of the forced closings

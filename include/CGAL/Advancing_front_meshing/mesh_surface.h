@@ -299,6 +299,7 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   stats.connection_triangles = ts.connection_triangles;
   stats.polygon_fill_triangles = ts.polygon_fill_triangles;
   stats.seed_triangles = ts.seed_triangles;
+  stats.seeds_skipped = ts.seeds_skipped;
   stats.rescued_fronts = ts.rescued_fronts;
   stats.forced_fronts = ts.forced_fronts;
   stats.forced_triangles = ts.forced_triangles;

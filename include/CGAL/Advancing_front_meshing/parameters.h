@@ -25,6 +25,8 @@
   X(trim_guidance_field_t, trim_guidance_field_v, trim_guidance_field)                             \
   X(boundary_fit_size_t, boundary_fit_size_v, boundary_fit_size)                                   \
   X(working_area_t, working_area_v, working_area)                                                  \
+  X(positive_inside_t, positive_inside_v, positive_inside)                                         \
+  X(subdivision_depth_t, subdivision_depth_v, subdivision_depth)                                   \
   X(visitor_t, visitor_v, visitor)
 
 namespace CGAL {

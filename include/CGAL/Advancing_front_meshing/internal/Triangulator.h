@@ -134,10 +134,14 @@ public:
 
     for (const auto& loop : loops)
       init_boundary_front(loop);
-    for (const auto& s : seeds)
-      init_seed(s);
-
     main_loop();
+    // Seeds are processed one at a time, once everything started so far is closed: a seed that
+    // lies on the output (on a component already meshed from a boundary or an earlier seed) is
+    // skipped, so models may give several seeds per component (isosurfaces do: one per group of
+    // octree leaves) without the components being meshed twice.
+    for (const auto& s : seeds)
+      if (init_seed(s))
+        main_loop();
 
     // close whatever is left (should be nothing)
     for (std::size_t f = 0; f < fronts_.size(); ++f)
@@ -458,13 +462,40 @@ private:
     } while (f != first);
   }
 
-  void init_seed(const Point_3& s) {
+  // Is q (a point of the surface) on the output built so far: within `r` of an output triangle?
+  bool on_output(const Point_3& q, double r) {
+    const std::array<double, 3> c = arr(q);
+    const double r2 = r * r;
+    bool hit = false;
+    tgrid_.query(
+        c, r, [](int, unsigned) { return true; },
+        [&](int t) {
+          if (hit)
+            return;
+          const std::array<int, 3>& T = tris_[t];
+          hit = CGAL::to_double(CGAL::squared_distance(
+                    q, typename K::Triangle_3(verts_[T[0]].p, verts_[T[1]].p, verts_[T[2]].p))) <=
+                r2;
+        });
+    return hit;
+  }
+
+  // starts a front from a seed triangle at `s`; false if `s` cannot be projected or lies on
+  // the output already
+  bool init_seed(const Point_3& s) {
     Point_3 q;
     Vector_3 n;
     if (!surface_.project(s, q, n))
-      return;
+      return false;
     n = unit(n);
     const double g = CGAL::to_double(field_(q));
+    // The output deviates from the surface by at most xi * e <= 2 xi g near q (eq. 4.14): a
+    // point of an already meshed component is within that distance of the output. A floor of
+    // 0.25 g (the fence floor) covers inputs that are not smooth.
+    if (on_output(q, fence_factor_ * g)) {
+      ++stats_.seeds_skipped;
+      return false;
+    }
     // tangent frame
     Vector_3 t1 = CGAL::cross_product(
         n, std::abs(CGAL::to_double(n.x())) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0));
@@ -472,10 +503,10 @@ private:
     Point_3 p1;
     Vector_3 n1;
     if (!surface_.project(q + g * t1, p1, n1))
-      return;
+      return false;
     const double l = dist(q, p1);
     if (!(l > 0))
-      return;
+      return false;
     const Vector_3 left = unit(CGAL::cross_product(n + unit(n1), p1 - q));
     const Point_3 mid = q + 0.5 * (p1 - q);
     const double h = std::sqrt(std::max(0.0, g * g - 0.25 * l * l));
@@ -483,7 +514,7 @@ private:
     Vector_3 n2;
     if (!surface_.project_on_ring(q, p1, g, g, mid + h * left, n, p2, n2) &&
         !surface_.project(mid + h * left, p2, n2))
-      return;
+      return false;
     const int v0 = new_vertex(q, n), v1 = new_vertex(p1, n1), v2 = new_vertex(p2, n2);
     emit_triangle(v0, v1, v2);
     ++stats_.seed_triangles;
@@ -501,6 +532,7 @@ private:
     }
     for (int f : {f0, f2, f1})
       push_free(f);
+    return true;
   }
 
   bool adjacent(int x, int y) const {
