@@ -754,6 +754,71 @@ void test_band_to_sma(const Stream& s) {
   CHECK(info.finalized_vertices == s.points.size(), "band -> sma finalization");
 }
 
+// The band with vertex relocation, on a sphere (projection: radial). The vertices are passed
+// on renumbered in processing order: compare through the positions.
+void test_relocation(const std::string& name, const Stream& s, bool expect_moves) {
+  current_case = name + " (relocation)";
+  Contract_checker checker;
+  typedef AFM::Edge_flip_band<Contract_checker, K> Band;
+  Band band(checker, Band::Projection([](const std::array<double, 3>& p,
+                                         std::array<double, 3>& q, std::array<double, 3>& n) {
+              const double l = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+              if (!(l > 0))
+                return false;
+              q = {p[0] / l, p[1] / l, p[2] / l};
+              n = q;
+              return true;
+            }));
+  drive(s, band);
+  for (const std::string& e : checker.errors) {
+    CHECK(false, "downstream contract: " << e);
+    break;
+  }
+  CHECK(checker.finished, "finish() not forwarded");
+  CHECK(band.band_size() == 0, "band not empty after finish");
+  CHECK(checker.points.size() == s.points.size(), "vertex count changed");
+  CHECK(checker.triangles.size() == s.triangles.size(), "triangle count changed");
+  double off = 0;
+  for (const Point& p : checker.points)
+    off = std::max(off, std::abs(std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1.0));
+  CHECK(off < 1e-12, "a vertex left the sphere by " << off);
+  // every stream vertex not moved is passed on unchanged; the moved ones are counted
+  std::set<std::array<double, 3>> in;
+  for (const Point& p : s.points)
+    in.insert({p.x(), p.y(), p.z()});
+  std::size_t moved = 0;
+  for (const Point& p : checker.points)
+    moved += in.count({p.x(), p.y(), p.z()}) ? 0 : 1;
+  CHECK(moved == band.number_of_relocations(),
+        moved << " vertices moved, " << band.number_of_relocations() << " relocations counted");
+  std::map<std::pair<std::size_t, std::size_t>, int> directed;
+  for (const Tri& t : checker.triangles)
+    for (int c = 0; c < 3; ++c)
+      ++directed[{t[c], t[(c + 1) % 3]}];
+  bool closed = true;
+  for (const auto& e : directed)
+    closed = closed && e.second == 1 && directed.count({e.first.second, e.first.first}) == 1;
+  CHECK(closed, "the output is not a closed, consistently oriented manifold");
+  std::size_t misoriented = 0;
+  for (const Tri& t : checker.triangles) {
+    const Vector n = CGAL::cross_product(checker.points[t[1]] - checker.points[t[0]],
+                                         checker.points[t[2]] - checker.points[t[0]]);
+    if (n * (checker.points[t[0]] - CGAL::ORIGIN) <= 0)
+      ++misoriented;
+  }
+  CHECK(misoriented == 0, misoriented << " triangles face inwards");
+  const double before = soup_min_angle(s.points, s.triangles);
+  const double after = soup_min_angle(checker.points, checker.triangles);
+  CHECK(after >= before, "min angle decreased: " << before << " -> " << after);
+  if (expect_moves) {
+    CHECK(band.number_of_relocations() > 0, "no vertex moved on a jittered sphere");
+    CHECK(after > before + 1e-3, "min angle not improved: " << before << " -> " << after);
+  }
+  std::cout << "  " << current_case << ": " << band.number_of_flips() << " flips, "
+            << band.number_of_relocations() << " relocations, min angle "
+            << before * 180 / CGAL_PI << " -> " << after * 180 / CGAL_PI << " deg\n";
+}
+
 void test_non_manifold() {
   current_case = "non-manifold";
   // a bowtie: two triangles sharing only a vertex
@@ -961,6 +1026,8 @@ int main(int argc, char** argv) {
   test_temporarily_pinched();
   test_normal_guard();
   test_band_memory();
+  test_relocation("icosphere", icosphere(3, 0, 0, 7), false);
+  test_relocation("icosphere jittered, bad flips", icosphere(3, 200, 4, 9), true);
   if (argc > 1) { // the directory of CGAL's meshes (data/meshes)
     const std::string dir = argv[1];
     for (const char* name :

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -104,11 +105,28 @@ public:
       triangles_.reserve(8192);
     }
   }
+  /// also relocates vertices: as `Edge_flip_band(next, true, max_normal_angle)`, and in addition
+  /// each processed interior vertex whose umbrella has a smallest angle below 30 degrees is
+  /// moved towards the centroid of its neighbors and projected back onto the surface with
+  /// `project(p, q, n)` (which writes the surface point `q` and the unit normal `n` there and
+  /// returns `false` on failure), if that raises the smallest angle of its umbrella and passes
+  /// the normal tests of the flips. Vertices are then passed on to `next` once processed, in
+  /// that order and renumbered consecutively from 0 (their final positions are only known
+  /// then); `output_index()` maps stream indices to the indices given to `next`.
+  typedef std::function<bool(const std::array<double, 3>&, std::array<double, 3>&,
+                             std::array<double, 3>&)>
+      Projection;
+  Edge_flip_band(NextOutput& next, Projection project, double max_normal_angle = 0.25 * CGAL_PI)
+      : Edge_flip_band(next, true, max_normal_angle) {
+    project_ = std::move(project);
+    relocate_ = static_cast<bool>(project_);
+  }
   /// @}
 
   /// \name Output controller
   /// @{
-  /// stores the vertex and passes it on to `next` immediately.
+  /// stores the vertex and passes it on to `next` immediately (when vertices are not
+  /// relocated).
   /// \throws Meshing_error (`Error_code::INVALID_INPUT`) if `i` is not the number of vertices
   /// received so far.
   void add_vertex(std::size_t i, const Point_3& p, const Vector_3& n) {
@@ -123,6 +141,8 @@ public:
       v.n = unit({CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())});
       slot_of_.emplace(i, s);
       ++number_of_vertices_;
+      if (relocate_)
+        return; // passed on once processed
     }
     next_.add_vertex(i, p, n);
   }
@@ -198,6 +218,8 @@ public:
   /// @{
   /// number of edge flips performed so far
   std::size_t number_of_flips() const { return number_of_flips_; }
+  /// number of vertices relocated so far
+  std::size_t number_of_relocations() const { return number_of_relocations_; }
   /// number of triangles held in the band now
   std::size_t band_size() const { return band_size_; }
   /// largest number of triangles held in the band at once
@@ -216,6 +238,8 @@ private:
     boost::container::small_vector<Index, 8> tris; // triangles in the band
     boost::container::small_vector<Index, 8> nbrs; // adjacent vertices (band or emitted edges)
     Index unfinalized_neighbors = 0;
+    std::size_t out = 0; // index given to `next`
+    unsigned queued = 0; // stamp of the flip work list
     bool finalized = false;
     bool processed = false;
   };
@@ -320,9 +344,17 @@ private:
     if (vertices_[s].processed)
       return;
     created_.clear();
-    flip_around(s);
+    vertices_[s].processed = true;
+    flip_from(s);
+    if (relocate_ && relocate(s))
+      flip_from(s);
     Vertex& w = vertices_[s];
-    w.processed = true;
+    if (relocate_) {
+      w.out = number_forwarded_++;
+      next_.add_vertex(w.out, Point_3(w.p[0], w.p[1], w.p[2]), Vector_3(w.n[0], w.n[1], w.n[2]));
+    } else {
+      w.out = w.id;
+    }
     if (w.tris.empty()) {
       release(s);
       return;
@@ -333,6 +365,94 @@ private:
       try_emit(t);
   }
 
+  // Greedy flips around `s`, then around every processed vertex whose umbrella they changed
+  // (the flips around one vertex change the umbrellas of its neighbors, which may then admit
+  // improving flips of their own). Every flip raises the smallest angle of the pair of triangles
+  // it replaces by the margin, so this terminates; the cap is a safeguard.
+  void flip_from(Index s) {
+    ++stamp_;
+    work_.clear();
+    work_.push_back(s);
+    vertices_[s].queued = stamp_;
+    for (std::size_t k = 0; k < work_.size() && k < 64; ++k)
+      flip_around(work_[k]);
+  }
+  void enqueue(Index v) {
+    Vertex& x = vertices_[v];
+    if (x.processed && x.queued != stamp_) {
+      x.queued = stamp_;
+      work_.push_back(v);
+    }
+  }
+
+  // Moves the interior vertex `s` (whose umbrella is final) towards the centroid of its ring,
+  // projected onto the surface, if that raises the smallest angle of the umbrella.
+  bool relocate(Index s) {
+    Vertex& w = vertices_[s];
+    const std::size_t m = w.tris.size();
+    if (m < 3)
+      return false;
+    double old_q = 1;
+    for (Index t : w.tris)
+      old_q = (std::min)(old_q, triangles_[t].quality);
+    if (!(old_q < relocation_threshold))
+      return false;
+    // closed umbrella: every `next` is the `prev` of exactly one other corner
+    umbrella_.clear();
+    for (Index t : w.tris) {
+      const auto& v = triangles_[t].v;
+      const int c = v[0] == s ? 0 : v[1] == s ? 1 : 2;
+      umbrella_.push_back(Corner{t, v[(c + 1) % 3], v[(c + 2) % 3]});
+    }
+    Vec c{0, 0, 0};
+    for (const Corner& k : umbrella_) {
+      std::size_t matches = 0;
+      for (const Corner& l : umbrella_)
+        if (l.prev == k.next)
+          ++matches;
+      if (matches != 1)
+        return false; // border or non-manifold vertex: stays
+      const Vec& q = vertices_[k.next].p;
+      c = {c[0] + q[0], c[1] + q[1], c[2] + q[2]};
+    }
+    c = {c[0] / m, c[1] / m, c[2] / m};
+    const Vec p0 = w.p, n0 = w.n;
+    const double old_angle = angle_of_quality(old_q);
+    for (double step : {1.0, 0.5, 0.25}) {
+      const Vec target{p0[0] + step * (c[0] - p0[0]), p0[1] + step * (c[1] - p0[1]),
+                       p0[2] + step * (c[2] - p0[2])};
+      Vec q, n;
+      if (!project_(target, q, n))
+        continue;
+      n = unit(n);
+      if (!(dot(n, n) > 0) || !(dot(n, n0) > cos_max_normal_angle_))
+        continue;
+      double new_q = 1;
+      bool ok = true;
+      for (const Corner& k : umbrella_) {
+        const Vec& a = vertices_[k.next].p;
+        const Vec& b = vertices_[k.prev].p;
+        const Vec mo = normal(p0, a, b), mn = normal(q, a, b);
+        if (!(dot(mn, mo) > 0) || !(dot(mn, n) > cos_max_normal_angle_) ||
+            !(dot(mn, vertices_[k.next].n) > cos_max_normal_angle_) ||
+            !(dot(mn, vertices_[k.prev].n) > cos_max_normal_angle_)) {
+          ok = false;
+          break;
+        }
+        new_q = (std::min)(new_q, min_angle_quality(q, a, b));
+      }
+      if (!ok || !(angle_of_quality(new_q) > old_angle + angle_margin))
+        continue;
+      w.p = q;
+      w.n = n;
+      for (const Corner& k : umbrella_)
+        triangles_[k.t].quality = min_angle_quality(q, vertices_[k.next].p, vertices_[k.prev].p);
+      ++number_of_relocations_;
+      return true;
+    }
+    return false;
+  }
+
   void try_emit(Index t) {
     Triangle& tr = triangles_[t];
     if (!tr.alive)
@@ -341,7 +461,7 @@ private:
     for (int c = 0; c < 3; ++c)
       if (!vertices_[s[c]].processed)
         return;
-    next_.add_triangle(vertices_[s[0]].id, vertices_[s[1]].id, vertices_[s[2]].id);
+    next_.add_triangle(vertices_[s[0]].out, vertices_[s[1]].out, vertices_[s[2]].out);
     tr.alive = false;
     free_triangles_.push_back(t);
     --band_size_;
@@ -356,7 +476,7 @@ private:
   void release(Index s) {
     Vertex& v = vertices_[s];
     CGAL_assertion(v.processed && v.tris.empty());
-    next_.finalize_vertex(v.id);
+    next_.finalize_vertex(v.out);
     for (Index u : v.nbrs)
       erase_value(vertices_[u].nbrs, s);
     slot_of_.erase(v.id);
@@ -467,11 +587,16 @@ private:
     erase_value(vertices_[c.x].nbrs, w);
     vertices_[c.a].nbrs.push_back(c.b);
     vertices_[c.b].nbrs.push_back(c.a);
-    created_.push_back(c.t2); // the triangle opposite w, which does not contain w
+    created_.push_back(c.t1);
+    created_.push_back(c.t2);
+    enqueue(c.x);
+    enqueue(c.a);
+    enqueue(c.b);
     ++number_of_flips_;
   }
 
   static constexpr double angle_margin = 1e-3;
+  static constexpr double relocation_threshold = 0.25; // sin^2(30 degrees)
 
   NextOutput& next_;
   bool enabled_;
@@ -481,7 +606,12 @@ private:
   std::vector<Index> free_vertices_;
   std::vector<Triangle> triangles_;
   std::vector<Index> free_triangles_;
-  std::vector<Index> ready_, scratch_, created_;
+  std::vector<Index> ready_, scratch_, created_, work_;
+  unsigned stamp_ = 0;
+  Projection project_;
+  bool relocate_ = false;
+  std::size_t number_forwarded_ = 0;
+  std::size_t number_of_relocations_ = 0;
   std::vector<Corner> umbrella_;
   std::size_t number_of_vertices_ = 0;
   std::size_t number_of_flips_ = 0;

@@ -32,6 +32,7 @@ struct Meshing_statistics {
   std::size_t samples = 0;                ///< guidance-field samples before trimming
   std::size_t samples_trimmed = 0;        ///< guidance-field samples left after trimming
   std::size_t flips = 0;                  ///< edge flips performed by the flip band
+  std::size_t relocations = 0;            ///< vertices moved by the flip band
   double max_free_edge_ratio = 1;         ///< max longest/shortest edge over free triangles
   double max_edge_length = 0;             ///< e_max of eq. 4.14
   double error_bound = 0;                 ///< a-priori Hausdorff bound e_max * xi(rho) (eq. 4.14)

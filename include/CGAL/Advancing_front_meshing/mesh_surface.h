@@ -160,6 +160,14 @@ inline void check_parameters(double rho, double eta, double lmin, double lmax, i
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{true}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_relocation}
+///     \cgalParamDescription{whether the band also moves the interior vertices of poor
+///       umbrellas (smallest angle below 30 degrees) towards the centroid of their neighbors,
+///       projected back onto the surface with `project()`, when that raises the smallest angle
+///       (see `Edge_flip_band`); only with `edge_flips`}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{true}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{trim_guidance_field}
 ///     \cgalParamDescription{whether dominated guidance-field samples are removed (this never
 ///       changes the field, only its cost)}
@@ -211,6 +219,8 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   const double lmax = choose_parameter(get_parameter(np, internal_np::maximum_edge_length_v),
                                        std::numeric_limits<double>::infinity());
   const bool flips = choose_parameter(get_parameter(np, internal_np::edge_flips_v), true);
+  const bool relocation =
+      choose_parameter(get_parameter(np, internal_np::vertex_relocation_v), true);
   const bool trim = choose_parameter(get_parameter(np, internal_np::trim_guidance_field_v), true);
   const int fit = choose_parameter(get_parameter(np, internal_np::boundary_fit_size_v), 3);
   const double area = choose_parameter(get_parameter(np, internal_np::working_area_v), 0.);
@@ -280,7 +290,21 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   visitor.start_phase(Phase::TRIANGULATION);
   t0 = std::chrono::steady_clock::now();
   typedef Edge_flip_band<OutputController, K> Band;
-  Band band(output, flips);
+  Band band = (flips && relocation)
+                  ? Band(output,
+                         [&surface](const std::array<double, 3>& p, std::array<double, 3>& q,
+                                    std::array<double, 3>& n) {
+                           typename K::Point_3 pq;
+                           typename K::Vector_3 pn;
+                           if (!surface.project(typename K::Point_3(p[0], p[1], p[2]), pq, pn))
+                             return false;
+                           q = {CGAL::to_double(pq.x()), CGAL::to_double(pq.y()),
+                                CGAL::to_double(pq.z())};
+                           n = {CGAL::to_double(pn.x()), CGAL::to_double(pn.y()),
+                                CGAL::to_double(pn.z())};
+                           return true;
+                         })
+                  : Band(output, flips);
   internal::Timed_output<Band> timed{band};
   internal::Triangulator_options opt;
   opt.rho = rho;
@@ -308,6 +332,7 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   stats.max_free_edge_ratio = ts.max_free_edge_ratio;
   stats.max_edge_length = ts.max_edge_length;
   stats.flips = band.number_of_flips();
+  stats.relocations = band.number_of_relocations();
   stats.time_flips = timed.seconds;
   stats.time_triangulation = t_tri - timed.seconds;
   visitor.end_phase(Phase::TRIANGULATION, stats.time_triangulation);

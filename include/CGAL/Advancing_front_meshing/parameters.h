@@ -22,6 +22,7 @@
   X(maximum_edge_length_t, maximum_edge_length_v, maximum_edge_length)                             \
   X(curvature_ring_size_t, curvature_ring_size_v, curvature_ring_size)                             \
   X(edge_flips_t, edge_flips_v, edge_flips)                                                        \
+  X(vertex_relocation_t, vertex_relocation_v, vertex_relocation)                                   \
   X(trim_guidance_field_t, trim_guidance_field_v, trim_guidance_field)                             \
   X(boundary_fit_size_t, boundary_fit_size_v, boundary_fit_size)                                   \
   X(working_area_t, working_area_v, working_area)                                                  \

@@ -51,7 +51,7 @@ namespace Advancing_front_meshing {
 /// \cgalNamedParamsEnd
 ///
 /// \returns the statistics of the run; `error_bound` is e_max * xi(rho) with e_max the
-///   longest edge of `out` (eq. 4.13-4.14).
+///   longest edge built by the fronts or of `out` (eq. 4.13-4.14).
 /// \throws Meshing_error on invalid input or parameters, or if meshing fails.
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
@@ -91,9 +91,10 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
   stats.time_curvature = t_curv;
   stats.time_total += t_curv;
 
-  // e_max of the final mesh (flips may change it)
+  // e_max: the longest edge built by the fronts or left by the band (flips and relocations
+  // may lengthen or shorten edges); the bound of eq. 4.14 uses the larger
   auto vpm = get(CGAL::vertex_point, out);
-  double emax = 0;
+  double emax = stats.max_edge_length;
   for (auto e : edges(out)) {
     const auto h = halfedge(e, out);
     emax = (std::max)(emax, std::sqrt(CGAL::to_double(CGAL::squared_distance(
