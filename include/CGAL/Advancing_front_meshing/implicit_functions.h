@@ -5,17 +5,23 @@
 #ifndef CGAL_ADVANCING_FRONT_MESHING_IMPLICIT_FUNCTIONS_H
 #define CGAL_ADVANCING_FRONT_MESHING_IMPLICIT_FUNCTIONS_H
 
+#include <CGAL/Advancing_front_meshing/Implicit_function.h>
+#include <CGAL/Advancing_front_meshing/Meshing_error.h>
+
 #include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 
 namespace CGAL {
 namespace Advancing_front_meshing {
 
 /// \ingroup PkgAdvancingFrontMeshingRef
-/// \brief Built-in implicit functions with known topology, for tests, examples and benchmarks.
+/// \brief Built-in implicit functions with known topology, for tests, examples and benchmarks,
+/// and `Builtin_field`, which selects one by name at run time.
 ///
 /// Each is a functor usable with `Implicit_function` (a templated call operator written with
 /// `+`, `-`, `*` only) and carries its name, a description, the domain box, the suggested root
@@ -184,6 +190,117 @@ bool visit_function(const std::string& name, Visitor&& v) {
   });
   return found;
 }
+
+/*!
+\ingroup PkgAdvancingFrontMeshingRef
+\brief A model of `IsosurfaceField`: the `Implicit_function` of one of the built-in functions,
+chosen at run time by its name, behind a virtual interface (so that the mesher is compiled once
+for all of them), with the function's isovalue, side of the inside and expected topology.
+
+Copies share the function (cheap).
+
+\tparam GeomTraits a model of `Kernel` with `FT` convertible to `double`
+
+\cgalModels `IsosurfaceField`
+*/
+template <class GeomTraits = CGAL::Epick>
+class Builtin_field {
+public:
+  /// \name Types
+  /// @{
+  typedef GeomTraits Geom_traits;           ///< the geometric traits
+  typedef CGAL::Interval_nt_advanced Interval; ///< the interval type
+  /// @}
+
+  /// \name Creation
+  /// @{
+  /// the built-in function `f` (one of the types above)
+  template <class Function>
+  explicit Builtin_field(const Function& f) : p_(std::make_shared<Model<Function>>(f)) {}
+  /// the built-in function called `name`
+  /// \throws Meshing_error with `Error_code::INVALID_PARAMETER` if there is none
+  explicit Builtin_field(const std::string& name) {
+    visit_function(name, [this](const auto& f) {
+      p_ = std::make_shared<Model<std::decay_t<decltype(f)>>>(f);
+    });
+    if (!p_)
+      throw Meshing_error(Error_code::INVALID_PARAMETER, "unknown implicit function '" + name + "'");
+  }
+  /// @}
+
+  /// \name The function
+  /// @{
+  const char* name() const { return p_->name(); }                     ///< its name
+  const char* description() const { return p_->description(); }       ///< its description
+  double isovalue() const { return p_->isovalue(); }                  ///< its isovalue
+  bool positive_inside() const { return p_->positive_inside(); }      ///< whether f > a is inside
+  Expected_topology topology() const { return p_->topology(); }       ///< the expected topology
+  /// @}
+
+  /// \name IsosurfaceField
+  /// @{
+  CGAL::Bbox_3 domain() const { return p_->domain(); }
+  std::array<std::size_t, 3> root_cells() const { return p_->root_cells(); }
+  double value(const std::array<double, 3>& p) const { return p_->value(p); }
+  void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& g,
+                std::array<double, 6>& h) const {
+    p_->evaluate(p, f, g, h);
+  }
+  Interval bound_value(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell) const {
+    return p_->bound_value(box, cell);
+  }
+  void bound(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell, Interval& F,
+             std::array<Interval, 3>& G, std::array<Interval, 6>& H) const {
+    p_->bound(box, cell, F, G, H);
+  }
+  /// @}
+
+private:
+  struct Base {
+    virtual ~Base() {}
+    virtual const char* name() const = 0;
+    virtual const char* description() const = 0;
+    virtual double isovalue() const = 0;
+    virtual bool positive_inside() const = 0;
+    virtual Expected_topology topology() const = 0;
+    virtual CGAL::Bbox_3 domain() const = 0;
+    virtual std::array<std::size_t, 3> root_cells() const = 0;
+    virtual double value(const std::array<double, 3>& p) const = 0;
+    virtual void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& g,
+                          std::array<double, 6>& h) const = 0;
+    virtual Interval bound_value(const CGAL::Bbox_3& box,
+                                 const std::array<std::size_t, 3>& cell) const = 0;
+    virtual void bound(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell,
+                       Interval& F, std::array<Interval, 3>& G,
+                       std::array<Interval, 6>& H) const = 0;
+  };
+  template <class Function>
+  struct Model : Base {
+    explicit Model(const Function& f) : field(f, Function::domain(), Function::root_cells()) {}
+    const char* name() const override { return Function::name(); }
+    const char* description() const override { return Function::description(); }
+    double isovalue() const override { return Function::isovalue(); }
+    bool positive_inside() const override { return Function::positive_inside(); }
+    Expected_topology topology() const override { return Function::topology(); }
+    CGAL::Bbox_3 domain() const override { return field.domain(); }
+    std::array<std::size_t, 3> root_cells() const override { return field.root_cells(); }
+    double value(const std::array<double, 3>& p) const override { return field.value(p); }
+    void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& g,
+                  std::array<double, 6>& h) const override {
+      field.evaluate(p, f, g, h);
+    }
+    Interval bound_value(const CGAL::Bbox_3& box,
+                         const std::array<std::size_t, 3>& cell) const override {
+      return field.bound_value(box, cell);
+    }
+    void bound(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell, Interval& F,
+               std::array<Interval, 3>& G, std::array<Interval, 6>& H) const override {
+      field.bound(box, cell, F, G, H);
+    }
+    Implicit_function<Function, GeomTraits> field;
+  };
+  std::shared_ptr<const Base> p_;
+};
 
 } // namespace implicit_functions
 } // namespace Advancing_front_meshing
