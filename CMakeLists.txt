@@ -51,12 +51,19 @@ if(TARGET CGAL::TBB_support)
   message(STATUS "Advancing_front_meshing: TBB found (CGAL_LINKED_WITH_TBB)")
 endif()
 
-# Reserved for the second package (inter-surface mapping); not implemented yet.
+# The second package (inter-surface mapping).
 add_library(Surface_mesh_cross_parameterization INTERFACE)
 add_library(CGAL::Surface_mesh_cross_parameterization ALIAS Surface_mesh_cross_parameterization)
 target_include_directories(Surface_mesh_cross_parameterization INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(Surface_mesh_cross_parameterization INTERFACE CGAL::CGAL)
+if(TARGET CGAL::Eigen3_support)
+  target_link_libraries(Surface_mesh_cross_parameterization INTERFACE CGAL::Eigen3_support)
+endif()
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(Surface_mesh_cross_parameterization INTERFACE CGAL::TBB_support)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # Install: the headers (the INTERFACE targets only carry the include directory; users of an
@@ -69,9 +76,15 @@ install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
 # Examples, tests, benchmarks
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(examples/Advancing_front_meshing)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/Surface_mesh_cross_parameterization/CMakeLists.txt)
+  add_subdirectory(examples/Surface_mesh_cross_parameterization)
+endif()
 
 if(BUILD_TESTING)
   add_subdirectory(test/Advancing_front_meshing)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/Surface_mesh_cross_parameterization/CMakeLists.txt)
+    add_subdirectory(test/Surface_mesh_cross_parameterization)
+  endif()
 endif()
 
 option(AFM_BUILD_BENCHMARKS "Build the programs in benchmark/Advancing_front_meshing" OFF)
