@@ -45,10 +45,14 @@ public:
     const double cs = cell_size(k);
     const std::uint64_t key =
         cell_key(coord(mid[0], 0, cs), coord(mid[1], 1, cs), coord(mid[2], 2, cs));
+    const long cx = coord(mid[0], 0, cs), cy = coord(mid[1], 1, cs), cz = coord(mid[2], 2, cs);
     std::uint32_t& slot = cells_[k].find_or_insert(key, static_cast<std::uint32_t>(items_.size()));
     if (slot == items_.size())
-      items_.emplace_back();
-    items_[slot].push_back(Item{id, stamp});
+      items_.push_back(Cell{{{cx, cy, cz}}, false, {}});
+    Cell& cell = items_[slot];
+    if (cell.c[0] != cx || cell.c[1] != cy || cell.c[2] != cz)
+      cell.mixed = true; // two cells with the same hash share the slot
+    cell.items.push_back(Item{id, stamp});
     ++level_count_[k];
   }
 
@@ -79,8 +83,13 @@ public:
       const double ncells =
           double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
       if (ncells > double(level.size())) {
-        // the ball covers more cells than the level holds: scan the level instead
-        level.for_each([&](std::uint32_t slot) { visit(items_[slot]); });
+        // the box covers more cells than the level holds: scan the level's cells instead
+        level.for_each([&](std::uint32_t slot) {
+          const Cell& cell = items_[slot];
+          if (cell.mixed || (cell.c[0] >= lo[0] && cell.c[0] <= hi[0] && cell.c[1] >= lo[1] &&
+                             cell.c[1] <= hi[1] && cell.c[2] >= lo[2] && cell.c[2] <= hi[2]))
+            visit(items_[slot].items);
+        });
         continue;
       }
       for (long x = lo[0]; x <= hi[0]; ++x)
@@ -88,7 +97,7 @@ public:
           for (long z = lo[2]; z <= hi[2]; ++z) {
             const std::uint32_t slot = level.find(cell_key(x, y, z));
             if (slot != Cell_map::none)
-              visit(items_[slot]);
+              visit(items_[slot].items);
           }
     }
   }
@@ -189,7 +198,12 @@ private:
   double unit_;
   std::array<double, 3> origin_{{0, 0, 0}};
   std::array<Cell_map, kLevels> cells_;
-  std::vector<std::vector<Item>> items_; // the items of each occupied cell
+  struct Cell {
+    std::array<long, 3> c; // cell coordinates (the table holds only their hash)
+    bool mixed;            // a hash collision put items of another cell here too
+    std::vector<Item> items;
+  };
+  std::vector<Cell> items_; // the occupied cells
   std::array<long, kLevels> level_count_;
 };
 
