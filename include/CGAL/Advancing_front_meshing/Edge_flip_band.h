@@ -535,7 +535,13 @@ private:
     // normal consistency: the new triangles (w, b, a) and (b, x, a)
     const Vec o1 = normal(pw, px, pa), o2 = normal(px, pw, pb);
     const Vec m1 = normal(pw, pb, pa), m2 = normal(pb, px, pa);
-    const bool o1_ok = dot(o1, o1) > 0, o2_ok = dot(o2, o2) > 0; // old ones may be degenerate
+    // an old triangle that is degenerate, or folded against its vertex normals (a flat
+    // triangle of a forced closing), is no orientation reference: the flip may repair it
+    auto reference = [&](const Vec& o, const Vec& p, const Vec& q, const Vec& r) {
+      return dot(o, o) > 0 && dot(o, p) > 0 && dot(o, q) > 0 && dot(o, r) > 0;
+    };
+    const bool o1_ok = reference(o1, vertices_[w].n, vertices_[x].n, vertices_[a].n),
+               o2_ok = reference(o2, vertices_[x].n, vertices_[w].n, vertices_[b].n);
     if ((o1_ok && (dot(m1, o1) <= 0 || dot(m2, o1) <= 0)) ||
         (o2_ok && (dot(m1, o2) <= 0 || dot(m2, o2) <= 0)))
       return false;

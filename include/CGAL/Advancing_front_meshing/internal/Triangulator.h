@@ -41,6 +41,7 @@ struct Triangulator_options {
   double vertex_clearance = 0.55;
   double edge_clearance = 0.45;
   double new_edge_clearance = 0.3;
+  double connection_clearance = 0.1; // front vertices to the new edges of a connection (x g)
   // and when it comes closer than this to any output vertex (the meshed region)
   double interior_clearance = 0.5;
   // fronts this small whose vertices are all within `fill_radius` * g of their centroid are
@@ -640,6 +641,12 @@ private:
     grid_.query(c, Rq, alive_edge(), [&](int f) { candidates_.push_back(f); });
     std::array<double, 6> tb = bbox_of(P[0], P[1], P[2]);
     const int new_corner = (vid[0] < 0) ? 0 : (vid[1] < 0) ? 1 : (vid[2] < 0) ? 2 : -1;
+    // the new edges of a connection triangle (between existing vertices not yet joined)
+    bool new_edge[3] = {false, false, false};
+    if (new_corner < 0)
+      for (int i = 0; i < 3; ++i)
+        new_edge[i] = !adjacent(vid[i], vid[(i + 1) % 3]);
+    const double connection_clearance = opt_.connection_clearance * fence_scale_ * gbar;
     for (int f : candidates_) {
       const FE& e = fes_[f];
       if (e.front == skip_front)
@@ -669,6 +676,13 @@ private:
                 seg_dist(U.p, p, P[i]) < opt_.new_edge_clearance * clearance * gbar)
               return false;
       }
+      // a new edge of a connection must not pass (almost) through a front vertex: the fences
+      // of its two front edges meet at the vertex, and a segment through the gap between them
+      // leaves a front pinched at a point, which no triangulation can close
+      if (new_corner < 0 && shared_u < 0)
+        for (int i = 0; i < 3; ++i)
+          if (new_edge[i] && seg_dist(U.p, P[i], P[(i + 1) % 3]) < connection_clearance)
+            return false;
       const double hu = fence_height(u), hw = fence_height(w);
       const Point_3 f0 = U.p - hu * U.n, f1 = W.p - hw * W.n, f2 = W.p + hw * W.n,
                     f3 = U.p + hu * U.n;
@@ -1085,6 +1099,14 @@ private:
     ++stats_.connection_triangles;
     ++ops_;
     const int front = fes_[fa].front;
+    if (fronts_[front].size == 3 && fv == fes_[fb].next) { // the front is this triangle
+      fronts_[front].alive = false;
+      fronts_[front].size = 0;
+      kill_fe(fa);
+      kill_fe(fb);
+      kill_fe(fv);
+      return;
+    }
     if (fv == fes_[fb].next) { // ear at b: a -> b -> v  becomes  a -> v
       clip_ear(fa, fb, fv, tn);
       return;
@@ -1343,6 +1365,67 @@ private:
       for (int j = i + 1; j < N; ++j)
         if (fes_[ring[i]].v == fes_[ring[j]].v)
           pinched = true;
+    // First choice: the max-min-quality triangulation of the front (a crumpled front whose
+    // projection is not simple has one too) whose triangles all face like the normals at their
+    // corners, create no existing edge and meet no output triangle; it ignores only the fences.
+    if (!pinched && N <= 24) {
+      auto P = [&](int i) -> const Point_3& { return verts_[fes_[ring[i]].v].p; };
+      auto V = [&](int i) { return fes_[ring[i]].v; };
+      auto new_edge_ok = [&](int a, int b) {
+        return (b - a == 1) || (a == 0 && b == N - 1) || !adjacent(V(a), V(b));
+      };
+      std::vector<int>& arg = dp_arg_;
+      const double best = polygon_dp(
+          N, [&](int i, int k, int j) { return quality(P(i), P(k), P(j)); },
+          [&](int i, int k, int j) {
+            if (!new_edge_ok(i, k) || !new_edge_ok(k, j) || !new_edge_ok(i, j))
+              return false;
+            const Vector_3 nt = CGAL::cross_product(P(k) - P(i), P(j) - P(i));
+            for (int c : {i, k, j})
+              if (!(CGAL::to_double(nt * verts_[V(c)].n) > 0))
+                return false;
+            return !meets_output({{P(i), P(k), P(j)}}, {{V(i), V(k), V(j)}});
+          },
+          arg);
+      if (best > 0) {
+        emit_dp(N, arg, [&](int i, int k, int j) {
+          emit_triangle(V(i), V(k), V(j));
+          ++stats_.forced_triangles;
+        });
+        close_front(front, ring);
+        return true;
+      }
+      // A front vertex lying on another edge of the same front (a pinch at a point, left by
+      // a step that passed through the gap between the fences of two front edges) admits no
+      // triangulation without a fold. Split the front there with the flat triangle on that
+      // edge and close the two parts; the flip band can then remove the flat triangle.
+      int best_e = -1, best_x = -1;
+      double best_d = std::numeric_limits<double>::max();
+      for (int e = 0; e < N && N >= 4; ++e) {
+        const int b = (e + 1) % N;
+        const double lim = 0.1 * 0.5 * (verts_[V(e)].g + verts_[V(b)].g);
+        for (int x = 0; x < N; ++x) {
+          if (x == e || x == b || V(x) == V(e) || V(x) == V(b))
+            continue;
+          const double d = seg_dist(P(x), P(e), P(b));
+          const bool ear = x == (b + 1) % N || x == (e + N - 1) % N;
+          if (d < lim && d < best_d &&
+              (ear || (!adjacent(V(x), V(e)) && !adjacent(V(x), V(b))))) {
+            best_d = d;
+            best_e = e;
+            best_x = x;
+          }
+        }
+      }
+      if (best_e >= 0) {
+        do_connect(ring[best_e], ring[best_x]);
+        ++stats_.forced_triangles;
+        const int f1 = fes_[ring[best_e]].front, f2 = fes_[ring[best_x]].front;
+        const bool ok1 = force_close(f1);
+        const bool ok2 = f2 == f1 || force_close(f2);
+        return ok1 && ok2;
+      }
+    }
     if (!pinched && N >= 5) {
       double cx = 0, cy = 0, cz = 0;
       for (int e : ring) {
