@@ -1,0 +1,658 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+//
+// mesh_implicit FUNCTION OUTPUT [options]: meshes a built-in implicit function with the
+// advancing-front mesher.
+//
+// FUNCTION is one of the functions of <CGAL/Advancing_front_meshing/implicit_functions.h>
+// (--list prints them). The level set is meshed directly with
+// CGAL::Advancing_front_meshing::mesh_isosurface() (or, with --stream, streamed to a .sma file
+// while the triangles are created); progress goes to standard error and the run ends with one
+// line of key=value statistics on standard output. Any error gives one line
+// "mesh_implicit: error: ..." on standard error and a non-zero exit code; the output is written
+// to a temporary file renamed only on success.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <CGAL/Advancing_front_meshing/Guidance_field.h>
+#include <CGAL/Advancing_front_meshing/Isosurface_surface.h>
+#include <CGAL/Advancing_front_meshing/Mesh_quality.h>
+#include <CGAL/Advancing_front_meshing/Meshing_error.h>
+#include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
+#include <CGAL/Advancing_front_meshing/Sma_stream_output.h>
+#include <CGAL/Advancing_front_meshing/implicit_functions.h>
+#include <CGAL/Advancing_front_meshing/mesh_isosurface.h>
+#include <CGAL/Advancing_front_meshing/mesh_surface.h>
+#include <CGAL/Advancing_front_meshing/parameters.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#ifdef _WIN32
+#include <io.h>
+#include <process.h>
+#define AFM_ISATTY(fd) _isatty(fd)
+#define AFM_GETPID() _getpid()
+#else
+#include <unistd.h>
+#define AFM_ISATTY(fd) isatty(fd)
+#define AFM_GETPID() getpid()
+#endif
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+
+namespace AFM = CGAL::Advancing_front_meshing;
+namespace P = CGAL::Advancing_front_meshing::parameters;
+namespace IF = CGAL::Advancing_front_meshing::implicit_functions;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+const char* tool = "mesh_implicit";
+
+// ----------------------------------------------------------------------------------------------
+// Errors
+// ----------------------------------------------------------------------------------------------
+
+// An error of the caller: bad option or parameter (exit code 2).
+struct Usage_error {
+  std::string message;
+};
+// Any other error: no surface, failed meshing, I/O (exit code 1).
+struct Run_error {
+  std::string message;
+};
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r' || c == '\t')
+      c = ' ';
+  std::string out;
+  for (char c : s)
+    if (!(c == ' ' && !out.empty() && out.back() == ' '))
+      out += c;
+  while (!out.empty() && out.back() == ' ')
+    out.pop_back();
+  return out;
+}
+
+const char* usage_text =
+    "usage: mesh_implicit FUNCTION OUTPUT [options]\n"
+    "       mesh_implicit --list\n"
+    "\n"
+    "Meshes the level set of the built-in implicit function FUNCTION (see --list) directly\n"
+    "with the advancing-front mesher of CGAL::Advancing_front_meshing (certified curvature\n"
+    "sampling, isotopic boundaries, edge-length preserving projection) and writes the result to\n"
+    "OUTPUT (.off, .obj, .ply; .sma with --stream). Ends with one line of statistics:\n"
+    "  faces= vertices= time_s= samples= samples_trimmed= min_angle_deg= q_min= q_median=\n"
+    "  error_bound_pct= q_p05= cells= leaves= uncertified= boundary_loops= seeds=\n"
+    "  time_sampling_s= time_boundaries_s= time_seeds_s= time_guidance_field_s=\n"
+    "  time_trimming_s= time_triangulation_s= time_flips_s= time_total_s= max_distance=\n"
+    "(q = 2 inradius/circumradius; error_bound_pct = a-priori Hausdorff bound in percent of the\n"
+    "output's bounding-box diagonal; cells = root cells the surface may cross; leaves and\n"
+    "uncertified = leaves of the certified octree; max_distance = largest |f - a| / |grad f|\n"
+    "over the output vertices, divided by the bounding-box diagonal).\n"
+    "\n"
+    "options:\n"
+    "  --list          list the built-in functions (name, expected topology, description)\n"
+    "  --rho R         angle subtended by an ideal edge on the osculating circle, in (0, 2pi/3]\n"
+    "                  (default 0.5); smaller gives smaller triangles and a smaller error\n"
+    "  --eta E         maximum ratio of adjacent edge lengths, in (1, 2) (default 1.2)\n"
+    "  --isovalue A    mesh the level set f = A instead of the function's own isovalue\n"
+    "  --depth D       maximum depth of the certified octree per root cell, integer in [0, 30]\n"
+    "                  (default 10)\n"
+    "  --no-flips      do not improve the worst triangles by edge flips behind the fronts\n"
+    "  --stream        stream the triangles to OUTPUT (.sma, Isenburg-Lindstrom streaming mesh)\n"
+    "                  while they are created instead of building the mesh in memory\n"
+    "  --min-edge L    minimum edge length (>= 0)\n"
+    "  --max-edge L    maximum edge length (>= 0)\n"
+    "  --quiet         no progress on standard error\n"
+    "  -h, --help      print this help and exit\n"
+    "\n"
+    "exit codes: 0 success, 1 no surface or meshing failure, 2 bad command line\n";
+
+// ----------------------------------------------------------------------------------------------
+// Command line
+// ----------------------------------------------------------------------------------------------
+
+struct Options {
+  std::string function, output;
+  double rho = 0.5;
+  double eta = 1.2;
+  bool flips = true;
+  bool stream = false;
+  bool quiet = false;
+  bool list = false;
+  bool has_min_edge = false, has_max_edge = false, has_isovalue = false;
+  double min_edge = 0, max_edge = 0, isovalue = 0;
+  int depth = 10;
+};
+
+double parse_number(const std::string& option, const char* text) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw Usage_error{option + " expects a finite number, got '" + text + "'"};
+  return v;
+}
+
+std::string lower_extension(const std::string& path) {
+  const std::size_t slash = path.find_last_of("/\\");
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return "";
+  std::string ext = path.substr(dot);
+  for (char& c : ext)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+std::string function_names() {
+  std::string s;
+  IF::for_each_function([&s](const auto& f) {
+    if (!s.empty())
+      s += ", ";
+    s += f.name();
+  });
+  return s;
+}
+
+// Returns false if --help was asked for.
+bool parse_command_line(int argc, char** argv, Options& opt) {
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc)
+        throw Usage_error{a + " expects a value"};
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      return false;
+    } else if (a == "--list") {
+      opt.list = true;
+    } else if (a == "--rho") {
+      opt.rho = parse_number(a, value());
+    } else if (a == "--eta") {
+      opt.eta = parse_number(a, value());
+    } else if (a == "--isovalue") {
+      opt.isovalue = parse_number(a, value());
+      opt.has_isovalue = true;
+    } else if (a == "--depth") {
+      const std::string text = value();
+      const double v = parse_number(a, text.c_str());
+      if (v != std::floor(v) || v < 0 || v > 30)
+        throw Usage_error{"--depth must be an integer in [0, 30], got '" + text + "'"};
+      opt.depth = int(v);
+    } else if (a == "--no-flips") {
+      opt.flips = false;
+    } else if (a == "--stream") {
+      opt.stream = true;
+    } else if (a == "--quiet") {
+      opt.quiet = true;
+    } else if (a == "--min-edge") {
+      opt.min_edge = parse_number(a, value());
+      opt.has_min_edge = true;
+    } else if (a == "--max-edge") {
+      opt.max_edge = parse_number(a, value());
+      opt.has_max_edge = true;
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw Usage_error{"unknown option '" + a + "' (see --help)"};
+    } else {
+      positional.push_back(a);
+    }
+  }
+  if (opt.list) {
+    if (!positional.empty())
+      throw Usage_error{"--list takes no file argument"};
+    return true;
+  }
+  if (positional.size() != 2)
+    throw Usage_error{"expected FUNCTION and OUTPUT, got " + std::to_string(positional.size()) +
+                      " argument(s) (see --help)"};
+  opt.function = positional[0];
+  opt.output = positional[1];
+
+  bool known = false;
+  IF::for_each_function([&](const auto& f) { known = known || opt.function == f.name(); });
+  if (!known)
+    throw Usage_error{"unknown function '" + opt.function + "' (one of: " + function_names() + ")"};
+
+  auto str = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  if (!(opt.rho > 0 && opt.rho <= 2 * pi / 3 + 1e-12))
+    throw Usage_error{"--rho must be in (0, 2pi/3] = (0, 2.0944], got " + str(opt.rho)};
+  if (!(opt.eta > 1 && opt.eta < 2))
+    throw Usage_error{"--eta must be in (1, 2), got " + str(opt.eta)};
+  if (opt.has_min_edge && !(opt.min_edge >= 0))
+    throw Usage_error{"--min-edge must be >= 0, got " + str(opt.min_edge)};
+  if (opt.has_max_edge && !(opt.max_edge >= 0))
+    throw Usage_error{"--max-edge must be >= 0, got " + str(opt.max_edge)};
+  if (opt.has_min_edge && opt.has_max_edge && opt.max_edge > 0 && opt.min_edge > opt.max_edge)
+    throw Usage_error{"--min-edge must not exceed --max-edge"};
+
+  const std::string out_ext = lower_extension(opt.output);
+  if (opt.stream) {
+    if (out_ext != ".sma")
+      throw Usage_error{"--stream writes the .sma streaming format: OUTPUT must end in .sma"};
+  } else if (out_ext == ".sma") {
+    throw Usage_error{".sma output needs --stream"};
+  } else if (out_ext != ".off" && out_ext != ".obj" && out_ext != ".ply") {
+    throw Usage_error{"unsupported output format '" + out_ext +
+                      "' (expected .off, .obj, .ply, or .sma with --stream)"};
+  }
+  return true;
+}
+
+// ----------------------------------------------------------------------------------------------
+// Temporary output file: written next to OUTPUT, renamed on success, removed otherwise
+// (also on SIGINT/SIGTERM).
+// ----------------------------------------------------------------------------------------------
+
+char g_temporary_path[4096] = {0};
+
+extern "C" void remove_temporary_and_exit(int sig) {
+  if (g_temporary_path[0] != '\0')
+    std::remove(g_temporary_path);
+  std::_Exit(128 + sig);
+}
+
+class Temporary_output {
+public:
+  explicit Temporary_output(const std::string& final_path) : final_(final_path) {
+    // same directory and extension as the final file (the writers choose the format by it)
+    const std::size_t slash = final_path.find_last_of("/\\");
+    const std::string dir = slash == std::string::npos ? "" : final_path.substr(0, slash + 1);
+    const std::string name = slash == std::string::npos ? final_path : final_path.substr(slash + 1);
+    const std::size_t dot = name.find_last_of('.');
+    const std::string stem = name.substr(0, dot), ext = name.substr(dot);
+    path_ = dir + "." + stem + "." + tool + "-tmp-" + std::to_string(long(AFM_GETPID())) + ext;
+    if (path_.size() < sizeof(g_temporary_path)) {
+      std::strcpy(g_temporary_path, path_.c_str());
+      std::signal(SIGINT, remove_temporary_and_exit);
+      std::signal(SIGTERM, remove_temporary_and_exit);
+    }
+    // fail now, not after meshing, if the directory is missing or not writable
+    std::ofstream probe(path_, std::ios::binary | std::ios::trunc);
+    if (!probe)
+      throw Run_error{"cannot create the output file '" + final_ + "' (" + std::strerror(errno) +
+                      ")"};
+  }
+  ~Temporary_output() {
+    if (!committed_)
+      std::remove(path_.c_str());
+    g_temporary_path[0] = '\0';
+  }
+  Temporary_output(const Temporary_output&) = delete;
+  Temporary_output& operator=(const Temporary_output&) = delete;
+
+  const std::string& path() const { return path_; }
+
+  void commit() {
+    if (std::rename(path_.c_str(), final_.c_str()) != 0)
+      throw Run_error{"cannot rename the temporary output to '" + final_ +
+                      "': " + std::strerror(errno)};
+    committed_ = true;
+    g_temporary_path[0] = '\0';
+  }
+
+private:
+  std::string final_, path_;
+  bool committed_ = false;
+};
+
+// ----------------------------------------------------------------------------------------------
+// Progress on standard error
+// ----------------------------------------------------------------------------------------------
+
+const char* phase_name(AFM::Phase p) {
+  switch (p) {
+  case AFM::Phase::CURVATURE:
+    return "sampling, boundaries and seeds";
+  case AFM::Phase::GUIDANCE_FIELD:
+    return "guidance field";
+  case AFM::Phase::TRIMMING:
+    return "trimming";
+  case AFM::Phase::TRIANGULATION:
+    return "triangulation";
+  case AFM::Phase::FLIPS:
+    return "edge flips";
+  }
+  return "phase";
+}
+
+struct Progress_state {
+  bool enabled = true;
+  bool tty = false;
+  bool line_open = false; // a \r-updated line is on the terminal
+  int last_decile = -1;
+  std::chrono::steady_clock::time_point last_print;
+};
+
+Progress_state g_progress;
+
+// A model of the visitor of Meshing_statistics.h. Copies share the state.
+class Progress_visitor {
+public:
+  explicit Progress_visitor(Progress_state* s) : s_(s) {}
+
+  void start_phase(AFM::Phase p) {
+    if (!s_->enabled)
+      return;
+    if (p == AFM::Phase::TRIANGULATION)
+      s_->last_decile = -1;
+    if (s_->tty) {
+      close_line();
+      std::cerr << tool << ": " << phase_name(p) << "..." << std::flush;
+      s_->line_open = true;
+    }
+  }
+  void end_phase(AFM::Phase p, double seconds) {
+    if (!s_->enabled)
+      return;
+    if (s_->tty)
+      std::cerr << "\r\033[K";
+    s_->line_open = false;
+    std::cerr << tool << ": " << phase_name(p) << " done in " << std::fixed << std::setprecision(3)
+              << seconds << " s" << std::defaultfloat << std::endl;
+  }
+  void progress(std::size_t triangles, double fraction) {
+    if (!s_->enabled)
+      return;
+    if (s_->tty) {
+      const auto now = std::chrono::steady_clock::now();
+      if (s_->line_open && now - s_->last_print < std::chrono::milliseconds(100))
+        return;
+      s_->last_print = now;
+      std::cerr << "\r\033[K" << tool << ": triangulation: " << triangles << " triangles";
+      if (fraction >= 0)
+        std::cerr << " (~" << int(std::min(fraction, 1.0) * 100) << "%)";
+      std::cerr << std::flush;
+      s_->line_open = true;
+    } else if (fraction >= 0) {
+      const int decile = int(std::min(fraction, 1.0) * 10);
+      if (decile > s_->last_decile) {
+        s_->last_decile = decile;
+        std::cerr << tool << ": triangulation: ~" << decile * 10 << "% (" << triangles
+                  << " triangles)" << std::endl;
+      }
+    }
+  }
+  void close_line() {
+    if (s_->line_open) {
+      std::cerr << "\n";
+      s_->line_open = false;
+    }
+  }
+
+private:
+  Progress_state* s_;
+};
+
+// ----------------------------------------------------------------------------------------------
+// Streaming: forwards everything to the .sma writer and accumulates the triangle quality and the
+// distance of the vertices to the level set while the vertices are alive.
+// ----------------------------------------------------------------------------------------------
+
+template <class Next, class Distance>
+class Quality_tap {
+public:
+  Quality_tap(Next& next, const Distance& distance) : next_(next), distance_(distance) {}
+
+  template <class Point, class Vector>
+  void add_vertex(std::size_t i, const Point& p, const Vector& n) {
+    const std::array<double, 3> a = {
+        {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+    live_[i] = a;
+    quality_.add_vertex(Point_3(a[0], a[1], a[2]));
+    max_distance_ = (std::max)(max_distance_, distance_(Point_3(a[0], a[1], a[2])));
+    next_.add_vertex(i, p, n);
+  }
+  void add_triangle(std::size_t i, std::size_t j, std::size_t k) {
+    const Point_3 p = position(i), q = position(j), r = position(k);
+    quality_.add_triangle(p, q, r);
+    quality_.add_edge(std::sqrt(CGAL::squared_distance(p, q)));
+    quality_.add_edge(std::sqrt(CGAL::squared_distance(q, r)));
+    quality_.add_edge(std::sqrt(CGAL::squared_distance(r, p)));
+    next_.add_triangle(i, j, k);
+  }
+  void finalize_vertex(std::size_t i) {
+    next_.finalize_vertex(i);
+    live_.erase(i);
+  }
+  void finish() { next_.finish(); }
+
+  AFM::Quality_report report() const { return quality_.report(); }
+  double max_distance() const { return max_distance_; }
+
+private:
+  Point_3 position(std::size_t i) const {
+    const auto it = live_.find(i);
+    if (it == live_.end())
+      throw AFM::Meshing_error(AFM::Error_code::MESHING_FAILED,
+                               "output stream: a triangle uses vertex " + std::to_string(i) +
+                                   ", which is unknown or already finalized");
+    return Point_3(it->second[0], it->second[1], it->second[2]);
+  }
+
+  Next& next_;
+  const Distance& distance_;
+  std::unordered_map<std::size_t, std::array<double, 3>> live_;
+  AFM::Quality_accumulator quality_;
+  double max_distance_ = 0;
+};
+
+// ----------------------------------------------------------------------------------------------
+// Run
+// ----------------------------------------------------------------------------------------------
+
+struct Result {
+  AFM::Isosurface_statistics stats;
+  AFM::Quality_report quality;
+  double max_distance = 0; // absolute
+  double seconds = 0;
+};
+
+void write_mesh(const Mesh& mesh, const std::string& path, const std::string& ext,
+                const std::string& shown_name) {
+  const bool binary = ext == ".ply";
+  std::ofstream os(path, binary ? std::ios::out | std::ios::binary : std::ios::out);
+  if (!os)
+    throw Run_error{"cannot create the output file '" + shown_name + "'"};
+  CGAL::IO::set_mode(os, binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
+  bool ok = false;
+  if (ext == ".off")
+    ok = CGAL::IO::write_OFF(os, mesh, CGAL::parameters::stream_precision(17));
+  else if (ext == ".obj")
+    ok = CGAL::IO::write_OBJ(os, mesh, CGAL::parameters::stream_precision(17));
+  else if (ext == ".ply")
+    ok = CGAL::IO::write_PLY(os, mesh, CGAL::parameters::use_binary_mode(true));
+  os.flush();
+  if (!ok || !os)
+    throw Run_error{"error while writing '" + shown_name + "'"};
+}
+
+// |f - a| / |grad f| at p
+template <class Field>
+double distance_to_level_set(const Field& f, double a, const Point_3& p) {
+  double v;
+  std::array<double, 3> g;
+  std::array<double, 6> h;
+  f.evaluate({{p.x(), p.y(), p.z()}}, v, g, h);
+  const double n = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  return n > 0 ? std::abs(v - a) / n : std::numeric_limits<double>::infinity();
+}
+
+template <class Field, class NamedParameters>
+Result run(const Options& opt, const Field& field, double isovalue, const NamedParameters& np,
+           Progress_visitor& visitor, const std::string& output_path) {
+  Result result;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto distance = [&](const Point_3& p) { return distance_to_level_set(field, isovalue, p); };
+  if (opt.stream) {
+    std::ofstream os(output_path);
+    if (!os)
+      throw Run_error{"cannot create the output file next to '" + opt.output + "'"};
+    AFM::Sma_stream_output<K> sma(os);
+    Quality_tap<AFM::Sma_stream_output<K>, decltype(distance)> controller(sma, distance);
+    visitor.start_phase(AFM::Phase::CURVATURE);
+    const AFM::Isosurface_surface<Field> surface =
+        AFM::internal::make_isosurface_surface(field, isovalue, np);
+    AFM::internal::fill_isosurface_statistics(surface, result.stats);
+    visitor.end_phase(AFM::Phase::CURVATURE, result.stats.time_curvature);
+    const AFM::Meshing_statistics ms = AFM::mesh_surface(surface, controller, np);
+    static_cast<AFM::Meshing_statistics&>(result.stats) = ms;
+    AFM::internal::fill_isosurface_statistics(surface, result.stats);
+    result.stats.time_total += result.stats.time_curvature;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.quality = controller.report();
+    result.max_distance = controller.max_distance();
+    // as mesh_isosurface() does: e_max of the final triangles (after the flips), times xi(rho)
+    result.stats.error_bound =
+        result.quality.max_edge * CGAL::to_double(AFM::Guidance_field<K>::xi(K::FT(opt.rho)));
+    os.flush();
+    if (!os)
+      throw Run_error{"error while writing '" + opt.output + "'"};
+    os.close();
+  } else {
+    Mesh out;
+    result.stats = AFM::mesh_isosurface(field, isovalue, out, np);
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (out.number_of_faces() == 0)
+      throw Run_error{"meshing produced no triangles"};
+    result.quality = AFM::compute_quality(out);
+    for (Mesh::Vertex_index v : out.vertices())
+      result.max_distance = (std::max)(result.max_distance, distance(out.point(v)));
+    write_mesh(out, output_path, lower_extension(opt.output), opt.output);
+  }
+  if (result.quality.faces == 0)
+    throw Run_error{"meshing produced no triangles"};
+  return result;
+}
+
+void list_functions() {
+  IF::for_each_function([](const auto& f) {
+    const IF::Expected_topology t = f.topology();
+    std::cout << std::left << std::setw(16) << f.name() << " components=" << t.components
+              << " genus=" << t.genus << " boundary_loops=" << t.boundary_loops << "  "
+              << f.description() << "\n";
+  });
+}
+
+int tool_main(int argc, char** argv) {
+  Options opt;
+  if (!parse_command_line(argc, argv, opt)) {
+    std::cout << usage_text;
+    return 0;
+  }
+  if (opt.list) {
+    list_functions();
+    return 0;
+  }
+
+  g_progress.enabled = !opt.quiet;
+  g_progress.tty = AFM_ISATTY(2) != 0;
+  Progress_visitor visitor(&g_progress);
+
+  // one field type for all the built-in functions (the mesher is compiled once)
+  const IF::Builtin_field<K> field(opt.function);
+  const double isovalue = opt.has_isovalue ? opt.isovalue : field.isovalue();
+
+  const double min_edge = opt.has_min_edge ? opt.min_edge : 0.;
+  const double max_edge =
+      opt.has_max_edge && opt.max_edge > 0 ? opt.max_edge : std::numeric_limits<double>::infinity();
+  auto np = P::combine(P::rho(opt.rho), P::eta(opt.eta), P::edge_flips(opt.flips),
+                       P::minimum_edge_length(min_edge), P::maximum_edge_length(max_edge),
+                       P::positive_inside(field.positive_inside()), P::subdivision_depth(opt.depth),
+                       P::visitor(visitor));
+
+  Temporary_output tmp(opt.output);
+  const Result r = run(opt, field, isovalue, np, visitor, tmp.path());
+  visitor.close_line();
+  tmp.commit();
+
+  const double diagonal = r.quality.bbox_diagonal > 0 ? r.quality.bbox_diagonal : 1.0;
+  const AFM::Isosurface_statistics& s = r.stats;
+  if (!opt.quiet)
+    std::cerr << tool << ": " << s.octree_leaves << " octree leaves (" << s.uncertified_nodes
+              << " uncertified) in " << s.cells << " root cells, " << s.boundary_loops
+              << " boundary loop(s), " << s.seeds << " seed(s); wrote " << opt.output << std::endl;
+  std::cout << "faces=" << r.quality.faces << " vertices=" << r.quality.vertices << std::fixed
+            << std::setprecision(3) << " time_s=" << r.seconds << " samples=" << s.samples
+            << " samples_trimmed=" << s.samples_trimmed << std::setprecision(2)
+            << " min_angle_deg=" << r.quality.min_angle_deg << std::setprecision(4)
+            << " q_min=" << r.quality.q_min << " q_median=" << r.quality.q_median
+            << " error_bound_pct=" << s.error_bound / diagonal * 100 << " q_p05=" << r.quality.q_p05
+            << " cells=" << s.cells << " leaves=" << s.octree_leaves
+            << " uncertified=" << s.uncertified_nodes << " boundary_loops=" << s.boundary_loops
+            << " seeds=" << s.seeds << " time_sampling_s=" << s.time_sampling
+            << " time_boundaries_s=" << s.time_boundaries << " time_seeds_s=" << s.time_seeds
+            << " time_guidance_field_s=" << s.time_guidance_field
+            << " time_trimming_s=" << s.time_trimming
+            << " time_triangulation_s=" << s.time_triangulation << " time_flips_s=" << s.time_flips
+            << " time_total_s=" << s.time_total << std::scientific << std::setprecision(2)
+            << " max_distance=" << r.max_distance / diagonal << std::endl;
+  return 0;
+}
+
+void end_progress_line() {
+  if (g_progress.line_open) {
+    std::cerr << "\n";
+    g_progress.line_open = false;
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return tool_main(argc, argv);
+  } catch (const Usage_error& e) {
+    std::cerr << tool << ": error: " << one_line(e.message) << std::endl;
+    return 2;
+  } catch (const Run_error& e) {
+    end_progress_line();
+    std::cerr << tool << ": error: " << one_line(e.message) << std::endl;
+  } catch (const AFM::Meshing_error& e) {
+    end_progress_line();
+    std::cerr << tool << ": error: " << one_line(e.what()) << std::endl;
+    if (e.code() == AFM::Error_code::INVALID_PARAMETER)
+      return 2;
+  } catch (const std::bad_alloc&) {
+    end_progress_line();
+    std::cerr << tool << ": error: out of memory" << std::endl;
+  } catch (const std::exception& e) {
+    end_progress_line();
+    std::cerr << tool << ": error: " << one_line(e.what()) << std::endl;
+  } catch (...) {
+    end_progress_line();
+    std::cerr << tool << ": error: unknown exception" << std::endl;
+  }
+  return 1;
+}

@@ -1,0 +1,636 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_ADVANCING_FRONT_MESHING_IMPLICIT_FUNCTION_H
+#define CGAL_ADVANCING_FRONT_MESHING_IMPLICIT_FUNCTION_H
+
+#include <CGAL/Advancing_front_meshing/Meshing_error.h>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace CGAL {
+namespace Advancing_front_meshing {
+namespace internal {
+
+template <class Inner>
+class Autodiff_number;
+
+template <class T>
+struct Autodiff_base {
+  typedef T type;
+};
+template <class Inner>
+struct Autodiff_base<Autodiff_number<Inner>> {
+  typedef typename Autodiff_base<Inner>::type type;
+};
+
+// A number with its three partial derivatives, by forward-mode automatic differentiation: a thin
+// wrapper around `Eigen::AutoDiffScalar<Eigen::Matrix<Inner, 3, 1>>`, which does the chain rule.
+// `Inner` is `double`, `Interval_nt_advanced` or again an `Autodiff_number` (nesting gives the
+// second and third derivatives).
+//
+// Why a wrapper: Eigen's nested AutoDiffScalar over a class-type scalar such as
+// `Interval_nt` does not compile beyond two levels (Eigen writes `Scalar(0)` and `Scalar(1)`,
+// which then needs two user-defined conversions), and a user functor could not even write
+// `2 * x` or `x - 1.5` at the second level. The wrapper converts from `int` and `double` at
+// every level and is its own `NumTraits<>::Real`.
+template <class Inner>
+class Autodiff_number {
+public:
+  typedef Eigen::Matrix<Inner, 3, 1> Derivatives;
+  typedef Eigen::AutoDiffScalar<Derivatives> Eigen_scalar;
+  typedef typename Autodiff_base<Inner>::type Base;
+
+  Autodiff_number() : a_(Inner(0), Derivatives::Constant(Inner(0))) {}
+  Autodiff_number(double c) : a_(Inner(c), Derivatives::Constant(Inner(0))) {}
+  Autodiff_number(int c) : Autodiff_number(double(c)) {}
+  template <class X, class = std::enable_if_t<std::is_same<X, Inner>::value &&
+                                              !std::is_arithmetic<X>::value>>
+  Autodiff_number(const X& v) : a_(v, Derivatives::Constant(Inner(0))) {}
+  explicit Autodiff_number(const Eigen_scalar& a) : a_(a) {}
+  template <class D>
+  explicit Autodiff_number(const Eigen::AutoDiffScalar<D>& a) : a_(a) {}
+
+  /// the variable number `k` (0, 1, 2) of value `v`, at every nesting level
+  static Autodiff_number variable(const Base& v, int k) {
+    Autodiff_number r(make_inner_variable(v, k, std::is_same<Inner, Base>()));
+    r.a_.derivatives()(k) = Inner(1);
+    return r;
+  }
+
+  const Inner& value() const { return a_.value(); }
+  const Inner& derivative(int k) const { return a_.derivatives()(k); }
+  const Eigen_scalar& eigen() const { return a_; }
+
+  friend Autodiff_number operator+(const Autodiff_number& x, const Autodiff_number& y) {
+    return Autodiff_number(x.a_ + y.a_);
+  }
+  friend Autodiff_number operator-(const Autodiff_number& x, const Autodiff_number& y) {
+    return Autodiff_number(x.a_ - y.a_);
+  }
+  friend Autodiff_number operator*(const Autodiff_number& x, const Autodiff_number& y) {
+    return Autodiff_number(x.a_ * y.a_);
+  }
+  friend Autodiff_number operator/(const Autodiff_number& x, const Autodiff_number& y) {
+    return Autodiff_number(x.a_ / y.a_);
+  }
+  friend Autodiff_number operator-(const Autodiff_number& x) { return Autodiff_number(-x.a_); }
+  friend Autodiff_number operator+(const Autodiff_number& x) { return x; }
+
+  friend Autodiff_number operator+(const Autodiff_number& x, double c) {
+    return Autodiff_number(x.a_ + Inner(c));
+  }
+  friend Autodiff_number operator+(double c, const Autodiff_number& x) {
+    return Autodiff_number(x.a_ + Inner(c));
+  }
+  friend Autodiff_number operator-(const Autodiff_number& x, double c) {
+    return Autodiff_number(x.a_ - Inner(c));
+  }
+  friend Autodiff_number operator-(double c, const Autodiff_number& x) {
+    return Autodiff_number(Inner(c) - x.a_);
+  }
+  friend Autodiff_number operator*(const Autodiff_number& x, double c) {
+    return Autodiff_number(x.a_ * Inner(c));
+  }
+  friend Autodiff_number operator*(double c, const Autodiff_number& x) {
+    return Autodiff_number(x.a_ * Inner(c));
+  }
+  friend Autodiff_number operator/(const Autodiff_number& x, double c) {
+    return Autodiff_number(x.a_ / Inner(c));
+  }
+  friend Autodiff_number operator/(double c, const Autodiff_number& x) {
+    return Autodiff_number(Inner(c) / x.a_);
+  }
+
+  Autodiff_number& operator+=(const Autodiff_number& y) { return *this = *this + y; }
+  Autodiff_number& operator-=(const Autodiff_number& y) { return *this = *this - y; }
+  Autodiff_number& operator*=(const Autodiff_number& y) { return *this = *this * y; }
+  Autodiff_number& operator/=(const Autodiff_number& y) { return *this = *this / y; }
+
+  /// square root (found by argument-dependent lookup: write `using std::sqrt; sqrt(t)`)
+  friend Autodiff_number sqrt(const Autodiff_number& x) {
+    using std::sqrt;
+    return Autodiff_number(sqrt(x.a_));
+  }
+
+  // Comparisons compare the values (of type `bool`, or `CGAL::Uncertain<bool>` over intervals,
+  // whose conversion to `bool` throws when the answer is not known).
+  friend auto operator<(const Autodiff_number& x, const Autodiff_number& y) {
+    return x.value() < y.value();
+  }
+  friend auto operator>(const Autodiff_number& x, const Autodiff_number& y) {
+    return x.value() > y.value();
+  }
+  friend auto operator<=(const Autodiff_number& x, const Autodiff_number& y) {
+    return x.value() <= y.value();
+  }
+  friend auto operator>=(const Autodiff_number& x, const Autodiff_number& y) {
+    return x.value() >= y.value();
+  }
+  friend auto operator==(const Autodiff_number& x, const Autodiff_number& y) {
+    return x.value() == y.value();
+  }
+  friend auto operator!=(const Autodiff_number& x, const Autodiff_number& y) {
+    return x.value() != y.value();
+  }
+
+private:
+  static Inner make_inner_variable(const Base& v, int, std::true_type) { return Inner(v); }
+  static Inner make_inner_variable(const Base& v, int k, std::false_type) {
+    return Inner::variable(v, k);
+  }
+  Eigen_scalar a_;
+};
+
+} // namespace internal
+} // namespace Advancing_front_meshing
+} // namespace CGAL
+
+namespace Eigen {
+// The automatic-differentiation number is its own real type (see Autodiff_number).
+template <class Inner>
+struct NumTraits<CGAL::Advancing_front_meshing::internal::Autodiff_number<Inner>>
+    : NumTraits<double> {
+  typedef CGAL::Advancing_front_meshing::internal::Autodiff_number<Inner> Real;
+  typedef Real NonInteger;
+  typedef Real Nested;
+  typedef double Literal;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 1,
+    AddCost = 4 * NumTraits<Inner>::AddCost,
+    MulCost = 4 * NumTraits<Inner>::MulCost
+  };
+  static Real epsilon() { return Real(0.0); }
+  static Real dummy_precision() { return Real(0.0); }
+  static Real highest() { return Real(std::numeric_limits<double>::max()); }
+  static Real lowest() { return Real(-std::numeric_limits<double>::max()); }
+};
+} // namespace Eigen
+
+namespace CGAL {
+namespace Advancing_front_meshing {
+namespace internal {
+
+// ----------------------------------------------------------------------------------------------
+// Detection of the optional members `gradient(x, y, z)` and `hessian(x, y, z)` of a functor.
+// ----------------------------------------------------------------------------------------------
+template <class F, class T, class = void>
+struct Has_gradient : std::false_type {};
+template <class F, class T>
+struct Has_gradient<
+    F, T,
+    std::void_t<decltype(T(std::declval<const F&>().gradient(
+        std::declval<const T&>(), std::declval<const T&>(), std::declval<const T&>())[2]))>>
+    : std::true_type {};
+template <class F, class T, class = void>
+struct Has_hessian : std::false_type {};
+template <class F, class T>
+struct Has_hessian<
+    F, T,
+    std::void_t<decltype(T(std::declval<const F&>().hessian(
+        std::declval<const T&>(), std::declval<const T&>(), std::declval<const T&>())[5]))>>
+    : std::true_type {};
+
+// Interval helpers (the caller has set the rounding mode upward)
+typedef CGAL::Interval_nt_advanced Certified_interval;
+
+inline bool is_valid_interval(const Certified_interval& x) {
+  return !(std::isnan(x.inf()) || std::isnan(x.sup()));
+}
+// the intersection of two enclosures of the same set (never empty in exact arithmetic; if it
+// were by a rounding accident, the first one is kept)
+inline Certified_interval intersect(const Certified_interval& a, const Certified_interval& b) {
+  if (!is_valid_interval(b))
+    return a;
+  if (!is_valid_interval(a))
+    return b;
+  const double lo = (std::max)(a.inf(), b.inf()), hi = (std::min)(a.sup(), b.sup());
+  if (!(lo <= hi))
+    return a;
+  return Certified_interval(lo, hi);
+}
+inline Certified_interval sanitize(const Certified_interval& a) {
+  return is_valid_interval(a) ? a : Certified_interval::largest();
+}
+
+// index of the Hessian entry (i, j) in the (xx, xy, xz, yy, yz, zz) order
+inline int hessian_index(int i, int j) {
+  static const int idx[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+  return idx[i][j];
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgAdvancingFrontMeshingRef
+\brief A model of `IsosurfaceField` over a user functor \f$ f(x, y, z) \f$: its value, gradient and
+Hessian by automatic differentiation (or by the functor's own derivatives) and certified
+interval enclosures of all three over boxes.
+
+<b>Requirements on the functor</b> (a copyable class; `f` below):
+- a call operator generic over the number type,
+  \code
+  template <class T> T operator()(const T& x, const T& y, const T& z) const;
+  \endcode
+  that is called with `T` = `double`, `CGAL::Interval_nt_advanced` and internal automatic-
+  differentiation types nesting three levels of `Eigen::AutoDiffScalar`. Its body may use
+  `+`, `-`, `*`, `/` between `T` values and with `int` or `double` constants, unary minus,
+  compound assignments, and `sqrt` through argument-dependent lookup
+  (`using std::sqrt; sqrt(t)`). Other functions (`exp`, `sin`, `pow`, ...) are not available for
+  intervals: write powers as products.
+- no branch on a value of type `T`: over intervals a comparison returns `CGAL::Uncertain<bool>`,
+  whose conversion to `bool` throws `CGAL::Uncertain_conversion_exception` when undecided.
+- \f$ f \f$ is \f$ C^3 \f$ in the domain box (\f$ C^2 \f$ suffices for meshing; the third
+  derivatives only tighten the Hessian enclosures) and its gradient does not vanish on the level
+  set that is meshed.
+- optionally `gradient(x, y, z)` returning three values and `hessian(x, y, z)` returning six
+  (xx, xy, xz, yy, yz, zz), each indexable with `[]` and convertible to `T`. They are used
+  (detected at compile time) for every `T` they accept; if `hessian` accepts the first-level
+  differentiation type, the third derivatives come from differentiating it once.
+
+<b>Derivatives.</b> `evaluate()` differentiates the functor twice with nested
+`Eigen::AutoDiffScalar` (forward mode, exact up to rounding: no finite differences).
+
+<b>Enclosures.</b> `bound()` evaluates the functor over the box with intervals, differentiated
+three times, which gives natural enclosures of \f$ f \f$, \f$ \nabla f \f$, \f$ H \f$ and of the
+third derivatives \f$ T \f$ over the box; it evaluates \f$ f \f$, \f$ \nabla f \f$ and \f$ H \f$
+with intervals at the centre \f$ c \f$ of the box too (so that this is certified as well). Each
+enclosure is intersected with its centred (mean-value) form, which is valid as well (Section
+4.6.2.2 of the reference):
+\f$ H \subset H(c) + T(B)\,(B - c) \f$, then
+\f$ \nabla f \subset \nabla f(c) + H(B)\,(B - c) \f$, then
+\f$ f \subset f(c) + \nabla f(B) \cdot (B - c) \f$; finally monotonicity is used: where a
+derivative enclosure does not contain 0, the extreme values lie on a face, an edge or a corner
+of the box, which is evaluated instead (Section 4.6.2.2). `bound_value()` does the same with
+the first derivatives only.
+
+The object is immutable; all const member functions may be called concurrently (if the functor's
+are).
+
+\tparam Functor the functor, as described above
+\tparam GeomTraits a model of `Kernel` with `FT` convertible to `double`
+
+\cgalModels `IsosurfaceField`
+*/
+template <class Functor, class GeomTraits = CGAL::Epick>
+class Implicit_function {
+public:
+  /// \name Types
+  /// @{
+  /// the geometric traits
+  typedef GeomTraits Geom_traits;
+  /// the interval type of the enclosures
+  typedef CGAL::Interval_nt_advanced Interval;
+  /// the functor type
+  typedef Functor Function;
+  /// @}
+
+private:
+  typedef internal::Autodiff_number<double> D1;
+  typedef internal::Autodiff_number<D1> D2;
+  typedef internal::Autodiff_number<Interval> I1;
+  typedef internal::Autodiff_number<I1> I2;
+  typedef internal::Autodiff_number<I2> I3;
+
+public:
+  /// \name Creation
+  /// @{
+  /*!
+  the field `f` on the box `domain`, split into `root_cells` equal boxes along x, y and z
+  (the root cells of the certified octree and of the boundary extraction).
+  \throws Meshing_error with `Error_code::INVALID_PARAMETER` if `domain` is not a box of
+          positive finite size along every axis or if a root-cell count is 0.
+  */
+  Implicit_function(const Functor& f, const CGAL::Bbox_3& domain,
+                    const std::array<std::size_t, 3>& root_cells = {{8, 8, 8}})
+      : f_(f), domain_(domain), cells_(root_cells) {
+    for (int d = 0; d < 3; ++d) {
+      if (!(std::isfinite(domain.min(d)) && std::isfinite(domain.max(d)) &&
+            domain.min(d) < domain.max(d))) {
+        std::ostringstream s;
+        s << "Implicit_function: the domain must have a positive finite extent along every axis, "
+             "got ["
+          << domain.xmin() << ", " << domain.xmax() << "] x [" << domain.ymin() << ", "
+          << domain.ymax() << "] x [" << domain.zmin() << ", " << domain.zmax() << "]";
+        throw Meshing_error(Error_code::INVALID_PARAMETER, s.str());
+      }
+      if (root_cells[d] < 1)
+        throw Meshing_error(Error_code::INVALID_PARAMETER,
+                            "Implicit_function: the number of root cells must be at least 1 "
+                            "along every axis");
+    }
+  }
+  /// @}
+
+  /// \name Domain
+  /// @{
+  /// the box on which the function is meshed
+  CGAL::Bbox_3 domain() const { return domain_; }
+  /// the number of root cells along x, y and z
+  std::array<std::size_t, 3> root_cells() const { return cells_; }
+  /// the functor
+  const Functor& function() const { return f_; }
+  /// @}
+
+  /// \name Point evaluation (round-to-nearest mode)
+  /// @{
+  /// \f$ f(p) \f$
+  double value(const std::array<double, 3>& p) const { return f_(p[0], p[1], p[2]); }
+
+  /// \f$ f(p) \f$, \f$ \nabla f(p) \f$ and the Hessian (xx, xy, xz, yy, yz, zz) at `p`
+  void evaluate(const std::array<double, 3>& p, double& value, std::array<double, 3>& gradient,
+                std::array<double, 6>& hessian) const {
+    constexpr bool user_g = internal::Has_gradient<Functor, double>::value;
+    constexpr bool user_h = internal::Has_hessian<Functor, double>::value;
+    if constexpr (user_g && user_h) {
+      value = f_(p[0], p[1], p[2]);
+      const auto g = f_.gradient(p[0], p[1], p[2]);
+      const auto h = f_.hessian(p[0], p[1], p[2]);
+      for (int i = 0; i < 3; ++i)
+        gradient[i] = double(g[i]);
+      for (int i = 0; i < 6; ++i)
+        hessian[i] = double(h[i]);
+    } else {
+      const D2 r = f_(D2::variable(p[0], 0), D2::variable(p[1], 1), D2::variable(p[2], 2));
+      value = r.value().value();
+      for (int i = 0; i < 3; ++i) {
+        gradient[i] = r.derivative(i).value();
+        for (int j = i; j < 3; ++j)
+          hessian[internal::hessian_index(i, j)] = r.derivative(i).derivative(j);
+      }
+      if constexpr (user_g) {
+        const auto g = f_.gradient(p[0], p[1], p[2]);
+        for (int i = 0; i < 3; ++i)
+          gradient[i] = double(g[i]);
+      }
+      if constexpr (user_h) {
+        const auto h = f_.hessian(p[0], p[1], p[2]);
+        for (int i = 0; i < 6; ++i)
+          hessian[i] = double(h[i]);
+      }
+    }
+  }
+  /// @}
+
+  /// \name Certified enclosures (round-upward mode)
+  /// @{
+  /// an enclosure of \f$ f \f$ over `box`: the natural interval evaluation intersected with the
+  /// centred form of first order, tightened by monotonicity along the axes where the gradient
+  /// enclosure has a sign.
+  Interval bound_value(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& /*cell*/) const {
+    Box X;
+    std::array<double, 3> c;
+    make_box(box, X, c);
+    const I1 r = f_(I1::variable(X[0], 0), I1::variable(X[1], 1), I1::variable(X[2], 2));
+    std::array<Interval, 3> G;
+    for (int i = 0; i < 3; ++i)
+      G[i] = internal::sanitize(r.derivative(i));
+    if constexpr (internal::Has_gradient<Functor, Interval>::value) {
+      const auto g = f_.gradient(X[0], X[1], X[2]);
+      for (int i = 0; i < 3; ++i)
+        G[i] = internal::intersect(G[i], Interval(g[i]));
+    }
+    Interval F = internal::sanitize(r.value());
+    F = internal::intersect(F, centred_value(c, X, G));
+    return monotone_value(X, G, F);
+  }
+
+  /// enclosures of \f$ f \f$, of \f$ \nabla f \f$ and of the Hessian (xx, xy, xz, yy, yz, zz)
+  /// over `box` (see the class description).
+  void bound(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& /*cell*/, Interval& F,
+             std::array<Interval, 3>& G, std::array<Interval, 6>& H) const {
+    Box X;
+    std::array<double, 3> c;
+    make_box(box, X, c);
+    std::array<Interval, 3> D;
+    for (int i = 0; i < 3; ++i)
+      D[i] = X[i] - c[i];
+
+    // natural enclosures over the box, with the third derivatives
+    Interval Fn;
+    std::array<Interval, 3> Gn;
+    std::array<Interval, 6> Hn;
+    std::array<std::array<Interval, 3>, 6> T; // T[hessian_index(i, j)][k] = d3f / dxi dxj dxk
+    natural_third_order(X, Fn, Gn, Hn, T);
+
+    // at the centre (interval evaluation: certified)
+    Interval Fc;
+    std::array<Interval, 3> Gc;
+    std::array<Interval, 6> Hc;
+    Box C;
+    for (int i = 0; i < 3; ++i)
+      C[i] = Interval(c[i]);
+    second_order(C, Fc, Gc, Hc);
+
+    // Hessian: natural and centred forms
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) {
+        const int ij = internal::hessian_index(i, j);
+        Interval m = Hc[ij];
+        for (int k = 0; k < 3; ++k)
+          m += T[ij][k] * D[k];
+        H[ij] = internal::intersect(Hn[ij], internal::sanitize(m));
+      }
+    // gradient: natural and centred forms, then monotonicity (the rows of H)
+    for (int i = 0; i < 3; ++i) {
+      Interval m = Gc[i];
+      for (int j = 0; j < 3; ++j)
+        m += H[internal::hessian_index(i, j)] * D[j];
+      G[i] = internal::intersect(Gn[i], internal::sanitize(m));
+    }
+    monotone_gradient(X, H, G);
+    // value
+    F = internal::intersect(Fn, internal::sanitize(Fc + G[0] * D[0] + G[1] * D[1] + G[2] * D[2]));
+    F = monotone_value(X, G, F);
+  }
+  /// @}
+
+private:
+  typedef std::array<Interval, 3> Box;
+
+  // the box as intervals and a centre inside it
+  static void make_box(const CGAL::Bbox_3& box, Box& X, std::array<double, 3>& c) {
+    for (int i = 0; i < 3; ++i) {
+      const double lo = box.min(i), hi = box.max(i);
+      X[i] = Interval(lo, hi);
+      c[i] = (std::min)(hi, (std::max)(lo, lo + 0.5 * (hi - lo)));
+    }
+  }
+
+  Interval centred_value(const std::array<double, 3>& c, const Box& X,
+                         const std::array<Interval, 3>& G) const {
+    Interval m = internal::sanitize(f_(Interval(c[0]), Interval(c[1]), Interval(c[2])));
+    for (int i = 0; i < 3; ++i)
+      m += G[i] * (X[i] - c[i]);
+    return internal::sanitize(m);
+  }
+
+  // enclosure of f over the box X restricted by `G` (valid on X): plain interval evaluation and
+  // centred form
+  Interval value_on(const Box& X, const std::array<Interval, 3>& G) const {
+    const Interval n = internal::sanitize(f_(X[0], X[1], X[2]));
+    std::array<double, 3> c;
+    for (int i = 0; i < 3; ++i)
+      c[i] = (std::min)(X[i].sup(),
+                        (std::max)(X[i].inf(), X[i].inf() + 0.5 * (X[i].sup() - X[i].inf())));
+    return internal::intersect(n, centred_value(c, X, G));
+  }
+
+  // Where the derivative `D` along an axis has a sign, the minimum (maximum) over X lies on the
+  // face x = lo or x = hi: restrict X to the faces where the minimum and the maximum lie.
+  static bool monotone_faces(const Box& X, const std::array<Interval, 3>& D, Box& lo, Box& hi) {
+    bool any = false;
+    lo = X;
+    hi = X;
+    for (int k = 0; k < 3; ++k) {
+      if (X[k].inf() == X[k].sup())
+        continue;
+      if (D[k].inf() > 0) {
+        lo[k] = Interval(X[k].inf());
+        hi[k] = Interval(X[k].sup());
+        any = true;
+      } else if (D[k].sup() < 0) {
+        lo[k] = Interval(X[k].sup());
+        hi[k] = Interval(X[k].inf());
+        any = true;
+      }
+    }
+    return any;
+  }
+
+  Interval monotone_value(const Box& X, const std::array<Interval, 3>& G, const Interval& F) const {
+    Box lo, hi;
+    if (!monotone_faces(X, G, lo, hi))
+      return F;
+    const Interval a = value_on(lo, G), b = value_on(hi, G);
+    const double l = (std::max)(F.inf(), a.inf()), u = (std::min)(F.sup(), b.sup());
+    if (!(l <= u))
+      return F;
+    return Interval(l, u);
+  }
+
+  // enclosure of the gradient component i over the box X, whose Hessian row is in H
+  Interval gradient_on(const Box& X, int i, const std::array<Interval, 6>& H) const {
+    const I1 r = f_(I1::variable(X[0], 0), I1::variable(X[1], 1), I1::variable(X[2], 2));
+    Interval n = internal::sanitize(r.derivative(i));
+    std::array<double, 3> c;
+    Box C;
+    for (int k = 0; k < 3; ++k) {
+      c[k] = (std::min)(X[k].sup(),
+                        (std::max)(X[k].inf(), X[k].inf() + 0.5 * (X[k].sup() - X[k].inf())));
+      C[k] = Interval(c[k]);
+    }
+    const I1 rc = f_(I1::variable(C[0], 0), I1::variable(C[1], 1), I1::variable(C[2], 2));
+    Interval m = rc.derivative(i);
+    for (int k = 0; k < 3; ++k)
+      m += H[internal::hessian_index(i, k)] * (X[k] - c[k]);
+    return internal::intersect(n, internal::sanitize(m));
+  }
+
+  void monotone_gradient(const Box& X, const std::array<Interval, 6>& H,
+                         std::array<Interval, 3>& G) const {
+    for (int i = 0; i < 3; ++i) {
+      const std::array<Interval, 3> row = {{H[internal::hessian_index(i, 0)],
+                                            H[internal::hessian_index(i, 1)],
+                                            H[internal::hessian_index(i, 2)]}};
+      Box lo, hi;
+      if (!monotone_faces(X, row, lo, hi))
+        continue;
+      const Interval a = gradient_on(lo, i, H), b = gradient_on(hi, i, H);
+      const double l = (std::max)(G[i].inf(), a.inf()), u = (std::min)(G[i].sup(), b.sup());
+      if (l <= u)
+        G[i] = Interval(l, u);
+    }
+  }
+
+  // f, gradient, Hessian and third derivatives over X, by interval evaluation
+  void natural_third_order(const Box& X, Interval& F, std::array<Interval, 3>& G,
+                           std::array<Interval, 6>& H,
+                           std::array<std::array<Interval, 3>, 6>& T) const {
+    if constexpr (internal::Has_hessian<Functor, I1>::value) {
+      // the user's Hessian, differentiated once
+      const auto h =
+          f_.hessian(I1::variable(X[0], 0), I1::variable(X[1], 1), I1::variable(X[2], 2));
+      for (int ij = 0; ij < 6; ++ij) {
+        const I1 hij(h[ij]);
+        H[ij] = internal::sanitize(hij.value());
+        for (int k = 0; k < 3; ++k)
+          T[ij][k] = internal::sanitize(hij.derivative(k));
+      }
+      const I1 r = f_(I1::variable(X[0], 0), I1::variable(X[1], 1), I1::variable(X[2], 2));
+      F = internal::sanitize(r.value());
+      for (int i = 0; i < 3; ++i)
+        G[i] = internal::sanitize(r.derivative(i));
+    } else {
+      const I3 r = f_(I3::variable(X[0], 0), I3::variable(X[1], 1), I3::variable(X[2], 2));
+      F = internal::sanitize(r.value().value().value());
+      for (int i = 0; i < 3; ++i) {
+        G[i] = internal::sanitize(r.derivative(i).value().value());
+        for (int j = i; j < 3; ++j) {
+          const int ij = internal::hessian_index(i, j);
+          H[ij] = internal::sanitize(r.derivative(i).derivative(j).value());
+          for (int k = 0; k < 3; ++k)
+            T[ij][k] = internal::sanitize(r.derivative(i).derivative(j).derivative(k));
+        }
+      }
+    }
+    user_derivatives(X, G, H);
+  }
+
+  // f, gradient and Hessian over X, by interval evaluation
+  void second_order(const Box& X, Interval& F, std::array<Interval, 3>& G,
+                    std::array<Interval, 6>& H) const {
+    const I2 r = f_(I2::variable(X[0], 0), I2::variable(X[1], 1), I2::variable(X[2], 2));
+    F = internal::sanitize(r.value().value());
+    for (int i = 0; i < 3; ++i) {
+      G[i] = internal::sanitize(r.derivative(i).value());
+      for (int j = i; j < 3; ++j)
+        H[internal::hessian_index(i, j)] = internal::sanitize(r.derivative(i).derivative(j));
+    }
+    user_derivatives(X, G, H);
+  }
+
+  // intersects with the user's own interval derivatives, if any
+  void user_derivatives(const Box& X, std::array<Interval, 3>& G,
+                        std::array<Interval, 6>& H) const {
+    if constexpr (internal::Has_gradient<Functor, Interval>::value) {
+      const auto g = f_.gradient(X[0], X[1], X[2]);
+      for (int i = 0; i < 3; ++i)
+        G[i] = internal::intersect(G[i], Interval(g[i]));
+    }
+    if constexpr (internal::Has_hessian<Functor, Interval>::value) {
+      const auto h = f_.hessian(X[0], X[1], X[2]);
+      for (int i = 0; i < 6; ++i)
+        H[i] = internal::intersect(H[i], Interval(h[i]));
+    }
+  }
+
+  Functor f_;
+  CGAL::Bbox_3 domain_;
+  std::array<std::size_t, 3> cells_;
+};
+
+} // namespace Advancing_front_meshing
+} // namespace CGAL
+
+#endif // CGAL_ADVANCING_FRONT_MESHING_IMPLICIT_FUNCTION_H

@@ -1,0 +1,173 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_ADVANCING_FRONT_MESHING_MESH_ISOSURFACE_H
+#define CGAL_ADVANCING_FRONT_MESHING_MESH_ISOSURFACE_H
+
+#include <CGAL/Advancing_front_meshing/Guidance_field.h>
+#include <CGAL/Advancing_front_meshing/Isosurface_surface.h>
+#include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
+#include <CGAL/Advancing_front_meshing/Polygon_mesh_output.h>
+#include <CGAL/Advancing_front_meshing/mesh_surface.h>
+#include <CGAL/Advancing_front_meshing/parameters.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <type_traits>
+
+namespace CGAL {
+namespace Advancing_front_meshing {
+
+/// \ingroup PkgAdvancingFrontMeshingRef
+/// \brief What `mesh_isosurface()` did: the statistics of `mesh_surface()` plus those of the
+/// isosurface phases.
+///
+/// `time_curvature` is the time of the whole surface set-up (sampling + boundaries + seeds) and
+/// `time_total` includes it.
+struct Isosurface_statistics : Meshing_statistics {
+  std::size_t cells = 0;             ///< root cells the level set may cross
+  std::size_t octree_nodes = 0;      ///< nodes visited by the certified octree
+  std::size_t octree_leaves = 0;     ///< leaves of the certified octree (guidance-field samples)
+  std::size_t uncertified_nodes = 0; ///< leaves left uncertified at the maximum depth
+  std::size_t boundary_loops = 0;    ///< boundary curves on the faces of the domain
+  std::size_t seeds = 0;             ///< seeds given to the triangulator
+  double time_sampling = 0;          ///< seconds spent in the certified octree
+  double time_boundaries = 0;        ///< seconds spent extracting the boundary curves
+  double time_seeds = 0;             ///< seconds spent computing the seeds
+};
+
+namespace internal {
+
+// Reads the isosurface parameters and builds the surface (the caller times it).
+template <class Field, class NamedParameters>
+Isosurface_surface<Field> make_isosurface_surface(const Field& f, double isovalue,
+                                                  const NamedParameters& np) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const double rho = choose_parameter(get_parameter(np, internal_np::rho_v), 0.5);
+  const double lmin = choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.);
+  const double lmax = choose_parameter(get_parameter(np, internal_np::maximum_edge_length_v),
+                                       std::numeric_limits<double>::infinity());
+  const bool inside = choose_parameter(get_parameter(np, internal_np::positive_inside_v), false);
+  const int depth = choose_parameter(get_parameter(np, internal_np::subdivision_depth_v), 10);
+  return Isosurface_surface<Field>(f, isovalue, inside, rho, lmin, lmax, depth);
+}
+
+template <class Field>
+void fill_isosurface_statistics(const Isosurface_surface<Field>& s, Isosurface_statistics& st) {
+  st.cells = s.sampling_statistics().root_cells_crossed;
+  st.octree_nodes = s.sampling_statistics().nodes;
+  st.octree_leaves = s.sampling_statistics().leaves;
+  st.uncertified_nodes = s.sampling_statistics().uncertified;
+  st.boundary_loops = s.number_of_boundary_loops();
+  st.seeds = s.number_of_seeds();
+  st.time_sampling = s.time_sampling();
+  st.time_boundaries = s.time_boundaries();
+  st.time_seeds = s.time_seeds();
+  st.time_curvature = st.time_sampling + st.time_boundaries + st.time_seeds;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgAdvancingFrontMeshingRef
+\brief meshes the level set \f$ \{f = a\} \f$ of the field `f` on its domain into `out`, with
+`a` = `isovalue`.
+
+The surface is an `Isosurface_surface` (certified guidance-field samples from an interval
+octree, isotopic boundary curves on the faces of the domain, seeds on the closed components),
+meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared first.
+
+\tparam Field a model of `IsosurfaceField` (e.g. `Implicit_function`, `Regular_grid_volume`)
+\tparam TriangleMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`)
+\tparam NamedParameters a sequence of named parameters
+
+\param f the field
+\param isovalue the level
+\param out the output mesh
+\param np optional named parameters: all those of `mesh_surface()`, plus
+\cgalNamedParamsBegin
+  \cgalParamNBegin{positive_inside}
+    \cgalParamDescription{whether \f$ \{f > a\} \f$ is the inside: the normals (and the
+      orientation of the triangles) then point towards decreasing values}
+    \cgalParamType{bool}
+    \cgalParamDefault{false (\f$ \{f < a\} \f$ is the inside, the normal is along
+      \f$ \nabla f \f$)}
+  \cgalParamNEnd
+  \cgalParamNBegin{subdivision_depth}
+    \cgalParamDescription{the maximum depth of the certified octree in each root cell of the
+      field (and of the boundary quadtrees); leaves that reach it uncertified are counted in
+      `uncertified_nodes`}
+    \cgalParamType{int in [0, 30]}
+    \cgalParamDefault{10}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+`minimum_edge_length` and `maximum_edge_length` also bound the size of the octree leaves.
+
+\returns the statistics of the run; `error_bound` is \f$ e_{\max}\,\xi(\rho) \f$ with
+  \f$ e_{\max} \f$ the longest edge of `out` (eq. 4.13-4.14), as for `remesh()`.
+\throws Meshing_error with `Error_code::INVALID_PARAMETER` for parameters out of range,
+  `Error_code::INVALID_INPUT` if there is no surface at `isovalue` or the field is invalid,
+  `Error_code::MESHING_FAILED` if the triangulation could not be completed.
+*/
+template <class Field, class TriangleMesh,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Isosurface_statistics
+mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
+                const NamedParameters& np = CGAL::parameters::default_values()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename Field::Geom_traits K;
+
+  // validate the parameters before the (long) surface set-up
+  const double rho = choose_parameter(get_parameter(np, internal_np::rho_v), 0.5);
+  internal::check_parameters(
+      rho, choose_parameter(get_parameter(np, internal_np::eta_v), 1.2),
+      choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.),
+      choose_parameter(get_parameter(np, internal_np::maximum_edge_length_v),
+                       std::numeric_limits<double>::infinity()),
+      choose_parameter(get_parameter(np, internal_np::boundary_fit_size_v), 3));
+
+  auto user_visitor =
+      choose_parameter(get_parameter(np, internal_np::visitor_v), Default_visitor());
+  internal::Visitor_ref<std::remove_reference_t<decltype(internal::unwrap(user_visitor))>> visitor{
+      internal::unwrap(user_visitor)};
+  visitor.start_phase(Phase::CURVATURE);
+  const Isosurface_surface<Field> surface = internal::make_isosurface_surface(f, isovalue, np);
+  Isosurface_statistics stats;
+  internal::fill_isosurface_statistics(surface, stats);
+  visitor.end_phase(Phase::CURVATURE, stats.time_curvature);
+
+  clear(out);
+  Polygon_mesh_output<TriangleMesh> output(out);
+  const Meshing_statistics ms = mesh_surface(surface, output, np);
+  static_cast<Meshing_statistics&>(stats) = ms;
+  internal::fill_isosurface_statistics(surface, stats);
+  stats.time_total += stats.time_curvature;
+
+  // e_max of the final mesh (flips may change it)
+  auto vpm = get(CGAL::vertex_point, out);
+  double emax = 0;
+  for (auto e : edges(out)) {
+    const auto h = halfedge(e, out);
+    emax = (std::max)(emax, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                get(vpm, source(h, out)), get(vpm, target(h, out))))));
+  }
+  stats.max_edge_length = emax;
+  stats.error_bound = emax * CGAL::to_double(Guidance_field<K>::xi(typename K::FT(rho)));
+  stats.vertices = num_vertices(out);
+  stats.faces = num_faces(out);
+  return stats;
+}
+
+} // namespace Advancing_front_meshing
+} // namespace CGAL
+
+#endif // CGAL_ADVANCING_FRONT_MESHING_MESH_ISOSURFACE_H

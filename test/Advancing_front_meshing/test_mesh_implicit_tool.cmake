@@ -1,0 +1,229 @@
+# Copyright (c) 2026 The Advancing_front_meshing project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Command-line test of the `mesh_implicit` example, run by CTest as
+#   cmake -DTOOL=<mesh_implicit executable> -DDATA_DIR=<build>/data -DWORK_DIR=<scratch dir>
+#         -P test_mesh_implicit_tool.cmake
+#
+# Bad parameters and levels without a surface must give a non-zero exit code (1 for no surface
+# or a failed run, 2 for a bad command line), exactly one line "mesh_implicit: error: ..." on
+# stderr, and leave no output file (nor temporary file) behind. `--help` and `--list` exit 0.
+# A good run exits 0, writes the output and ends its stdout with the key=value statistics line.
+# DATA_DIR is not used (the functions are built in).
+
+cmake_minimum_required(VERSION 3.14)
+
+foreach(_var TOOL DATA_DIR WORK_DIR)
+  if(NOT DEFINED ${_var})
+    message(FATAL_ERROR "test_mesh_implicit_tool.cmake: -D${_var}=... is required")
+  endif()
+endforeach()
+if(NOT EXISTS "${TOOL}")
+  message(FATAL_ERROR "mesh_implicit executable not found: ${TOOL}")
+endif()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+set(_failures 0)
+set(_checks 0)
+
+macro(fail _case _what)
+  message(STATUS "FAIL [${_case}]: ${_what}")
+  math(EXPR _failures "${_failures} + 1")
+endmacro()
+
+# Runs the tool with the given arguments; sets _rc, _out, _err.
+macro(run_tool)
+  execute_process(COMMAND "${TOOL}" ${ARGN}
+                  RESULT_VARIABLE _rc
+                  OUTPUT_VARIABLE _out
+                  ERROR_VARIABLE _err
+                  TIMEOUT 300)
+endmacro()
+
+function(assert_no_leftovers _case _output)
+  if(EXISTS "${_output}")
+    fail("${_case}" "output file ${_output} was left behind")
+    file(REMOVE "${_output}")
+  endif()
+  file(GLOB _tmp "${WORK_DIR}/.*mesh_implicit-tmp*")
+  if(_tmp)
+    fail("${_case}" "temporary files left behind: ${_tmp}")
+    file(REMOVE ${_tmp})
+  endif()
+  set(_failures ${_failures} PARENT_SCOPE)
+endfunction()
+
+# expect_error(<case> <expected exit code> <output file> <args...>)
+function(expect_error _case _code _output)
+  file(REMOVE "${_output}")
+  run_tool(${ARGN})
+  math(EXPR _checks "${_checks} + 1")
+  if(NOT _rc MATCHES "^[0-9]+$")
+    fail("${_case}" "did not exit normally: '${_rc}'")
+  elseif(_rc EQUAL 0)
+    fail("${_case}" "exit code 0, expected ${_code}")
+  elseif(NOT _rc EQUAL _code)
+    fail("${_case}" "exit code ${_rc}, expected ${_code}")
+  endif()
+  string(STRIP "${_err}" _err_stripped)
+  if(NOT _err_stripped MATCHES "^mesh_implicit: error: [^\n]+$")
+    fail("${_case}" "stderr is not one line 'mesh_implicit: error: ...':\n${_err}")
+  else()
+    message(STATUS "ok [${_case}] exit ${_rc}: ${_err_stripped}")
+  endif()
+  assert_no_leftovers("${_case}" "${_output}")
+  set(_failures ${_failures} PARENT_SCOPE)
+  set(_checks ${_checks} PARENT_SCOPE)
+endfunction()
+
+# expect_success(<case> <output file> <quiet: TRUE/FALSE> <args...>); sets _stats (the last
+# stdout line) in the caller
+function(expect_success _case _output _quiet)
+  file(REMOVE "${_output}")
+  run_tool(${ARGN})
+  math(EXPR _checks "${_checks} + 1")
+  set(_stats "" PARENT_SCOPE)
+  if(NOT _rc STREQUAL "0")
+    fail("${_case}" "exit code '${_rc}', expected 0; stderr:\n${_err}")
+    set(_failures ${_failures} PARENT_SCOPE)
+    set(_checks ${_checks} PARENT_SCOPE)
+    return()
+  endif()
+  if(NOT EXISTS "${_output}")
+    fail("${_case}" "no output file ${_output}")
+  else()
+    file(SIZE "${_output}" _size)
+    if(_size EQUAL 0)
+      fail("${_case}" "empty output file ${_output}")
+    endif()
+  endif()
+  string(STRIP "${_out}" _out_stripped)
+  string(REGEX REPLACE "^.*\n" "" _last_line "${_out_stripped}")
+  set(_num "[0-9]+[.]?[0-9]*")
+  set(_sci "[0-9]\\.[0-9]+e[-+][0-9]+")
+  set(_line_regex "^faces=([0-9]+) vertices=([0-9]+) time_s=${_num} samples=[0-9]+ samples_trimmed=[0-9]+ min_angle_deg=${_num} q_min=${_num} q_median=${_num} error_bound_pct=${_num} q_p05=${_num} cells=[0-9]+ leaves=[0-9]+ uncertified=[0-9]+ boundary_loops=([0-9]+) seeds=[0-9]+ time_sampling_s=${_num} time_boundaries_s=${_num} time_seeds_s=${_num} time_guidance_field_s=${_num} time_trimming_s=${_num} time_triangulation_s=${_num} time_flips_s=${_num} time_total_s=${_num} max_distance=${_sci}$")
+  if(NOT _last_line MATCHES "${_line_regex}")
+    fail("${_case}" "last stdout line is not the statistics line: '${_last_line}'")
+  elseif(CMAKE_MATCH_1 EQUAL 0 OR CMAKE_MATCH_2 EQUAL 0)
+    fail("${_case}" "no faces or no vertices: '${_last_line}'")
+  else()
+    message(STATUS "ok [${_case}] ${_last_line}")
+  endif()
+  if(_quiet AND NOT _err STREQUAL "")
+    fail("${_case}" "--quiet, but stderr is not empty:\n${_err}")
+  endif()
+  file(GLOB _tmp "${WORK_DIR}/.*mesh_implicit-tmp*")
+  if(_tmp)
+    fail("${_case}" "temporary files left behind: ${_tmp}")
+  endif()
+  set(_stats "${_last_line}" PARENT_SCOPE)
+  set(_failures ${_failures} PARENT_SCOPE)
+  set(_checks ${_checks} PARENT_SCOPE)
+endfunction()
+
+set(_o "${WORK_DIR}/out.off")
+
+# ---------------------------------------------------------------------------------------------
+# No surface, failed runs (exit code 1)
+# ---------------------------------------------------------------------------------------------
+expect_error(isovalue_above_range 1 "${_o}" sphere "${_o}" --isovalue 10)
+expect_error(isovalue_below_range 1 "${_o}" torus "${_o}" --isovalue -100 --quiet)
+expect_error(output_dir_missing 1 "${WORK_DIR}/no_such_dir/out.off"
+             sphere "${WORK_DIR}/no_such_dir/out.off" --quiet)
+
+# ---------------------------------------------------------------------------------------------
+# Bad command lines (exit code 2)
+# ---------------------------------------------------------------------------------------------
+expect_error(unknown_function 2 "${_o}" no_such_function "${_o}")
+expect_error(rho_zero 2 "${_o}" sphere "${_o}" --rho 0)
+expect_error(rho_too_large 2 "${_o}" sphere "${_o}" --rho 3)
+expect_error(rho_not_a_number 2 "${_o}" sphere "${_o}" --rho abc)
+expect_error(eta_one 2 "${_o}" sphere "${_o}" --eta 1)
+expect_error(eta_two 2 "${_o}" sphere "${_o}" --eta 2)
+expect_error(depth_negative 2 "${_o}" sphere "${_o}" --depth -1)
+expect_error(depth_too_large 2 "${_o}" sphere "${_o}" --depth 31)
+expect_error(depth_fraction 2 "${_o}" sphere "${_o}" --depth 2.5)
+expect_error(isovalue_nan 2 "${_o}" sphere "${_o}" --isovalue nan)
+expect_error(min_edge_negative 2 "${_o}" sphere "${_o}" --min-edge -1)
+expect_error(max_edge_negative 2 "${_o}" sphere "${_o}" --max-edge -1)
+expect_error(min_above_max 2 "${_o}" sphere "${_o}" --min-edge 1 --max-edge 0.5)
+expect_error(option_without_value 2 "${_o}" sphere "${_o}" --rho)
+expect_error(unknown_option 2 "${_o}" sphere "${_o}" --bogus)
+expect_error(no_arguments 2 "${_o}")
+expect_error(one_argument 2 "${_o}" sphere)
+expect_error(list_with_arguments 2 "${_o}" --list sphere "${_o}")
+expect_error(unsupported_output_format 2 "${WORK_DIR}/out.xyz" sphere "${WORK_DIR}/out.xyz")
+expect_error(stream_needs_sma 2 "${_o}" sphere "${_o}" --stream)
+expect_error(sma_needs_stream 2 "${WORK_DIR}/out.sma" sphere "${WORK_DIR}/out.sma")
+
+# ---------------------------------------------------------------------------------------------
+# --help, --list
+# ---------------------------------------------------------------------------------------------
+run_tool(--help)
+math(EXPR _checks "${_checks} + 1")
+if(NOT _rc STREQUAL "0")
+  fail(help "exit code '${_rc}', expected 0")
+elseif(NOT _out MATCHES "^usage: mesh_implicit FUNCTION OUTPUT")
+  fail(help "stdout does not start with the usage:\n${_out}")
+else()
+  foreach(_opt --list --rho --eta --isovalue --depth --no-flips --stream --min-edge --max-edge
+          --quiet --help max_distance)
+    if(NOT _out MATCHES "${_opt}")
+      fail(help "the usage does not mention ${_opt}")
+    endif()
+  endforeach()
+  message(STATUS "ok [help]")
+endif()
+
+run_tool(--list)
+math(EXPR _checks "${_checks} + 1")
+if(NOT _rc STREQUAL "0")
+  fail(list "exit code '${_rc}', expected 0")
+else()
+  foreach(_f sphere torus genus2 tangle ellipsoid clipped_sphere half_torus)
+    if(NOT _out MATCHES "(^|\n)${_f} +components=[0-9]+ genus=[0-9]+ boundary_loops=[0-9]+")
+      fail(list "--list does not describe ${_f}:\n${_out}")
+    endif()
+  endforeach()
+  message(STATUS "ok [list]")
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Good runs
+# ---------------------------------------------------------------------------------------------
+expect_success(good_off "${_o}" FALSE sphere "${_o}" --rho 0.5)
+if(EXISTS "${_o}")
+  file(READ "${_o}" _head LIMIT 16)
+  if(NOT _head MATCHES "^OFF")
+    fail(good_off "the output does not start with OFF")
+  endif()
+  # An existing output is replaced on success and kept on failure.
+  expect_error(keeps_existing_output_on_error 2 "${WORK_DIR}/unused.off"
+               sphere "${_o}" --eta 5)
+  if(NOT EXISTS "${_o}")
+    fail(keeps_existing_output_on_error "an existing output file was removed by a failed run")
+  endif()
+endif()
+# the vertices lie on the level set
+if(_stats MATCHES "max_distance=([0-9.e+-]+)$")
+  if(CMAKE_MATCH_1 GREATER 1e-12)
+    fail(good_off "max_distance ${CMAKE_MATCH_1} > 1e-12")
+  endif()
+endif()
+
+expect_success(good_boundaries_stream "${WORK_DIR}/out.sma" TRUE
+               clipped_sphere "${WORK_DIR}/out.sma" --stream --quiet --rho 1.0 --eta 1.25)
+if(_stats AND NOT _stats MATCHES " boundary_loops=6 ")
+  fail(good_boundaries_stream "expected boundary_loops=6: '${_stats}'")
+endif()
+expect_success(good_obj_no_flips "${WORK_DIR}/out.obj" TRUE
+               torus "${WORK_DIR}/out.obj" --no-flips --quiet --rho 1.0 --depth 8)
+expect_success(good_ply_isovalue "${WORK_DIR}/out.ply" TRUE
+               sphere "${WORK_DIR}/out.ply" --quiet --isovalue -0.75 --max-edge 0.2)
+
+message(STATUS "${_checks} checks, ${_failures} failures")
+if(_failures GREATER 0)
+  message(FATAL_ERROR "test_mesh_implicit_tool: ${_failures} failure(s)")
+endif()
