@@ -1,0 +1,16 @@
+# Copyright (c) 2026 The Advancing_front_meshing project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Tests of Surface_mesh_cross_parameterization. The CGAL demo meshes are extracted at configure
+# time into ${CMAKE_BINARY_DIR}/data/meshes by the tests of Advancing_front_meshing (added
+# before this directory); that directory is passed as argv[1].
+
+set(SMCP_MESH_DIR ${CMAKE_BINARY_DIR}/data/meshes)
+set(SMCP_TEST_TIMEOUT 600 CACHE STRING "Timeout in seconds of each Surface_mesh_cross_parameterization test")
+
+add_executable(test_consistent_partition test_consistent_partition.cpp)
+target_link_libraries(test_consistent_partition PRIVATE CGAL::Surface_mesh_cross_parameterization)
+add_test(NAME test_consistent_partition COMMAND test_consistent_partition ${SMCP_MESH_DIR})
+set_tests_properties(test_consistent_partition PROPERTIES
+  LABELS "Surface_mesh_cross_parameterization;unit"
+  TIMEOUT ${SMCP_TEST_TIMEOUT})
