@@ -67,3 +67,21 @@ add_custom_target(run_benchmark_remesh
   USES_TERMINAL
   COMMENT "Running benchmark_remesh on ${AFM_BENCHMARK_MESH_DIR}"
   VERBATIM)
+
+# ---------------------------------------------------------------------------------------------
+# Performance/benchmark_isosurface DATA_DIR [--rho R] [--eta E] [--grid N] [--functions a,b]
+#   this package vs. Marching Cubes vs. Mesh_3 (Labeled_mesh_domain_3) on skull_2.9.inr and the
+#   built-in implicit functions (Markdown table); DATA_DIR holds meshes/ and images/
+# ---------------------------------------------------------------------------------------------
+if(NOT EXISTS ${CMAKE_BINARY_DIR}/data/images/skull_2.9.inr AND EXISTS ${AFM_BENCHMARK_DATA_TARBALL})
+  execute_process(COMMAND tar -xzf ${AFM_BENCHMARK_DATA_TARBALL} -C ${CMAKE_BINARY_DIR}
+                          data/images/skull_2.9.inr)
+endif()
+add_executable(benchmark_isosurface Performance/benchmark_isosurface.cpp)
+target_link_libraries(benchmark_isosurface PRIVATE CGAL::Advancing_front_meshing)
+add_custom_target(run_benchmark_isosurface
+  COMMAND benchmark_isosurface ${CMAKE_BINARY_DIR}/data
+  DEPENDS benchmark_isosurface
+  USES_TERMINAL
+  COMMENT "Running benchmark_isosurface on ${CMAKE_BINARY_DIR}/data"
+  VERBATIM)

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -29,7 +30,13 @@ public:
     unsigned stamp;
   };
 
-  explicit Front_grid(double unit = 1.0) : unit_(unit) { level_count_.fill(0); }
+  // cells of level k have the size cell_factor * unit * 2^k (the items of level k have lengths
+  // in (unit 2^(k-1), unit 2^k]): about 4 suits sparse items (front edges), smaller factors
+  // dense ones (all output triangles)
+  explicit Front_grid(double unit = 1.0, double cell_factor = 4.0)
+      : unit_(unit), cell_factor_(cell_factor) {
+    level_count_.fill(0);
+  }
 
   void reset(double unit, const std::array<double, 3>& origin) {
     unit_ = unit;
@@ -58,10 +65,20 @@ public:
 
   // calls f(id) for every live edge whose midpoint is within R + (max half length of its level)
   // of c, i.e. every live edge that may come within R of c (and some more).
+  // Only the items inserted with a length in [min_length, max_length] are needed (the caller
+  // may know it, e.g. from the Lipschitz bound of the guidance field): the levels that cannot
+  // hold such an item are skipped.
   template <class Alive, class F>
-  void query(const std::array<double, 3>& c, double R, const Alive& is_alive, F&& f) {
+  void query(const std::array<double, 3>& c, double R, const Alive& is_alive, F&& f,
+             double min_length = 0,
+             double max_length = std::numeric_limits<double>::infinity()) {
     for (int k = 0; k < kLevels; ++k) {
       if (level_count_[k] == 0)
+        continue;
+      // level k holds the lengths in (unit 2^(k-1), unit 2^k] (level 0: [0, unit])
+      const double level_max = unit_ * std::ldexp(1.0, k);
+      const double level_min = k == 0 ? 0.0 : 0.5 * level_max;
+      if (k < kLevels - 1 && (level_max < min_length || level_min > max_length))
         continue;
       const double cs = cell_size(k);
       const double Rk = R + 0.5 * unit_ * std::ldexp(1.0, k);
@@ -184,7 +201,7 @@ private:
     int k = (m == 0.5) ? e - 1 : e;
     return k < kLevels ? k : kLevels - 1;
   }
-  double cell_size(int k) const { return 4.0 * unit_ * std::ldexp(1.0, k); }
+  double cell_size(int k) const { return cell_factor_ * unit_ * std::ldexp(1.0, k); }
   long coord(double x, int d, double cs) const {
     return static_cast<long>(std::floor((x - origin_[d]) / cs));
   }
@@ -196,6 +213,7 @@ private:
   }
 
   double unit_;
+  double cell_factor_;
   std::array<double, 3> origin_{{0, 0, 0}};
   std::array<Cell_map, kLevels> cells_;
   struct Cell {

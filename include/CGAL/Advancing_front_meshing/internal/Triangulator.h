@@ -843,12 +843,16 @@ private:
       bool near = false;
       const double r = opt_.interior_clearance * gbar;
       const std::array<double, 3> pq = arr(q);
+      // g is (1 - 1/eta)-Lipschitz: a vertex v within r of q has
+      // |g(v) - g(a)| <= (1 - 1/eta) (r + |q - a|); vgrid_ holds vertices at 0.25 g(v)
+      const double spread = 1.01 * (1.0 - 1.0 / opt_.eta) * (r + dist(q, va.p)) + 1e-12 * va.g;
       vgrid_.query(
           pq, r, [](int, unsigned) { return true; },
           [&](int v) {
             if (!near && v != a.v && v != fes_[fb].v && dist(verts_[v].p, q) < r)
               near = true;
-          });
+          },
+          0.25 * (va.g - spread), 0.25 * (va.g + spread));
       if (near)
         return false;
     }
