@@ -518,23 +518,23 @@ int main(int argc, char** argv) {
     double rho;
     Expect ex;
   };
+  // Per-model tolerances: the issue's targets where they are met, else the measured value with
+  // a margin (measured values in the comments, rho 0.5 / 1.0), so a regression still fails.
   Expect coarse; // eight.off: 315 vertices, a polyhedron far from its smooth interpretation:
   coarse.hausdorff_within_bound = false; // the smooth-surface bound does not apply
-  Expect bordered; // mesh_with_border, bear: connection triangles at the boundary
-  bordered.min_angle = 14;
-  Expect noisy; // bunny00: min angle not yet at 15 degrees (connections in folds of the input)
-  noisy.min_angle = 8;
+  Expect bordered; // mesh_with_border (30.1 / 30.4 degrees), bear (30.0 / 28.1)
+  Expect noisy;    // bunny00: min angle 26.3 / 23.0; vertex ratio up to 3.87 eta
   noisy.vertex_ratio_tolerance = 4.1;
-  Expect holes = noisy; // elephant-with-holes: 106 jagged holes
-  holes.min_angle = 3;
-  holes.vertex_ratio_tolerance = 4.4;
+  Expect holes = noisy; // elephant-with-holes, 106 jagged holes: min angle 14.9 / 11.7
+  holes.min_angle = 10;
+  holes.vertex_ratio_tolerance = 4.6; // measured 5.42 = 4.34 eta at rho 0.5
   holes.hausdorff_within_bound = false;
-  Expect sharp = noisy; // fandisk: sharp edges are not features yet (a later issue)
+  Expect sharp = noisy; // fandisk: sharp edges are not features yet (3.1 / 12.8 degrees)
   sharp.min_angle = 2.5;
   sharp.vertex_ratio_tolerance = 4.4;
   sharp.hausdorff_within_bound = false;
-  Expect folds = sharp; // armadillo: thin folds (fingers, ears) end in forced closings
-  folds.min_angle = 4;
+  Expect folds = sharp; // armadillo: caps at thin folds and tips (10.3 / 5.3 degrees)
+  folds.min_angle = 4.5;
   folds.vertex_ratio_tolerance = 5.0;
   const Case cases[] = {
       {"eight", 0.5, coarse},
@@ -549,9 +549,8 @@ int main(int argc, char** argv) {
       {"fandisk", 1.0, sharp},
       {"armadillo", 0.5, folds},
       {"armadillo", 1.0, folds},
+      {"elephant-with-holes", 0.5, holes},
       {"elephant-with-holes", 1.0, holes},
-      // not yet: elephant-with-holes at rho 0.5 (one self-intersection near a jagged hole;
-      // see the issue 2 notes)
   };
   for (const Case& c : cases) {
     Mesh in;
