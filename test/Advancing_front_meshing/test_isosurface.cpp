@@ -527,9 +527,6 @@ static void test_builtins() {
         continue;
       Expect ex;
       const std::string name = F::name();
-      if (name == "genus2" && rho == 1.0)
-        ex.min_angle = 12; // measured 12.57: one triangle (142/12.6/25 degrees) at a valence-4
-                           // vertex that neither a flip nor a relocation improves
       if (name == "clipped_sphere" && rho == 1.0)
         ex.min_median = 0.92; // measured 0.929: 176 faces, most of them along the 6 hole
                               // boundaries (about 7 edges per hole at rho 1)

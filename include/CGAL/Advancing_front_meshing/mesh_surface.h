@@ -290,6 +290,10 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   visitor.start_phase(Phase::TRIANGULATION);
   t0 = std::chrono::steady_clock::now();
   typedef Edge_flip_band<OutputController, K> Band;
+  // The band's normal guard: 45 degrees, or rho where the ideal edges subtend more (a triangle
+  // of edges subtending rho deviates by up to about rho from the normals at its corners once
+  // flipped across a quadrilateral)
+  const double normal_guard = (std::min)(0.5 * CGAL_PI, (std::max)(0.25 * CGAL_PI, rho));
   Band band = (flips && relocation)
                   ? Band(output,
                          [&surface](const std::array<double, 3>& p, std::array<double, 3>& q,
@@ -303,8 +307,9 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
                            n = {CGAL::to_double(pn.x()), CGAL::to_double(pn.y()),
                                 CGAL::to_double(pn.z())};
                            return true;
-                         })
-                  : Band(output, flips);
+                         },
+                         normal_guard)
+                  : Band(output, flips, normal_guard);
   internal::Timed_output<Band> timed{band};
   internal::Triangulator_options opt;
   opt.rho = rho;
