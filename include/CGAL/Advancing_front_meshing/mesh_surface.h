@@ -156,7 +156,7 @@ inline void check_parameters(double rho, double eta, double lmin, double lmax, i
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{edge_flips}
 ///     \cgalParamDescription{whether the edge-flip band improves the triangles behind the
-///       fronts}
+///       fronts (`Edge_flip_band` with the normal guard \f$\max(45^\circ, \rho)\f$)}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{true}
 ///   \cgalParamNEnd
