@@ -79,6 +79,7 @@ class Triangulator {
     unsigned heap_stamp; // changes when this FE or its neighbours change
     bool alive;
     Vector_3 tn; // unit normal of the output triangle on the right of the edge (0: boundary)
+    std::array<double, 6> fbox; // bounding box of the edge's fence at full height
   };
   struct Front {
     int size;
@@ -250,6 +251,14 @@ private:
     ++e.edge_stamp;
     const Point_3& a = verts_[e.v].p;
     const Point_3& b = verts_[fes_[e.next].v].p;
+    {
+      // the fence at full height (fence_scale_ <= 1 only lowers it)
+      const Vertex& U = verts_[e.v];
+      const Vertex& W = verts_[fes_[e.next].v];
+      const double hu = fence_factor_ * U.g, hw = fence_factor_ * W.g;
+      e.fbox = bbox_of(U.p - hu * U.n, W.p - hw * W.n, W.p + hw * W.n);
+      extend(e.fbox, U.p + hu * U.n);
+    }
     const std::array<double, 3> pa = arr(a), pb = arr(b);
     grid_.insert(f, e.edge_stamp,
                  {{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])}},
@@ -556,6 +565,7 @@ private:
       const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
       const double e = std::max(dist(pa, pb), std::max(dist(pb, pc), dist(pc, pa)));
       tris_.push_back({{a, b, c}});
+      tri_boxes_.push_back(bbox_of(pa, pb, pc));
       tgrid_.insert(static_cast<int>(tris_.size()) - 1, 0, arr(CGAL::centroid(pa, pb, pc)), e);
     }
     out_.add_triangle(static_cast<std::size_t>(a), static_cast<std::size_t>(b),
@@ -647,10 +657,27 @@ private:
       for (int i = 0; i < 3; ++i)
         new_edge[i] = !adjacent(vid[i], vid[(i + 1) % 3]);
     const double connection_clearance = opt_.connection_clearance * fence_scale_ * gbar;
+    // an edge whose fence box is farther from the triangle's box than every clearance distance
+    // can neither be too close nor have its fence crossed
+    double margin = 0;
+    if (new_corner >= 0 && clearance > 0)
+      margin = std::max(opt_.vertex_clearance,
+                        std::max(opt_.edge_clearance, opt_.new_edge_clearance)) *
+               clearance * gbar;
+    if (new_corner < 0)
+      margin = std::max(margin, connection_clearance);
+    margin = 1.001 * margin + 1e-12 * gbar;
     for (int f : candidates_) {
       const FE& e = fes_[f];
       if (e.front == skip_front)
         continue;
+      {
+        bool apart = false;
+        for (int d = 0; d < 3 && !apart; ++d)
+          apart = tb[d] - margin > e.fbox[d + 3] || e.fbox[d] > tb[d + 3] + margin;
+        if (apart)
+          continue;
+      }
       const int u = e.v, w = fes_[e.next].v;
       int shared_u = -1, shared_w = -1;
       for (int i = 0; i < 3; ++i) {
@@ -727,10 +754,10 @@ private:
         [&](int t) {
           if (hit)
             return;
+          if (!overlap(tb, tri_boxes_[t]))
+            return;
           const std::array<int, 3>& T = tris_[t];
           const Point_3 &q0 = verts_[T[0]].p, &q1 = verts_[T[1]].p, &q2 = verts_[T[2]].p;
-          if (!overlap(tb, bbox_of(q0, q1, q2)))
-            return;
           int shared = 0, si = -1, sj = -1;
           for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j)
@@ -1647,6 +1674,7 @@ private:
   Front_grid vgrid_; // all output vertices (at the level of their guidance value)
   Front_grid tgrid_; // all output triangles, for the intersection guard
   std::vector<std::array<int, 3>> tris_;
+  std::vector<std::array<double, 6>> tri_boxes_; // their bounding boxes
   std::uint64_t seq_ = 0, ops_ = 0;
   std::size_t front_vertices_ = 0;
   std::size_t open_fronts_ = 0;
