@@ -48,6 +48,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "isosurface_tool.h"
+
 #ifdef _WIN32
 #include <io.h>
 #include <process.h>
@@ -70,33 +72,11 @@ namespace IF = CGAL::Advancing_front_meshing::implicit_functions;
 namespace {
 
 const double pi = 3.14159265358979323846;
-const char* tool = "mesh_implicit";
+using namespace afm_isosurface_tool;
 
 // ----------------------------------------------------------------------------------------------
 // Errors
 // ----------------------------------------------------------------------------------------------
-
-// An error of the caller: bad option or parameter (exit code 2).
-struct Usage_error {
-  std::string message;
-};
-// Any other error: no surface, failed meshing, I/O (exit code 1).
-struct Run_error {
-  std::string message;
-};
-
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r' || c == '\t')
-      c = ' ';
-  std::string out;
-  for (char c : s)
-    if (!(c == ' ' && !out.empty() && out.back() == ' '))
-      out += c;
-  while (!out.empty() && out.back() == ' ')
-    out.pop_back();
-  return out;
-}
 
 const char* usage_text =
     "usage: mesh_implicit FUNCTION OUTPUT [options]\n"
@@ -269,235 +249,6 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
   }
   return true;
 }
-
-// ----------------------------------------------------------------------------------------------
-// Temporary output file: written next to OUTPUT, renamed on success, removed otherwise
-// (also on SIGINT/SIGTERM).
-// ----------------------------------------------------------------------------------------------
-
-char g_temporary_path[4096] = {0};
-
-extern "C" void remove_temporary_and_exit(int sig) {
-  if (g_temporary_path[0] != '\0')
-    std::remove(g_temporary_path);
-  std::_Exit(128 + sig);
-}
-
-class Temporary_output {
-public:
-  explicit Temporary_output(const std::string& final_path) : final_(final_path) {
-    // same directory and extension as the final file (the writers choose the format by it)
-    const std::size_t slash = final_path.find_last_of("/\\");
-    const std::string dir = slash == std::string::npos ? "" : final_path.substr(0, slash + 1);
-    const std::string name = slash == std::string::npos ? final_path : final_path.substr(slash + 1);
-    const std::size_t dot = name.find_last_of('.');
-    const std::string stem = name.substr(0, dot), ext = name.substr(dot);
-    path_ = dir + "." + stem + "." + tool + "-tmp-" + std::to_string(long(AFM_GETPID())) + ext;
-    if (path_.size() < sizeof(g_temporary_path)) {
-      std::strcpy(g_temporary_path, path_.c_str());
-      std::signal(SIGINT, remove_temporary_and_exit);
-      std::signal(SIGTERM, remove_temporary_and_exit);
-    }
-    // fail now, not after meshing, if the directory is missing or not writable
-    std::ofstream probe(path_, std::ios::binary | std::ios::trunc);
-    if (!probe)
-      throw Run_error{"cannot create the output file '" + final_ + "' (" + std::strerror(errno) +
-                      ")"};
-  }
-  ~Temporary_output() {
-    if (!committed_)
-      std::remove(path_.c_str());
-    g_temporary_path[0] = '\0';
-  }
-  Temporary_output(const Temporary_output&) = delete;
-  Temporary_output& operator=(const Temporary_output&) = delete;
-
-  const std::string& path() const { return path_; }
-
-  void commit() {
-    if (std::rename(path_.c_str(), final_.c_str()) != 0)
-      throw Run_error{"cannot rename the temporary output to '" + final_ +
-                      "': " + std::strerror(errno)};
-    committed_ = true;
-    g_temporary_path[0] = '\0';
-  }
-
-private:
-  std::string final_, path_;
-  bool committed_ = false;
-};
-
-// ----------------------------------------------------------------------------------------------
-// Progress on standard error
-// ----------------------------------------------------------------------------------------------
-
-const char* phase_name(AFM::Phase p) {
-  switch (p) {
-  case AFM::Phase::CURVATURE:
-    return "sampling, boundaries and seeds";
-  case AFM::Phase::GUIDANCE_FIELD:
-    return "guidance field";
-  case AFM::Phase::TRIMMING:
-    return "trimming";
-  case AFM::Phase::TRIANGULATION:
-    return "triangulation";
-  case AFM::Phase::FLIPS:
-    return "edge flips";
-  }
-  return "phase";
-}
-
-struct Progress_state {
-  bool enabled = true;
-  bool tty = false;
-  bool line_open = false; // a \r-updated line is on the terminal
-  int last_decile = -1;
-  std::chrono::steady_clock::time_point last_print;
-};
-
-Progress_state g_progress;
-
-// A model of the visitor of Meshing_statistics.h. Copies share the state.
-class Progress_visitor {
-public:
-  explicit Progress_visitor(Progress_state* s) : s_(s) {}
-
-  void start_phase(AFM::Phase p) {
-    if (!s_->enabled)
-      return;
-    if (p == AFM::Phase::TRIANGULATION)
-      s_->last_decile = -1;
-    if (s_->tty) {
-      close_line();
-      std::cerr << tool << ": " << phase_name(p) << "..." << std::flush;
-      s_->line_open = true;
-    }
-  }
-  void end_phase(AFM::Phase p, double seconds) {
-    if (!s_->enabled)
-      return;
-    if (s_->tty)
-      std::cerr << "\r\033[K";
-    s_->line_open = false;
-    std::cerr << tool << ": " << phase_name(p) << " done in " << std::fixed << std::setprecision(3)
-              << seconds << " s" << std::defaultfloat << std::endl;
-  }
-  void progress(std::size_t triangles, double fraction) {
-    if (!s_->enabled)
-      return;
-    if (s_->tty) {
-      const auto now = std::chrono::steady_clock::now();
-      if (s_->line_open && now - s_->last_print < std::chrono::milliseconds(100))
-        return;
-      s_->last_print = now;
-      std::cerr << "\r\033[K" << tool << ": triangulation: " << triangles << " triangles";
-      if (fraction >= 0)
-        std::cerr << " (~" << int(std::min(fraction, 1.0) * 100) << "%)";
-      std::cerr << std::flush;
-      s_->line_open = true;
-    } else if (fraction >= 0) {
-      const int decile = int(std::min(fraction, 1.0) * 10);
-      if (decile > s_->last_decile) {
-        s_->last_decile = decile;
-        std::cerr << tool << ": triangulation: ~" << decile * 10 << "% (" << triangles
-                  << " triangles)" << std::endl;
-      }
-    }
-  }
-  void close_line() {
-    if (s_->line_open) {
-      std::cerr << "\n";
-      s_->line_open = false;
-    }
-  }
-
-private:
-  Progress_state* s_;
-};
-
-// ----------------------------------------------------------------------------------------------
-// Streaming: forwards everything to the .sma writer and accumulates the triangle quality and the
-// distance of the vertices to the level set while the vertices are alive.
-// ----------------------------------------------------------------------------------------------
-
-template <class Next, class Distance>
-class Quality_tap {
-public:
-  Quality_tap(Next& next, const Distance& distance) : next_(next), distance_(distance) {}
-
-  template <class Point, class Vector>
-  void add_vertex(std::size_t i, const Point& p, const Vector& n) {
-    const std::array<double, 3> a = {
-        {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-    live_[i] = a;
-    quality_.add_vertex(Point_3(a[0], a[1], a[2]));
-    max_distance_ = (std::max)(max_distance_, distance_(Point_3(a[0], a[1], a[2])));
-    next_.add_vertex(i, p, n);
-  }
-  void add_triangle(std::size_t i, std::size_t j, std::size_t k) {
-    const Point_3 p = position(i), q = position(j), r = position(k);
-    quality_.add_triangle(p, q, r);
-    quality_.add_edge(std::sqrt(CGAL::squared_distance(p, q)));
-    quality_.add_edge(std::sqrt(CGAL::squared_distance(q, r)));
-    quality_.add_edge(std::sqrt(CGAL::squared_distance(r, p)));
-    next_.add_triangle(i, j, k);
-  }
-  void finalize_vertex(std::size_t i) {
-    next_.finalize_vertex(i);
-    live_.erase(i);
-  }
-  void finish() { next_.finish(); }
-
-  AFM::Quality_report report() const { return quality_.report(); }
-  double max_distance() const { return max_distance_; }
-
-private:
-  Point_3 position(std::size_t i) const {
-    const auto it = live_.find(i);
-    if (it == live_.end())
-      throw AFM::Meshing_error(AFM::Error_code::MESHING_FAILED,
-                               "output stream: a triangle uses vertex " + std::to_string(i) +
-                                   ", which is unknown or already finalized");
-    return Point_3(it->second[0], it->second[1], it->second[2]);
-  }
-
-  Next& next_;
-  const Distance& distance_;
-  std::unordered_map<std::size_t, std::array<double, 3>> live_;
-  AFM::Quality_accumulator quality_;
-  double max_distance_ = 0;
-};
-
-// ----------------------------------------------------------------------------------------------
-// Run
-// ----------------------------------------------------------------------------------------------
-
-struct Result {
-  AFM::Isosurface_statistics stats;
-  AFM::Quality_report quality;
-  double max_distance = 0; // absolute
-  double seconds = 0;
-};
-
-void write_mesh(const Mesh& mesh, const std::string& path, const std::string& ext,
-                const std::string& shown_name) {
-  const bool binary = ext == ".ply";
-  std::ofstream os(path, binary ? std::ios::out | std::ios::binary : std::ios::out);
-  if (!os)
-    throw Run_error{"cannot create the output file '" + shown_name + "'"};
-  CGAL::IO::set_mode(os, binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
-  bool ok = false;
-  if (ext == ".off")
-    ok = CGAL::IO::write_OFF(os, mesh, CGAL::parameters::stream_precision(17));
-  else if (ext == ".obj")
-    ok = CGAL::IO::write_OBJ(os, mesh, CGAL::parameters::stream_precision(17));
-  else if (ext == ".ply")
-    ok = CGAL::IO::write_PLY(os, mesh, CGAL::parameters::use_binary_mode(true));
-  os.flush();
-  if (!ok || !os)
-    throw Run_error{"error while writing '" + shown_name + "'"};
-}
-
 // |f - a| / |grad f| at p
 template <class Field>
 double distance_to_level_set(const Field& f, double a, const Point_3& p) {
@@ -655,4 +406,8 @@ int main(int argc, char** argv) {
     std::cerr << tool << ": error: unknown exception" << std::endl;
   }
   return 1;
+}
+
+namespace afm_isosurface_tool {
+const char* const tool = "mesh_implicit";
 }
