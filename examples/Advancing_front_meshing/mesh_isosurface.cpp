@@ -414,66 +414,19 @@ int tool_main(int argc, char** argv) {
   visitor.close_line();
   tmp.commit();
 
-  const double diagonal = r.quality.bbox_diagonal > 0 ? r.quality.bbox_diagonal : 1.0;
   const AFM::Isosurface_statistics& s = r.stats;
   if (!opt.quiet)
     std::cerr << tool << ": " << describe(field, info) << "; " << s.octree_leaves
               << " octree leaves (" << s.uncertified_nodes << " uncertified) in " << s.cells
               << " grid cells, " << s.boundary_loops << " boundary loop(s), " << s.seeds
               << " seed(s); wrote " << opt.output << std::endl;
-  std::cout << "faces=" << r.quality.faces << " vertices=" << r.quality.vertices << std::fixed
-            << std::setprecision(3) << " time_s=" << r.seconds << " samples=" << s.samples
-            << " samples_trimmed=" << s.samples_trimmed << std::setprecision(2)
-            << " min_angle_deg=" << r.quality.min_angle_deg << std::setprecision(4)
-            << " q_min=" << r.quality.q_min << " q_median=" << r.quality.q_median
-            << " error_bound_pct=" << s.error_bound / diagonal * 100 << " q_p05=" << r.quality.q_p05
-            << " cells=" << s.cells << " leaves=" << s.octree_leaves
-            << " uncertified=" << s.uncertified_nodes << " boundary_loops=" << s.boundary_loops
-            << " seeds=" << s.seeds << " time_sampling_s=" << s.time_sampling
-            << " time_boundaries_s=" << s.time_boundaries << " time_seeds_s=" << s.time_seeds
-            << " time_guidance_field_s=" << s.time_guidance_field
-            << " time_trimming_s=" << s.time_trimming
-            << " time_triangulation_s=" << s.time_triangulation << " time_flips_s=" << s.time_flips
-            << " time_total_s=" << s.time_total << std::scientific << std::setprecision(2)
-            << " max_distance=" << r.max_distance / diagonal << std::endl;
+  print_statistics(r);
   return 0;
-}
-
-void end_progress_line() {
-  if (g_progress.line_open) {
-    std::cerr << "\n";
-    g_progress.line_open = false;
-  }
 }
 
 } // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return tool_main(argc, argv);
-  } catch (const Usage_error& e) {
-    std::cerr << tool << ": error: " << one_line(e.message) << std::endl;
-    return 2;
-  } catch (const Run_error& e) {
-    end_progress_line();
-    std::cerr << tool << ": error: " << one_line(e.message) << std::endl;
-  } catch (const AFM::Meshing_error& e) {
-    end_progress_line();
-    std::cerr << tool << ": error: " << one_line(e.what()) << std::endl;
-    if (e.code() == AFM::Error_code::INVALID_PARAMETER)
-      return 2;
-  } catch (const std::bad_alloc&) {
-    end_progress_line();
-    std::cerr << tool << ": error: out of memory" << std::endl;
-  } catch (const std::exception& e) {
-    end_progress_line();
-    std::cerr << tool << ": error: " << one_line(e.what()) << std::endl;
-  } catch (...) {
-    end_progress_line();
-    std::cerr << tool << ": error: unknown exception" << std::endl;
-  }
-  return 1;
-}
+int main(int argc, char** argv) { return afm_isosurface_tool::guarded_main(tool_main, argc, argv); }
 
 namespace afm_isosurface_tool {
 const char* const tool = "mesh_isosurface";
