@@ -112,7 +112,7 @@ public:
   /// returns `false` on failure), if that raises the smallest angle of its umbrella and passes
   /// the normal tests of the flips. Vertices are then passed on to `next` once processed, in
   /// that order and renumbered consecutively from 0 (their final positions are only known
-  /// then); `output_index()` maps stream indices to the indices given to `next`.
+  /// then).
   typedef std::function<bool(const std::array<double, 3>&, std::array<double, 3>&,
                              std::array<double, 3>&)>
       Projection;
@@ -398,12 +398,7 @@ private:
     if (!(old_q < relocation_threshold))
       return false;
     // closed umbrella: every `next` is the `prev` of exactly one other corner
-    umbrella_.clear();
-    for (Index t : w.tris) {
-      const auto& v = triangles_[t].v;
-      const int c = v[0] == s ? 0 : v[1] == s ? 1 : 2;
-      umbrella_.push_back(Corner{t, v[(c + 1) % 3], v[(c + 2) % 3]});
-    }
+    build_umbrella(s);
     Vec c{0, 0, 0};
     for (const Corner& k : umbrella_) {
       std::size_t matches = 0;
@@ -554,15 +549,20 @@ private:
     return true;
   }
 
+  // the corners of the band's triangles around `w`
+  void build_umbrella(Index w) {
+    umbrella_.clear();
+    for (Index t : vertices_[w].tris) {
+      const auto& v = triangles_[t].v;
+      const int c = v[0] == w ? 0 : v[1] == w ? 1 : 2;
+      umbrella_.push_back(Corner{t, v[(c + 1) % 3], v[(c + 2) % 3]});
+    }
+  }
+
   void flip_around(Index w) {
     const std::size_t max_flips = 4 * vertices_[w].tris.size() + 4;
     for (std::size_t pass = 0; pass < max_flips; ++pass) {
-      umbrella_.clear();
-      for (Index t : vertices_[w].tris) {
-        const auto& v = triangles_[t].v;
-        const int c = v[0] == w ? 0 : v[1] == w ? 1 : 2;
-        umbrella_.push_back(Corner{t, v[(c + 1) % 3], v[(c + 2) % 3]});
-      }
+      build_umbrella(w);
       Candidate best{}, cand{};
       bool found = false;
       for (std::size_t i = 0; i < umbrella_.size(); ++i) {

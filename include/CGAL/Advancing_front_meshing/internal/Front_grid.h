@@ -30,13 +30,7 @@ public:
     unsigned stamp;
   };
 
-  // cells of level k have the size cell_factor * unit * 2^k (the items of level k have lengths
-  // in (unit 2^(k-1), unit 2^k]): about 4 suits sparse items (front edges), smaller factors
-  // dense ones (all output triangles)
-  explicit Front_grid(double unit = 1.0, double cell_factor = 4.0)
-      : unit_(unit), cell_factor_(cell_factor) {
-    level_count_.fill(0);
-  }
+  explicit Front_grid(double unit = 1.0) : unit_(unit) { level_count_.fill(0); }
 
   void reset(double unit, const std::array<double, 3>& origin) {
     unit_ = unit;
@@ -50,9 +44,8 @@ public:
   void insert(int id, unsigned stamp, const std::array<double, 3>& mid, double length) {
     const int k = level_of(length);
     const double cs = cell_size(k);
-    const std::uint64_t key =
-        cell_key(coord(mid[0], 0, cs), coord(mid[1], 1, cs), coord(mid[2], 2, cs));
     const long cx = coord(mid[0], 0, cs), cy = coord(mid[1], 1, cs), cz = coord(mid[2], 2, cs);
+    const std::uint64_t key = cell_key(cx, cy, cz);
     std::uint32_t& slot = cells_[k].find_or_insert(key, static_cast<std::uint32_t>(items_.size()));
     if (slot == items_.size())
       items_.push_back(Cell{{{cx, cy, cz}}, false, {}});
@@ -201,7 +194,7 @@ private:
     int k = (m == 0.5) ? e - 1 : e;
     return k < kLevels ? k : kLevels - 1;
   }
-  double cell_size(int k) const { return cell_factor_ * unit_ * std::ldexp(1.0, k); }
+  double cell_size(int k) const { return 4.0 * unit_ * std::ldexp(1.0, k); }
   long coord(double x, int d, double cs) const {
     return static_cast<long>(std::floor((x - origin_[d]) / cs));
   }
@@ -213,7 +206,6 @@ private:
   }
 
   double unit_;
-  double cell_factor_;
   std::array<double, 3> origin_{{0, 0, 0}};
   std::array<Cell_map, kLevels> cells_;
   struct Cell {

@@ -483,9 +483,9 @@ private:
           if (hit)
             return;
           const std::array<int, 3>& T = tris_[t];
-          hit = CGAL::to_double(CGAL::squared_distance(
-                    q, typename K::Triangle_3(verts_[T[0]].p, verts_[T[1]].p, verts_[T[2]].p))) <=
-                r2;
+          hit =
+              CGAL::to_double(CGAL::squared_distance(
+                  q, typename K::Triangle_3(verts_[T[0]].p, verts_[T[1]].p, verts_[T[2]].p))) <= r2;
         });
     return hit;
   }
@@ -560,20 +560,16 @@ private:
     add_adjacency(a, b);
     add_adjacency(b, c);
     add_adjacency(c, a);
-    {
-      // register the triangle for the intersection guard
-      const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
-      const double e = std::max(dist(pa, pb), std::max(dist(pb, pc), dist(pc, pa)));
-      tris_.push_back({{a, b, c}});
-      tri_boxes_.push_back(bbox_of(pa, pb, pc));
-      tgrid_.insert(static_cast<int>(tris_.size()) - 1, 0, arr(CGAL::centroid(pa, pb, pc)), e);
-    }
+    // register the triangle for the intersection guard
+    const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
+    const double e = std::max(dist(pa, pb), std::max(dist(pb, pc), dist(pc, pa)));
+    tris_.push_back({{a, b, c}});
+    tri_boxes_.push_back(bbox_of(pa, pb, pc));
+    tgrid_.insert(static_cast<int>(tris_.size()) - 1, 0, arr(CGAL::centroid(pa, pb, pc)), e);
     out_.add_triangle(static_cast<std::size_t>(a), static_cast<std::size_t>(b),
                       static_cast<std::size_t>(c));
     ++stats_.faces;
-    const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
-    stats_.max_edge_length = std::max(stats_.max_edge_length,
-                                      std::max(dist(pa, pb), std::max(dist(pb, pc), dist(pc, pa))));
+    stats_.max_edge_length = std::max(stats_.max_edge_length, e);
     area_done_ += 0.5 * len(CGAL::cross_product(pb - pa, pc - pa));
     if ((stats_.faces & 4095) == 0)
       call_progress(visitor_, stats_.faces, total_area_ > 0 ? area_done_ / total_area_ : -1.0, 0);
@@ -661,9 +657,9 @@ private:
     // can neither be too close nor have its fence crossed
     double margin = 0;
     if (new_corner >= 0 && clearance > 0)
-      margin = std::max(opt_.vertex_clearance,
-                        std::max(opt_.edge_clearance, opt_.new_edge_clearance)) *
-               clearance * gbar;
+      margin =
+          std::max(opt_.vertex_clearance, std::max(opt_.edge_clearance, opt_.new_edge_clearance)) *
+          clearance * gbar;
     if (new_corner < 0)
       margin = std::max(margin, connection_clearance);
     margin = 1.001 * margin + 1e-12 * gbar;
@@ -1131,11 +1127,7 @@ private:
     ++ops_;
     const int front = fes_[fa].front;
     if (fronts_[front].size == 3 && fv == fes_[fb].next) { // the front is this triangle
-      fronts_[front].alive = false;
-      fronts_[front].size = 0;
-      kill_fe(fa);
-      kill_fe(fb);
-      kill_fe(fv);
+      close_front(front, {fa, fb, fv});
       return;
     }
     if (fv == fes_[fb].next) { // ear at b: a -> b -> v  becomes  a -> v
@@ -1239,12 +1231,7 @@ private:
       return false;
     emit_triangle(v0, v1, v2);
     ++stats_.connection_triangles;
-    ++ops_;
-    F.alive = false;
-    F.size = 0;
-    kill_fe(f0);
-    kill_fe(f1);
-    kill_fe(f2);
+    close_front(front, {f0, f1, f2});
     return true;
   }
 
@@ -1432,7 +1419,7 @@ private:
       // edge and close the two parts; the flip band can then remove the flat triangle.
       int best_e = -1, best_x = -1;
       double best_d = std::numeric_limits<double>::max();
-      for (int e = 0; e < N && N >= 4; ++e) {
+      for (int e = 0; N >= 4 && e < N; ++e) {
         const int b = (e + 1) % N;
         const double lim = 0.1 * 0.5 * (verts_[V(e)].g + verts_[V(b)].g);
         for (int x = 0; x < N; ++x) {
@@ -1440,8 +1427,7 @@ private:
             continue;
           const double d = seg_dist(P(x), P(e), P(b));
           const bool ear = x == (b + 1) % N || x == (e + N - 1) % N;
-          if (d < lim && d < best_d &&
-              (ear || (!adjacent(V(x), V(e)) && !adjacent(V(x), V(b))))) {
+          if (d < lim && d < best_d && (ear || (!adjacent(V(x), V(e)) && !adjacent(V(x), V(b))))) {
             best_d = d;
             best_e = e;
             best_x = x;
@@ -1449,8 +1435,7 @@ private:
         }
       }
       if (best_e >= 0) {
-        do_connect(ring[best_e], ring[best_x]);
-        ++stats_.forced_triangles;
+        do_connect(ring[best_e], ring[best_x]); // counted as a connection triangle
         const int f1 = fes_[ring[best_e]].front, f2 = fes_[ring[best_x]].front;
         const bool ok1 = force_close(f1);
         const bool ok2 = f2 == f1 || force_close(f2);
@@ -1526,12 +1511,7 @@ private:
       return false;
     emit_triangle(v0, v1, v2);
     ++stats_.forced_triangles;
-    ++ops_;
-    F.alive = false;
-    F.size = 0;
-    kill_fe(f0);
-    kill_fe(f1);
-    kill_fe(f2);
+    close_front(front, {f0, f1, f2});
     return true;
   }
 
