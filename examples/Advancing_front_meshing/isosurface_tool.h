@@ -13,11 +13,17 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <CGAL/Advancing_front_meshing/Guidance_field.h>
+#include <CGAL/Advancing_front_meshing/Isosurface_surface.h>
 #include <CGAL/Advancing_front_meshing/Mesh_quality.h>
 #include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
+#include <CGAL/Advancing_front_meshing/Sma_stream_output.h>
 #include <CGAL/Advancing_front_meshing/mesh_isosurface.h>
+#include <CGAL/Advancing_front_meshing/mesh_surface.h>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -60,6 +66,18 @@ struct Usage_error {
 struct Run_error {
   std::string message;
 };
+
+// the extension of `path`, in lower case ("" if none)
+inline std::string lower_extension(const std::string& path) {
+  const std::size_t slash = path.find_last_of("/\\");
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return "";
+  std::string ext = path.substr(dot);
+  for (char& c : ext)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
 
 inline std::string one_line(std::string s) {
   for (char& c : s)
@@ -300,6 +318,69 @@ void write_mesh(const Mesh& mesh, const std::string& path, const std::string& ex
   os.flush();
   if (!ok || !os)
     throw Run_error{"error while writing '" + shown_name + "'"};
+}
+
+// |f - a| / |grad f| at p
+template <class Field>
+double distance_to_level_set(const Field& f, double a, const Point_3& p) {
+  double v;
+  std::array<double, 3> g;
+  std::array<double, 6> h;
+  f.evaluate({{p.x(), p.y(), p.z()}}, v, g, h);
+  const double n = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  return n > 0 ? std::abs(v - a) / n : std::numeric_limits<double>::infinity();
+}
+
+// meshes the level set to the temporary file `output_path` (streamed with --stream, through a
+// Surface_mesh otherwise) and measures the result
+template <class Options, class Field, class NamedParameters>
+Result run(const Options& opt, const Field& field, double isovalue, const NamedParameters& np,
+           Progress_visitor& visitor, const std::string& output_path) {
+  Result result;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto distance = [&](const Point_3& p) { return distance_to_level_set(field, isovalue, p); };
+  if (opt.stream) {
+    std::ofstream os(output_path);
+    if (!os)
+      throw Run_error{"cannot create the output file next to '" + opt.output + "'"};
+    AFM::Sma_stream_output<K> sma(os);
+    Quality_tap<AFM::Sma_stream_output<K>, decltype(distance)> controller(sma, distance);
+    visitor.start_phase(AFM::Phase::CURVATURE);
+    const AFM::Isosurface_surface<Field> surface =
+        AFM::internal::make_isosurface_surface(field, isovalue, np);
+    AFM::internal::fill_isosurface_statistics(surface, result.stats);
+    visitor.end_phase(AFM::Phase::CURVATURE, result.stats.time_curvature);
+    const AFM::Meshing_statistics ms = AFM::mesh_surface(surface, controller, np);
+    static_cast<AFM::Meshing_statistics&>(result.stats) = ms;
+    AFM::internal::fill_isosurface_statistics(surface, result.stats);
+    result.stats.time_total += result.stats.time_curvature;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.quality = controller.report();
+    result.max_distance = controller.max_distance();
+    // as mesh_isosurface() does (internal::finish_statistics()): the longer of the fronts' and
+    // the final triangles' e_max, times xi(rho)
+    result.stats.max_edge_length =
+        (std::max)(result.stats.max_edge_length, result.quality.max_edge);
+    result.stats.error_bound =
+        result.stats.max_edge_length * CGAL::to_double(AFM::Guidance_field<K>::xi(K::FT(opt.rho)));
+    os.flush();
+    if (!os)
+      throw Run_error{"error while writing '" + opt.output + "'"};
+    os.close();
+  } else {
+    Mesh out;
+    result.stats = AFM::mesh_isosurface(field, isovalue, out, np);
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (out.number_of_faces() == 0)
+      throw Run_error{"meshing produced no triangles"};
+    result.quality = AFM::compute_quality(out);
+    for (Mesh::Vertex_index v : out.vertices())
+      result.max_distance = (std::max)(result.max_distance, distance(out.point(v)));
+    write_mesh(out, output_path, lower_extension(opt.output), opt.output);
+  }
+  if (result.quality.faces == 0)
+    throw Run_error{"meshing produced no triangles"};
+  return result;
 }
 
 // the final statistics line (the key=value line of remesh, plus the isosurface phases)

@@ -139,17 +139,6 @@ double parse_number(const std::string& option, const char* text) {
   return v;
 }
 
-std::string lower_extension(const std::string& path) {
-  const std::size_t slash = path.find_last_of("/\\");
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-    return "";
-  std::string ext = path.substr(dot);
-  for (char& c : ext)
-    c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 std::string function_names() {
   std::string s;
   IF::for_each_function([&s](const auto& f) {
@@ -248,63 +237,6 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
                       "' (expected .off, .obj, .ply, or .sma with --stream)"};
   }
   return true;
-}
-// |f - a| / |grad f| at p
-template <class Field>
-double distance_to_level_set(const Field& f, double a, const Point_3& p) {
-  double v;
-  std::array<double, 3> g;
-  std::array<double, 6> h;
-  f.evaluate({{p.x(), p.y(), p.z()}}, v, g, h);
-  const double n = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-  return n > 0 ? std::abs(v - a) / n : std::numeric_limits<double>::infinity();
-}
-
-template <class Field, class NamedParameters>
-Result run(const Options& opt, const Field& field, double isovalue, const NamedParameters& np,
-           Progress_visitor& visitor, const std::string& output_path) {
-  Result result;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto distance = [&](const Point_3& p) { return distance_to_level_set(field, isovalue, p); };
-  if (opt.stream) {
-    std::ofstream os(output_path);
-    if (!os)
-      throw Run_error{"cannot create the output file next to '" + opt.output + "'"};
-    AFM::Sma_stream_output<K> sma(os);
-    Quality_tap<AFM::Sma_stream_output<K>, decltype(distance)> controller(sma, distance);
-    visitor.start_phase(AFM::Phase::CURVATURE);
-    const AFM::Isosurface_surface<Field> surface =
-        AFM::internal::make_isosurface_surface(field, isovalue, np);
-    AFM::internal::fill_isosurface_statistics(surface, result.stats);
-    visitor.end_phase(AFM::Phase::CURVATURE, result.stats.time_curvature);
-    const AFM::Meshing_statistics ms = AFM::mesh_surface(surface, controller, np);
-    static_cast<AFM::Meshing_statistics&>(result.stats) = ms;
-    AFM::internal::fill_isosurface_statistics(surface, result.stats);
-    result.stats.time_total += result.stats.time_curvature;
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    result.quality = controller.report();
-    result.max_distance = controller.max_distance();
-    // as mesh_isosurface() does: e_max of the final triangles (after the flips), times xi(rho)
-    result.stats.error_bound =
-        result.quality.max_edge * CGAL::to_double(AFM::Guidance_field<K>::xi(K::FT(opt.rho)));
-    os.flush();
-    if (!os)
-      throw Run_error{"error while writing '" + opt.output + "'"};
-    os.close();
-  } else {
-    Mesh out;
-    result.stats = AFM::mesh_isosurface(field, isovalue, out, np);
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (out.number_of_faces() == 0)
-      throw Run_error{"meshing produced no triangles"};
-    result.quality = AFM::compute_quality(out);
-    for (Mesh::Vertex_index v : out.vertices())
-      result.max_distance = (std::max)(result.max_distance, distance(out.point(v)));
-    write_mesh(out, output_path, lower_extension(opt.output), opt.output);
-  }
-  if (result.quality.faces == 0)
-    throw Run_error{"meshing produced no triangles"};
-  return result;
 }
 
 void list_functions() {

@@ -161,14 +161,6 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string lower_extension(const std::string& path) {
-  const std::size_t slash = path.find_last_of("/\\");
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-    return "";
-  return lower(path.substr(dot));
-}
-
 bool is_volume_file_name(const std::string& path) {
   const std::string p = lower(path);
   for (const char* e : {".inr", ".inr.gz", ".nrrd", ".nhdr"}) {
@@ -300,63 +292,6 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
   }
   return true;
 }
-// |f - a| / |grad f| at p
-double distance_to_level_set(const Volume& f, double a, const Point_3& p) {
-  double v;
-  std::array<double, 3> g;
-  std::array<double, 6> h;
-  f.evaluate({{p.x(), p.y(), p.z()}}, v, g, h);
-  const double n = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-  return n > 0 ? std::abs(v - a) / n : std::numeric_limits<double>::infinity();
-}
-
-template <class NamedParameters>
-Result run(const Options& opt, const Volume& field, const NamedParameters& np,
-           Progress_visitor& visitor, const std::string& output_path) {
-  Result result;
-  const double isovalue = opt.isovalue;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto distance = [&](const Point_3& p) { return distance_to_level_set(field, isovalue, p); };
-  if (opt.stream) {
-    std::ofstream os(output_path);
-    if (!os)
-      throw Run_error{"cannot create the output file next to '" + opt.output + "'"};
-    AFM::Sma_stream_output<K> sma(os);
-    Quality_tap<AFM::Sma_stream_output<K>, decltype(distance)> controller(sma, distance);
-    visitor.start_phase(AFM::Phase::CURVATURE);
-    const AFM::Isosurface_surface<Volume> surface =
-        AFM::internal::make_isosurface_surface(field, isovalue, np);
-    AFM::internal::fill_isosurface_statistics(surface, result.stats);
-    visitor.end_phase(AFM::Phase::CURVATURE, result.stats.time_curvature);
-    const AFM::Meshing_statistics ms = AFM::mesh_surface(surface, controller, np);
-    static_cast<AFM::Meshing_statistics&>(result.stats) = ms;
-    AFM::internal::fill_isosurface_statistics(surface, result.stats);
-    result.stats.time_total += result.stats.time_curvature;
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    result.quality = controller.report();
-    result.max_distance = controller.max_distance();
-    // as mesh_isosurface() does: e_max of the final triangles (after the flips), times xi(rho)
-    result.stats.error_bound =
-        result.quality.max_edge * CGAL::to_double(AFM::Guidance_field<K>::xi(K::FT(opt.rho)));
-    os.flush();
-    if (!os)
-      throw Run_error{"error while writing '" + opt.output + "'"};
-    os.close();
-  } else {
-    Mesh out;
-    result.stats = AFM::mesh_isosurface(field, isovalue, out, np);
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (out.number_of_faces() == 0)
-      throw Run_error{"meshing produced no triangles"};
-    result.quality = AFM::compute_quality(out);
-    for (Mesh::Vertex_index v : out.vertices())
-      result.max_distance = (std::max)(result.max_distance, distance(out.point(v)));
-    write_mesh(out, output_path, lower_extension(opt.output), opt.output);
-  }
-  if (result.quality.faces == 0)
-    throw Run_error{"meshing produced no triangles"};
-  return result;
-}
 
 Volume read_input(const Options& opt, AFM::Volume_file_info& info) {
   AFM::Raw_volume_layout layout;
@@ -410,7 +345,7 @@ int tool_main(int argc, char** argv) {
                        P::visitor(visitor));
 
   Temporary_output tmp(opt.output);
-  const Result r = run(opt, field, np, visitor, tmp.path());
+  const Result r = run(opt, field, opt.isovalue, np, visitor, tmp.path());
   visitor.close_line();
   tmp.commit();
 

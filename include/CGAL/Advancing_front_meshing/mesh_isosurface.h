@@ -112,7 +112,8 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
 `minimum_edge_length` and `maximum_edge_length` also bound the size of the octree leaves.
 
 \returns the statistics of the run; `error_bound` is \f$ e_{\max}\,\xi(\rho) \f$ with
-  \f$ e_{\max} \f$ the longest edge of `out` (eq. 4.13-4.14), as for `remesh()`.
+  \f$ e_{\max} \f$ the longest edge built by the fronts or of `out` (eq. 4.13-4.14), as for
+  `remesh()`.
 \throws Meshing_error with `Error_code::INVALID_PARAMETER` for parameters out of range,
   `Error_code::INVALID_INPUT` if there is no surface at `isovalue` or the field is invalid,
   `Error_code::MESHING_FAILED` if the triangulation could not be completed.
@@ -152,18 +153,7 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
   internal::fill_isosurface_statistics(surface, stats);
   stats.time_total += stats.time_curvature;
 
-  // e_max of the final mesh (flips may change it)
-  auto vpm = get(CGAL::vertex_point, out);
-  double emax = 0;
-  for (auto e : edges(out)) {
-    const auto h = halfedge(e, out);
-    emax = (std::max)(emax, std::sqrt(CGAL::to_double(CGAL::squared_distance(
-                                get(vpm, source(h, out)), get(vpm, target(h, out))))));
-  }
-  stats.max_edge_length = emax;
-  stats.error_bound = emax * CGAL::to_double(Guidance_field<K>::xi(typename K::FT(rho)));
-  stats.vertices = num_vertices(out);
-  stats.faces = num_faces(out);
+  internal::finish_statistics<K>(stats, out, rho);
   return stats;
 }
 

@@ -90,6 +90,25 @@ struct Timed_output {
   }
 };
 
+// The a-priori bound of eq. 4.14 for a finished mesh `out`: e_max is the longest edge built by
+// the fronts (already in `stats`) or left in `out` by the band (flips and relocations may
+// lengthen or shorten edges), whichever is larger. Also sets the vertex and face counts.
+template <class GeomTraits, class PolygonMesh>
+void finish_statistics(Meshing_statistics& stats, const PolygonMesh& out, double rho) {
+  auto vpm = get(CGAL::vertex_point, out);
+  double emax = stats.max_edge_length;
+  for (auto e : edges(out)) {
+    const auto h = halfedge(e, out);
+    emax = (std::max)(emax, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                get(vpm, source(h, out)), get(vpm, target(h, out))))));
+  }
+  stats.max_edge_length = emax;
+  stats.error_bound =
+      emax * CGAL::to_double(Guidance_field<GeomTraits>::xi(typename GeomTraits::FT(rho)));
+  stats.vertices = num_vertices(out);
+  stats.faces = num_faces(out);
+}
+
 inline void check_parameters(double rho, double eta, double lmin, double lmax, int fit) {
   auto fail = [](const std::string& m) { throw Meshing_error(Error_code::INVALID_PARAMETER, m); };
   const double pi = 3.14159265358979323846;

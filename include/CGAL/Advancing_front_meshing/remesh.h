@@ -91,19 +91,7 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
   stats.time_curvature = t_curv;
   stats.time_total += t_curv;
 
-  // e_max: the longest edge built by the fronts or left by the band (flips and relocations
-  // may lengthen or shorten edges); the bound of eq. 4.14 uses the larger
-  auto vpm = get(CGAL::vertex_point, out);
-  double emax = stats.max_edge_length;
-  for (auto e : edges(out)) {
-    const auto h = halfedge(e, out);
-    emax = (std::max)(emax, std::sqrt(CGAL::to_double(CGAL::squared_distance(
-                                get(vpm, source(h, out)), get(vpm, target(h, out))))));
-  }
-  stats.max_edge_length = emax;
-  stats.error_bound = emax * CGAL::to_double(Guidance_field<K>::xi(rho));
-  stats.vertices = num_vertices(out);
-  stats.faces = num_faces(out);
+  internal::finish_statistics<K>(stats, out, rho);
   return stats;
 }
 
