@@ -107,10 +107,16 @@ if(DOXYGEN_FOUND)
   file(MAKE_DIRECTORY ${AFM_DOC_OUTPUT_DIR})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/doc/Advancing_front_meshing/Doxyfile.in
                  ${AFM_DOC_OUTPUT_DIR}/Doxyfile @ONLY)
+  set(SMCP_DOC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/doc/Surface_mesh_cross_parameterization)
+  file(MAKE_DIRECTORY ${SMCP_DOC_OUTPUT_DIR})
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/doc/Surface_mesh_cross_parameterization/Doxyfile.in
+                 ${SMCP_DOC_OUTPUT_DIR}/Doxyfile @ONLY)
   add_custom_target(doc
     COMMAND ${DOXYGEN_EXECUTABLE} ${AFM_DOC_OUTPUT_DIR}/Doxyfile
+    COMMAND ${CMAKE_COMMAND} -E chdir ${SMCP_DOC_OUTPUT_DIR} ${DOXYGEN_EXECUTABLE}
+            ${SMCP_DOC_OUTPUT_DIR}/Doxyfile
     WORKING_DIRECTORY ${AFM_DOC_OUTPUT_DIR}
-    COMMENT "Building the Advancing_front_meshing documentation in ${AFM_DOC_OUTPUT_DIR}/html"
+    COMMENT "Building the documentation in ${AFM_DOC_OUTPUT_DIR}/html and ${SMCP_DOC_OUTPUT_DIR}/html"
     VERBATIM)
 else()
   add_custom_target(doc
