@@ -14,3 +14,11 @@ add_test(NAME test_consistent_partition COMMAND test_consistent_partition ${SMCP
 set_tests_properties(test_consistent_partition PROPERTIES
   LABELS "Surface_mesh_cross_parameterization;unit"
   TIMEOUT ${SMCP_TEST_TIMEOUT})
+
+# helper E: constrained simplification / progressive meshes
+add_executable(test_progressive_mesh test_progressive_mesh.cpp)
+target_link_libraries(test_progressive_mesh PRIVATE CGAL::Surface_mesh_cross_parameterization)
+add_test(NAME test_progressive_mesh COMMAND test_progressive_mesh ${SMCP_MESH_DIR})
+set_tests_properties(test_progressive_mesh PROPERTIES
+  LABELS "Surface_mesh_cross_parameterization;unit"
+  TIMEOUT ${SMCP_TEST_TIMEOUT})

@@ -21,8 +21,10 @@ enum class Error_code {
   INVALID_LANDMARKS,    ///< a landmark is not a vertex of its mesh, is repeated, or there are too
                         ///< few landmarks and `automatic_landmarks(false)` was given
   INVALID_PARAMETER,    ///< a named parameter is out of its documented range
-  PARTITION_FAILED      ///< no consistent partition could be completed (an internal certificate
+  PARTITION_FAILED,     ///< no consistent partition could be completed (an internal certificate
                         ///< failed); the inputs are left untouched
+  MAPPING_FAILED        ///< the map could not be built from the partition, or its bijectivity
+                        ///< certificate failed (an internal error); the inputs are left untouched
 };
 
 /// \ingroup PkgSurfaceMeshCrossParameterizationRef
