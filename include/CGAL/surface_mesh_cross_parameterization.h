@@ -24,6 +24,7 @@
 
 #include <CGAL/Surface_mesh_cross_parameterization/Consistent_partition.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Cross_parameterization_error.h>
+#include <CGAL/Surface_mesh_cross_parameterization/Progressive_mesh.h>
 #include <CGAL/Surface_mesh_cross_parameterization/parameters.h>
 
 #endif // CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_H

@@ -438,8 +438,21 @@ std::array<PM, 2> run_pair(const std::string& name, const Mesh& a, const Mesh& b
     std::cout << "    mesh " << i << ": " << P.mesh(i).number_of_vertices() << " vertices, "
               << s.collapses << " collapses, relaxed " << s.relaxed_collapses << " (levels "
               << s.collapses_per_level[0] << "/" << s.collapses_per_level[1] << "/"
-              << s.collapses_per_level[2] << "/" << s.collapses_per_level[3] << "), "
+              << s.collapses_per_level[2] << "/" << s.collapses_per_level[3]
+              << "; strict test failed: shortcut " << s.relaxed_because[0] << ", normal "
+              << s.relaxed_because[1] << ", quality " << s.relaxed_because[2] << ", fold "
+              << s.relaxed_because[3] << ", degenerate " << s.relaxed_because[4] << "), "
               << s.queue_rebuilds << " queue rebuilds, " << s.time << " s" << std::endl;
+    CHECK(s.relaxed_collapses ==
+                  s.collapses_per_level[1] + s.collapses_per_level[2] + s.collapses_per_level[3] &&
+              s.relaxed_collapses == s.relaxed_because[0] + s.relaxed_because[1] +
+                                         s.relaxed_because[2] + s.relaxed_because[3] +
+                                         s.relaxed_because[4],
+          name << ": relaxed collapse counts");
+    std::size_t relaxed_splits = 0;
+    for (const auto& sp : pm[i].splits())
+      relaxed_splits += sp.relaxation_level != 0;
+    CHECK(relaxed_splits == s.relaxed_collapses, name << ": relaxation levels of the splits");
     CHECK(visitor.calls == s.collapses && visitor.last_done == s.collapses &&
               visitor.last_total == s.collapses,
           name << ": visitor");
@@ -539,6 +552,33 @@ int main(int argc, char** argv) {
         SMCP::compute_consistent_partition(sphere, sphere, index_landmarks({0, 3, 5, 7}));
     expect_error("mesh index 2", SMCP::Error_code::INVALID_PARAMETER,
                  [&] { SMCP::simplify_to_base_mesh(Q, 2); });
+    // the engine itself on a labelling that cannot be simplified: a "path" that is a closed
+    // loop around one face, away from the landmarks (its three vertices can never be removed)
+    {
+      SMCP::internal::Simplification_input_labels labels;
+      labels.landmark_of_vertex.assign(sphere.number_of_vertices(), npos);
+      for (std::size_t k = 0; k < 4; ++k)
+        labels.landmark_of_vertex[k] = k;
+      labels.path_of_edge.assign(sphere.number_of_edges(), npos);
+      labels.patch_of_face.assign(sphere.number_of_faces(), 0);
+      labels.path_ends.push_back({{0, 1}});
+      for (auto f : sphere.faces()) {
+        bool away = true;
+        for (Vertex v : CGAL::vertices_around_face(sphere.halfedge(f), sphere))
+          away = away && std::size_t(v) >= 12;
+        if (!away)
+          continue;
+        for (auto h : CGAL::halfedges_around_face(sphere.halfedge(f), sphere))
+          labels.path_of_edge[std::size_t(sphere.edge(h))] = 0;
+        break;
+      }
+      SMCP::internal::Constrained_simplifier<K> engine(
+          sphere, labels, SMCP::internal::Simplification_parameters(), 0, {});
+      expect_error("a path that is a closed loop", SMCP::Error_code::PARTITION_FAILED,
+                   [&] { engine.run(); });
+      CHECK(engine.counts().collapses + 4 + 3 == sphere.number_of_vertices(),
+            "everything else removed before getting stuck");
+    }
     // CGAL's visitor tag, and simplify_to_base_meshes()
     Counting_visitor v;
     auto both = SMCP::simplify_to_base_meshes(Q, CGAL::parameters::visitor(std::ref(v)));

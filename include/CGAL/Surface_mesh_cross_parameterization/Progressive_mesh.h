@@ -66,10 +66,13 @@ struct Simplification_statistics {
   std::size_t collapses = 0;         ///< half-edge collapses (= splits of the progressive mesh)
   std::size_t relaxed_collapses = 0; ///< collapses accepted at a relaxed geometric level
   /// collapses accepted at each level: 0 strict (normal change <= 60 degrees, no new face of
-  /// quality below 0.15 unless it replaces a worse one, no new fold sharper than 120 degrees, no
-  /// shortcut of a path); 1 normal change
+  /// quality below 0.15 unless the star of the removed vertex had a worse one, no new fold sharper
+  /// than 120 degrees, no shortcut of a path); 1 normal change
   /// <= 90 degrees, quality >= 0.02; 2 no face turned over or degenerate; 3 topology only
   std::array<std::size_t, 4> collapses_per_level{{0, 0, 0, 0}};
+  /// for the relaxed collapses, the strict test that rejected them: 0 the shortcut rule, 1 the
+  /// normal change, 2 the face quality, 3 a new fold, 4 a degenerate face
+  std::array<std::size_t, 5> relaxed_because{{0, 0, 0, 0, 0}};
   std::size_t queue_rebuilds = 0; ///< full re-evaluations of the priority queue
   double time = 0;                ///< seconds
 };
@@ -439,6 +442,9 @@ simplify_to_base_mesh_impl(const Consistent_partition<TriangleMesh, GeomTraits>&
   stats.collapses_per_level = c.per_level;
   stats.relaxed_collapses = c.per_level[1] + c.per_level[2] + c.per_level[3];
   stats.queue_rebuilds = c.rebuilds;
+  for (int k = 0; k < 5; ++k)
+    stats.relaxed_because[k] = c.relaxed_because[k + 1];
+  CGAL_assertion(c.relaxed_because[0] == 0);
   stats.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   B::set(pm, i, m.number_of_vertices(), stats);
   return pm;
@@ -461,9 +467,10 @@ simplify_to_base_mesh_impl(const Consistent_partition<TriangleMesh, GeomTraits>&
 /// stay close to the surface and the collapses spread uniformly, which keeps the intermediate
 /// triangles well shaped for the coarse-to-fine optimization of the map. A collapse is rejected
 /// if it turns a face normal by more than 60 degrees, creates a face of quality (4 sqrt(3) area /
-/// sum of squared edge lengths) below 0.15 worse than the face it replaces, creates a new fold
-/// (normals of adjacent faces more than 120 degrees apart, and more than before), or creates an
-/// edge joining two vertices of one path through a patch. When these tests block every remaining
+/// sum of squared edge lengths) below 0.15 and worse than the worst face around the removed
+/// vertex, creates a new fold (normals of adjacent faces more than 120 degrees apart, and more
+/// than before), or creates an edge joining two vertices of one path through a patch (a
+/// shortcut of the path). When these tests block every remaining
 /// collapse, one collapse is accepted at a relaxed level (90 degrees and quality 0.02; then no
 /// face turned over or degenerate; then topology only) and the strict tests apply again: the
 /// simplification always ends at the base mesh. `statistics()` counts the relaxed collapses.

@@ -45,8 +45,8 @@ namespace internal {
 // Geometric validity is checked at four levels; a collapse is only taken at a relaxed level when
 // no collapse at all is possible at the strict one, after which the strict level applies again:
 //  0: no face normal turns by more than `max_normal_change[0]`, no new face is worse than
-//     `min_quality[0]` (or than the face it replaces), no new fold (adjacent normals more than
-//     acos(min_dihedral_cos) apart, and more than before), plus the shortcut rule above;
+//     `min_quality[0]` (unless the star of v had a worse face), no new fold (adjacent normals more
+//     than acos(min_dihedral_cos) apart, and more than before), plus the shortcut rule above;
 //  1: the same with looser thresholds, shortcut rule off;
 //  2: only non-degenerate new faces that do not turn over (normal change < 180 degrees - 1e-3);
 //  3: topology only (must succeed whenever a topologically valid collapse exists).
@@ -71,6 +71,9 @@ struct Simplification_parameters {
   std::array<double, 2> max_normal_change{{60., 90.}}; // degrees, levels 0 and 1
   std::array<double, 2> min_quality{{0.15, 0.02}};     // 4 sqrt(3) area / sum of squared edges
   bool forbid_shortcuts = true;                        // the shortcut rule at level 0
+  // a new face below min_quality is accepted if it is not worse than the worst face of the star
+  // (true) or than the face it replaces (false)
+  bool quality_relative_to_star = true;
   double min_dihedral_cos = -0.5; // level 0: no new fold sharper than 120 degrees between normals
 };
 
@@ -78,6 +81,9 @@ struct Simplification_counts {
   std::size_t collapses = 0;
   std::array<std::size_t, 4> per_level{{0, 0, 0, 0}}; // collapses done at each level
   std::size_t rebuilds = 0;                           // full re-evaluations of the queue
+  // for the relaxed collapses: the strict test that rejected them (topology, shortcut, normal,
+  // quality, fold, degenerate)
+  std::array<std::size_t, 6> relaxed_because{{0, 0, 0, 0, 0, 0}};
 };
 
 template <class Point_3>
@@ -296,28 +302,35 @@ private:
   // ---------------------------------------------------------------------------------------
   // legality and cost of the collapse v -> t at the current level
   // ---------------------------------------------------------------------------------------
-  bool legal(V v, V t, double& cost) const {
-    if (lm_[std::size_t(v)] != npos)
+  enum Reason { TOPOLOGY, SHORTCUT, NORMAL, QUALITY, FOLD, DEGENERATE };
+  // `reason` (if given) receives the first test that failed
+  bool legal(V v, V t, double& cost, Reason* reason = nullptr) const {
+    auto reject = [reason](Reason r) {
+      if (reason)
+        *reason = r;
       return false;
+    };
+    if (lm_[std::size_t(v)] != npos)
+      return reject(TOPOLOGY);
     const H h = w_.halfedge(v, t);
     if (h == Mesh::null_halfedge())
-      return false;
+      return reject(TOPOLOGY);
     bool ok;
     const std::size_t p = vertex_path(v, ok);
     if (!ok)
-      return false;
+      return reject(TOPOLOGY);
     if (p != npos && epath_[std::size_t(w_.edge(h))] != p)
-      return false; // a path vertex moves only along its path
+      return reject(TOPOLOGY); // a path vertex moves only along its path
     if (!CGAL::Euler::does_satisfy_link_condition(w_.edge(h), w_))
-      return false;
+      return reject(TOPOLOGY);
     const H ho = w_.opposite(h);
     // merged edges on each side: never two path edges
     if (epath_[std::size_t(w_.edge(w_.prev(h)))] != npos &&
         epath_[std::size_t(w_.edge(w_.next(h)))] != npos)
-      return false;
+      return reject(TOPOLOGY);
     if (epath_[std::size_t(w_.edge(w_.next(ho)))] != npos &&
         epath_[std::size_t(w_.edge(w_.prev(ho)))] != npos)
-      return false;
+      return reject(TOPOLOGY);
     const V l = w_.target(w_.next(h)), r = w_.target(w_.next(ho));
 
     // strict level: no shortcut of a path through a patch interior
@@ -327,7 +340,7 @@ private:
         if (x == t || x == l || x == r || epath_[std::size_t(w_.edge(g))] != npos)
           continue; // not a new edge, or a path edge that moves to t
         if (on_a_common_path(t, x))
-          return false;
+          return reject(SHORTCUT);
       }
     }
 
@@ -346,6 +359,11 @@ private:
       const double dn = dot(x[1], y[1]);
       return dn < param_.min_dihedral_cos && dn < dot(x[0], y[0]);
     };
+    double star_quality = 1.;
+    if (param_.quality_relative_to_star)
+      for (H g : CGAL::halfedges_around_target(v, w_))
+        star_quality =
+            (std::min)(star_quality, quality(pos(w_.source(g)), pv, pos(w_.target(w_.next(g)))));
     // (starting at the removed face (t, v, r), so that consecutive surviving faces are
     // consecutive in the iteration)
     for (H g : CGAL::halfedges_around_target(ho, w_)) {
@@ -360,16 +378,17 @@ private:
       const Vec n_new = normal(pa, pt, pb);
       const double lo = norm(n_old), ln = norm(n_new);
       if (!(ln > 0))
-        return false; // degenerate new face
+        return reject(DEGENERATE); // degenerate new face
       if (lo > 0 && dot(n_old, n_new) < cos_max_[std::min(level_, 2)] * lo * ln)
-        return false;
+        return reject(NORMAL);
       if (level_ <= 1) {
         const double qn = quality(pa, pt, pb);
-        if (qn < param_.min_quality[level_] && qn < quality(pa, pv, pb))
-          return false;
+        if (qn < param_.min_quality[level_] &&
+            qn < (param_.quality_relative_to_star ? star_quality : quality(pa, pv, pb)))
+          return reject(QUALITY);
       } else if (ln <= 1e-12 * (dot(sub(pa, pt), sub(pa, pt)) + dot(sub(pb, pt), sub(pb, pt))) ||
                  collinear_(w_.point(a), w_.point(t), w_.point(b)))
-        return false; // degenerate (relative to its size, or exactly collinear)
+        return reject(DEGENERATE); // degenerate (relative to its size, or exactly collinear)
       if (level_ == 0) {
         // no new fold with the fixed face across the outer edge (b, a), nor between
         // consecutive new faces
@@ -379,10 +398,10 @@ private:
         if (c != v && c != t) {
           const Vec no = unit(normal(pa, pb, pos(c)));
           if (folds({{no, no}}, n))
-            return false;
+            return reject(FOLD);
         }
         if (has_previous && folds(previous, n))
-          return false;
+          return reject(FOLD);
         previous = n;
         has_previous = true;
       }
@@ -453,6 +472,15 @@ private:
   }
 
   void collapse(V v, V t) {
+    if (level_ > 0) {
+      const int level = level_;
+      level_ = 0;
+      Reason reason = TOPOLOGY;
+      double c;
+      legal(v, t, c, &reason);
+      ++counts_.relaxed_because[reason];
+      level_ = level;
+    }
     const H h = w_.halfedge(v, t), ho = w_.opposite(h);
     const V l = w_.target(w_.next(h)), r = w_.target(w_.next(ho));
     Record rec;
