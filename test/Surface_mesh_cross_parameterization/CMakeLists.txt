@@ -22,3 +22,11 @@ add_test(NAME test_progressive_mesh COMMAND test_progressive_mesh ${SMCP_MESH_DI
 set_tests_properties(test_progressive_mesh PROPERTIES
   LABELS "Surface_mesh_cross_parameterization;unit"
   TIMEOUT ${SMCP_TEST_TIMEOUT})
+
+# the map core: meta-mesh, metrics, certificate, vertex optimization
+add_executable(test_intersurface_map test_intersurface_map.cpp)
+target_link_libraries(test_intersurface_map PRIVATE CGAL::Surface_mesh_cross_parameterization)
+add_test(NAME test_intersurface_map COMMAND test_intersurface_map ${SMCP_MESH_DIR})
+set_tests_properties(test_intersurface_map PROPERTIES
+  LABELS "Surface_mesh_cross_parameterization;unit"
+  TIMEOUT ${SMCP_TEST_TIMEOUT})

@@ -1,0 +1,123 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERSURFACE_MAP_H
+#define CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERSURFACE_MAP_H
+
+#include <CGAL/Surface_mesh_cross_parameterization/Cross_parameterization_error.h>
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Meta_mesh.h>
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Meta_mesh_central_projection.h>
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Stretch_metric.h>
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Vertex_optimizer.h>
+
+#include <CGAL/Polygon_mesh_processing/locate.h>
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cross_parameterization {
+
+/// \ingroup PkgSurfaceMeshCrossParameterizationRef
+/// \brief A continuous, bijective, piecewise-linear map between two closed triangle meshes M1
+/// and M2, represented by their meta-mesh (mutual tessellation, Section 3.2 of Schreiner's
+/// dissertation): every vertex of each mesh located on a face of the other (a
+/// `Polygon_mesh_processing::Face_location`), the crossings of their edges with the two split
+/// ratios, and kink points; the polygons are stored triangulated and the map is linear on
+/// each meta triangle.
+///
+/// \tparam TriangleMesh `CGAL::Surface_mesh<Point_3>` (closed, triangulated)
+///
+/// The meshes are referenced, not copied: they must outlive the map and stay unchanged.
+template <class TriangleMesh>
+class Intersurface_map {
+public:
+  typedef internal::Meta_mesh<TriangleMesh> Meta_mesh;
+  typedef typename Meta_mesh::vertex_descriptor vertex_descriptor;
+  typedef CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, double> Face_location;
+  typedef typename internal::Vertex_optimizer<TriangleMesh>::Options Optimizer_options;
+  typedef typename internal::Vertex_optimizer<TriangleMesh>::Statistics Optimizer_statistics;
+
+  /// an empty map between `m1` and `m2`; call one of the `initialize_*()` functions
+  Intersurface_map(const TriangleMesh& m1, const TriangleMesh& m2,
+                   Optimizer_options options = Optimizer_options())
+      : mm_(new Meta_mesh(m1, m2)), options_(options) {
+    fixed_[0].assign(num_vertices(m1), false);
+    fixed_[1].assign(num_vertices(m2), false);
+  }
+
+  /// the trivial map between two meshes with identical connectivity (same vertex and face
+  /// indices): each vertex and triangle to its counterpart. Throws
+  /// `Cross_parameterization_error` if the connectivities differ.
+  void initialize_identical_connectivity() { mm_->initialize_identical_connectivity(); }
+  /// the central projection between two meshes that are star-shaped w.r.t. the origin (each
+  /// point to the point of the other mesh on the same ray), e.g. two triangulations of a sphere
+  /// in general position. Throws `Cross_parameterization_error` on degenerate input.
+  void initialize_by_central_projection() { internal::initialize_by_central_projection(*mm_); }
+
+  /// the image on M2 of a point of M1
+  Face_location image(const Face_location& l) const { return mm_->map(0, l); }
+  /// the preimage on M1 of a point of M2
+  Face_location preimage(const Face_location& l) const { return mm_->map(1, l); }
+
+  /// the meta-mesh embedded on M1 (`on1`) and on M2 (`on2`): identical connectivity, same
+  /// vertex order; `kinds` (if given) receives the kind of each vertex
+  void export_meta_mesh(TriangleMesh& on1, TriangleMesh& on2,
+                        std::vector<Meta_vertex_kind>* kinds = nullptr) const {
+    mm_->export_meshes(on1, on2, kinds);
+  }
+  std::size_t number_of_meta_vertices() const { return mm_->number_of_vertices(); }
+  std::size_t number_of_meta_triangles() const { return mm_->number_of_triangles(); }
+
+  /// the bijectivity certificate (exact orientation of every meta triangle in its host faces,
+  /// closed manifold meta-mesh, one turn around every meta vertex, covered areas)
+  Certificate_report certify() const { return mm_->certify(); }
+
+  /// symmetric L2 stretch efficiency 2 / sum_T L2(T)^2 (scale-invariant, symmetric, <= 1,
+  /// 1 for a similarity); see internal/Stretch_metric.h for the normalization of eq. 3.2
+  double stretch_efficiency() const { return mm_->total_distortion().stretch_efficiency(); }
+  /// area-normalized symmetric Dirichlet energy (>= 4, 4 for a similarity)
+  double dirichlet_energy() const { return mm_->total_distortion().dirichlet_energy(); }
+
+  /// vertices that are never moved (landmarks): `i` = 0 for M1, 1 for M2
+  void set_fixed(int i, vertex_descriptor v, bool fixed = true) { fixed_[i][std::size_t(v)] = fixed; }
+
+  /// optimizes the image of vertex `v` of M_{i+1} on the other mesh (Section 3.4.1); returns
+  /// true if the map changed (the distortion strictly decreased and the local certificate held)
+  bool optimize_vertex(int i, vertex_descriptor v) {
+    if (fixed_[i][std::size_t(v)])
+      return false;
+    return optimizer().optimize(i, v);
+  }
+  /// one sweep over all vertices of M2, then of M1; returns the number of accepted moves
+  std::size_t optimize_sweep() {
+    std::size_t n = 0;
+    for (int i : {1, 0})
+      for (vertex_descriptor v : vertices(mm_->mesh(i)))
+        n += optimize_vertex(i, v);
+    return n;
+  }
+  const Optimizer_statistics& optimizer_statistics() const { return optimizer().statistics(); }
+
+  /// the internal representation
+  const Meta_mesh& meta_mesh() const { return *mm_; }
+  Meta_mesh& meta_mesh() { return *mm_; }
+
+private:
+  internal::Vertex_optimizer<TriangleMesh>& optimizer() const {
+    if (!opt_)
+      opt_.reset(new internal::Vertex_optimizer<TriangleMesh>(*mm_, options_));
+    return *opt_;
+  }
+  std::unique_ptr<Meta_mesh> mm_;
+  Optimizer_options options_;
+  mutable std::unique_ptr<internal::Vertex_optimizer<TriangleMesh>> opt_;
+  std::vector<bool> fixed_[2];
+};
+
+} // namespace Surface_mesh_cross_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERSURFACE_MAP_H

@@ -1,0 +1,590 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_LOCAL_CHART_H
+#define CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_LOCAL_CHART_H
+
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Meta_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cross_parameterization {
+namespace internal {
+
+struct Pt {
+  double x, y;
+};
+inline double cross2(const Pt& o, const Pt& a, const Pt& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+/// exact orientation of three chart points (filtered, exact on the doubles)
+inline CGAL::Orientation orient2(const Pt& a, const Pt& b, const Pt& c) {
+  typedef Exact_predicates_inexact_constructions_kernel EK;
+  return EK().orientation_2_object()(EK::Point_2(a.x, a.y), EK::Point_2(b.x, b.y),
+                                     EK::Point_2(c.x, c.y));
+}
+
+// The local 2D chart of Section 3.4.1 for a vertex v of the moving mesh A = M[s]; B = M[1-s]
+// is the other mesh. The 1-ring of v is unfolded (radii = lengths of the images on B of the
+// edges (v, w_i), angles from the law of cosines on the image path lengths, scaled to 2 pi);
+// every meta vertex of the neighbourhood gets its chart position from its barycentric
+// coordinates in the unfolded star triangle (v, w_i, w_i+1) that hosts it. The pieces of B
+// inside the neighbourhood (one per connected component of f n N(v~), f a face of B) are the
+// polygons of the meta-mesh boundary of those components, reduced to their structural vertices
+// (vertices of B and points of the neighbourhood boundary; the crossings inside are removed).
+// The vertices of B inside are relaxed with Floater's mean-value weights (computed on B), the
+// boundary points fixed; each piece is then triangulated by ear clipping with ears valid both in
+// the chart and in the host face on B (exact predicates), so that the map chart -> B is affine
+// on each of these triangles. All pieces strictly positive in the chart <=> the relaxation did
+// not fold (the pieces' boundary chains add up to the simple boundary of the chart).
+template <class Mesh>
+class Local_chart {
+public:
+  typedef Meta_mesh<Mesh> MM;
+  typedef typename MM::vertex_descriptor vertex_descriptor;
+  typedef typename MM::halfedge_descriptor halfedge_descriptor;
+  typedef typename MM::face_descriptor face_descriptor;
+  typedef typename MM::Bary Bary;
+  typedef typename MM::Point_3 Point_3;
+
+  struct Node {
+    int meta;
+    int fi;    // star face hosting its A-location
+    Bary ab;   // A-location in fi, coefficients of (v, w_fi, w_fi+1), normalized
+    bool boundary;
+    int tri[2]; // star triangles containing a boundary node
+    int b_vertex;
+    bool structural, is_free;
+    Pt c;
+  };
+  struct Piece {
+    face_descriptor g;
+    std::vector<int> poly;
+    std::vector<char> on_bnd; // edge (poly[j], poly[j+1]) lies on the neighbourhood boundary
+  };
+  struct Tau {
+    std::array<int, 3> n;
+    int piece;
+    std::array<char, 3> on_bnd; // edge (n[j], n[j+1])
+    std::array<Bary, 3> bb;     // normalized B-coordinates in the piece's face
+  };
+
+  Local_chart(const MM& mm, int s) : mm_(mm), s(s), o(1 - s) {}
+
+  const MM& mm_;
+  int s, o;
+  vertex_descriptor v;
+  int k = 0;
+  std::vector<face_descriptor> f;
+  std::vector<vertex_descriptor> w;
+  std::vector<std::array<int, 3>> cidx;
+  std::vector<double> r, theta;
+  std::vector<Pt> W;
+  std::vector<int> old_tris;
+  std::vector<Node> nodes;
+  std::unordered_map<int, int> local;
+  std::vector<int> wnode;
+  int vnode = -1;
+  std::vector<Piece> pieces;
+  std::vector<Tau> taus;
+  std::vector<int> free_nodes;
+  std::vector<std::vector<std::pair<int, double>>> mv; // per free node: (node, weight)
+  bool convex = false;
+
+  int star_index(face_descriptor g) const {
+    for (int i = 0; i < k; ++i)
+      if (f[i] == g)
+        return i;
+    return -1;
+  }
+
+  bool build(vertex_descriptor vv) {
+    v = vv;
+    const Mesh& A = mm_.mesh(s);
+    const Mesh& B = mm_.mesh(o);
+    if (is_border(v, A))
+      return false;
+    halfedge_descriptor h0 = opposite(halfedge(v, A), A), h = h0;
+    do {
+      f.push_back(face(h, A));
+      w.push_back(target(h, A));
+      h = opposite(prev(h, A), A);
+    } while (h != h0 && f.size() < 1000);
+    k = int(f.size());
+    if (k < 3 || h != h0)
+      return false;
+    for (int i = 0; i < k; ++i)
+      for (int j = i + 1; j < k; ++j)
+        if (w[i] == w[j])
+          return false;
+    for (int i = 0; i < k; ++i) {
+      auto c = mm_.corners(s, f[i]);
+      std::array<int, 3> id = {-1, -1, -1};
+      for (int q = 0; q < 3; ++q) {
+        if (c[q] == v)
+          id[0] = q;
+        if (c[q] == w[i])
+          id[1] = q;
+        if (c[q] == w[(i + 1) % k])
+          id[2] = q;
+      }
+      if (id[0] < 0 || id[1] < 0 || id[2] < 0)
+        return false;
+      cidx.push_back(id);
+    }
+    for (int i = 0; i < k; ++i)
+      for (int t : mm_.triangles_in_host(s, f[i]))
+        old_tris.push_back(t);
+    // nodes
+    for (int t : old_tris)
+      for (int m : mm_.triangle(t).v) {
+        if (local.count(m))
+          continue;
+        Node nd;
+        nd.meta = m;
+        const auto& loc = mm_.vertex(m).loc[s];
+        int fi = star_index(loc.first);
+        Bary b;
+        if (fi >= 0)
+          b = loc.second;
+        else {
+          for (int i = 0; i < k && fi < 0; ++i)
+            if (mm_.to_face(s, loc, f[i], b))
+              fi = i;
+          if (fi < 0)
+            return false;
+        }
+        nd.fi = fi;
+        nd.ab = {b[cidx[fi][0]], b[cidx[fi][1]], b[cidx[fi][2]]};
+        const double sum = nd.ab[0] + nd.ab[1] + nd.ab[2];
+        for (double& x : nd.ab)
+          x /= sum;
+        nd.boundary = nd.ab[0] == 0;
+        nd.tri[0] = nd.tri[1] = -1;
+        if (nd.boundary) {
+          if (nd.ab[2] == 0) {
+            nd.tri[0] = (fi + k - 1) % k;
+            nd.tri[1] = fi;
+          } else if (nd.ab[1] == 0) {
+            nd.tri[0] = fi;
+            nd.tri[1] = (fi + 1) % k;
+          } else
+            nd.tri[0] = fi;
+        }
+        nd.b_vertex = mm_.vertex(m).mesh_vertex[o];
+        nd.structural = nd.boundary || nd.b_vertex >= 0;
+        nd.is_free = !nd.boundary && nd.b_vertex >= 0;
+        nd.c = Pt{0, 0};
+        local[m] = int(nodes.size());
+        if (mm_.vertex(m).mesh_vertex[s] == int(v))
+          vnode = int(nodes.size());
+        nodes.push_back(nd);
+      }
+    if (vnode < 0)
+      return false;
+    for (int i = 0; i < k; ++i) {
+      auto it = local.find(mm_.meta_vertex_of(s, w[i]));
+      if (it == local.end())
+        return false;
+      wnode.push_back(it->second);
+    }
+    if (!unfold())
+      return false;
+    if (!make_pieces())
+      return false;
+    // mean-value weights of the free vertices of B (on B's geometry)
+    std::unordered_map<long, int> succ_index;
+    for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
+      const auto& P = pieces[pi];
+      for (std::size_t j = 0; j < P.poly.size(); ++j)
+        if (nodes[P.poly[j]].is_free)
+          succ_index[long(std::size_t(P.g)) * 100000L + P.poly[j]] =
+              P.poly[(j + 1) % P.poly.size()];
+    }
+    for (std::size_t u = 0; u < nodes.size(); ++u) {
+      if (!nodes[u].is_free)
+        continue;
+      free_nodes.push_back(int(u));
+      std::vector<std::pair<int, double>> nb;
+      vertex_descriptor bu(nodes[u].b_vertex);
+      const Point_3& pu = mm_.point(o, bu);
+      for (halfedge_descriptor hin : halfedges_around_target(halfedge(bu, B), B)) {
+        halfedge_descriptor hout = opposite(hin, B);
+        face_descriptor gl = face(hout, B), gr = face(hin, B);
+        auto it = succ_index.find(long(std::size_t(gl)) * 100000L + long(u));
+        if (it == succ_index.end() || gl == boost::graph_traits<Mesh>::null_face() ||
+            gr == boost::graph_traits<Mesh>::null_face())
+          return false;
+        const Point_3& px = mm_.point(o, target(hout, B));
+        const Point_3& py = mm_.point(o, target(next(hout, B), B));  // third of gl
+        const Point_3& pz = mm_.point(o, source(prev(hin, B), B));   // third of gr
+        const double al = MM::angle(pu, px, py), ar = MM::angle(pu, px, pz);
+        const Point_3 pn = mm_.position(o, nodes[it->second].meta);
+        const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(pu, pn)));
+        if (!(d > 0))
+          return false;
+        nb.push_back({it->second, (std::tan(al / 2) + std::tan(ar / 2)) / d});
+      }
+      mv.push_back(nb);
+    }
+    return true;
+  }
+
+  // radii and angles of the 1-ring unfolding
+  bool unfold() {
+    std::vector<std::vector<std::pair<double, int>>> spoke(k), bedge(k);
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      const Node& nd = nodes[n];
+      const int fi = nd.fi, fn = (fi + 1) % k, fp = (fi + k - 1) % k;
+      const Bary& a = nd.ab;
+      if (a[1] == 0 && a[2] == 0) {
+        for (int j = 0; j < k; ++j)
+          spoke[j].push_back({0., int(n)});
+      } else if (a[0] == 0) {
+        if (a[2] == 0) {
+          spoke[fi].push_back({1., int(n)});
+          bedge[fi].push_back({0., int(n)});
+          bedge[fp].push_back({1., int(n)});
+        } else if (a[1] == 0) {
+          spoke[fn].push_back({1., int(n)});
+          bedge[fi].push_back({1., int(n)});
+          bedge[fn].push_back({0., int(n)});
+        } else
+          bedge[fi].push_back({a[2] / (a[1] + a[2]), int(n)});
+      } else if (a[2] == 0)
+        spoke[fi].push_back({a[1] / (a[0] + a[1]), int(n)});
+      else if (a[1] == 0)
+        spoke[fn].push_back({a[2] / (a[0] + a[2]), int(n)});
+    }
+    auto length = [&](std::vector<std::pair<double, int>>& l) {
+      std::sort(l.begin(), l.end());
+      double len = 0;
+      for (std::size_t j = 1; j < l.size(); ++j)
+        len += std::sqrt(CGAL::to_double(CGAL::squared_distance(
+            mm_.position(o, nodes[l[j - 1].second].meta), mm_.position(o, nodes[l[j].second].meta))));
+      return len;
+    };
+    r.assign(k, 0.);
+    std::vector<double> l(k);
+    for (int i = 0; i < k; ++i) {
+      r[i] = length(spoke[i]);
+      l[i] = length(bedge[i]);
+      if (!(r[i] > 0) || !(l[i] > 0))
+        return false;
+    }
+    theta.assign(k, 0.);
+    double sum = 0;
+    const Point_3 pv = mm_.position(o, nodes[vnode].meta);
+    for (int i = 0; i < k; ++i) {
+      double a = r[i], b = r[(i + 1) % k], c = l[i];
+      if (!(a + b > c && a + c > b && b + c > a)) {
+        const Point_3 p0 = mm_.position(o, nodes[wnode[i]].meta),
+                      p1 = mm_.position(o, nodes[wnode[(i + 1) % k]].meta);
+        a = std::sqrt(CGAL::to_double(CGAL::squared_distance(pv, p0)));
+        b = std::sqrt(CGAL::to_double(CGAL::squared_distance(pv, p1)));
+        c = std::sqrt(CGAL::to_double(CGAL::squared_distance(p0, p1)));
+      }
+      const double cs = (a * a + b * b - c * c) / (2 * a * b);
+      theta[i] = std::acos(std::max(-1., std::min(1., cs)));
+      if (!(theta[i] > 1e-12))
+        theta[i] = 1e-12;
+      sum += theta[i];
+    }
+    for (double& t : theta)
+      t *= 2 * CGAL_PI / sum;
+    return true;
+  }
+
+  bool make_pieces() {
+    const long N = long(nodes.size()) + 1;
+    std::unordered_set<long> all;
+    std::unordered_map<std::size_t, std::vector<int>> groups;
+    std::vector<face_descriptor> order;
+    for (int t : old_tris) {
+      const auto& T = mm_.triangle(t);
+      for (int j = 0; j < 3; ++j)
+        all.insert(long(local[T.v[j]]) * N + local[T.v[(j + 1) % 3]]);
+      auto& g = groups[std::size_t(T.host[o])];
+      if (g.empty())
+        order.push_back(T.host[o]);
+      g.push_back(t);
+    }
+    for (face_descriptor g : order) {
+      const auto& tl = groups[std::size_t(g)];
+      std::unordered_set<long> es;
+      for (int t : tl) {
+        const auto& T = mm_.triangle(t);
+        for (int j = 0; j < 3; ++j)
+          es.insert(long(local[T.v[j]]) * N + local[T.v[(j + 1) % 3]]);
+      }
+      std::unordered_map<int, std::pair<int, char>> nxt;
+      for (int t : tl) {
+        const auto& T = mm_.triangle(t);
+        for (int j = 0; j < 3; ++j) {
+          const int a = local[T.v[j]], b = local[T.v[(j + 1) % 3]];
+          if (es.count(long(b) * N + a))
+            continue;
+          const char bnd = all.count(long(b) * N + a) ? 0 : 1;
+          if (!nxt.insert({a, {b, bnd}}).second)
+            return false; // pinched piece
+        }
+      }
+      std::unordered_set<int> seen;
+      for (const auto& e : nxt) {
+        if (seen.count(e.first))
+          continue;
+        // raw cycle
+        std::vector<int> cyc;
+        std::vector<char> fl;
+        int x = e.first;
+        do {
+          seen.insert(x);
+          cyc.push_back(x);
+          auto it = nxt.find(x);
+          if (it == nxt.end())
+            return false;
+          fl.push_back(it->second.second);
+          x = it->second.first;
+        } while (x != e.first && cyc.size() <= nxt.size());
+        if (x != e.first)
+          return false;
+        // reduce to structural vertices
+        Piece P;
+        P.g = g;
+        const std::size_t n = cyc.size();
+        std::size_t start = n;
+        for (std::size_t j = 0; j < n; ++j)
+          if (nodes[cyc[j]].structural) {
+            start = j;
+            break;
+          }
+        if (start == n)
+          return false;
+        for (std::size_t q = 0; q < n; ++q) {
+          const std::size_t j = (start + q) % n;
+          if (!nodes[cyc[j]].structural)
+            continue;
+          const std::size_t jn = (j + 1) % n;
+          P.poly.push_back(cyc[j]);
+          P.on_bnd.push_back(nodes[cyc[jn]].structural ? fl[j] : 0);
+        }
+        if (P.poly.size() < 3)
+          return false;
+        pieces.push_back(P);
+      }
+    }
+    return true;
+  }
+
+  void set_chart(bool make_convex) {
+    convex = make_convex;
+    std::vector<double> th = theta;
+    double R = 0;
+    for (double x : r)
+      R += x / k;
+    if (convex) {
+      double mx = 0;
+      for (double t : th)
+        mx = std::max(mx, t);
+      if (mx > 0.9 * CGAL_PI)
+        for (double& t : th)
+          t = 2 * CGAL_PI / k;
+    }
+    W.assign(k, Pt{0, 0});
+    double phi = 0;
+    for (int i = 0; i < k; ++i) {
+      const double rad = convex ? R : r[i];
+      W[i] = Pt{rad * std::cos(phi), rad * std::sin(phi)};
+      phi += th[i];
+    }
+    for (Node& nd : nodes) {
+      const Pt &a = W[nd.fi], &b = W[(nd.fi + 1) % k];
+      nd.c = Pt{nd.ab[1] * a.x + nd.ab[2] * b.x, nd.ab[1] * a.y + nd.ab[2] * b.y};
+    }
+    for (int i = 0; i < k; ++i)
+      nodes[wnode[i]].c = W[i];
+  }
+
+  // the boundary edges (of the chart polygon) a node lies on, as a bit set (k < 64) or ~0 for
+  // a vertex not on the boundary
+  unsigned long long boundary_edges(int n) const {
+    const Node& nd = nodes[n];
+    if (!nd.boundary || k >= 64)
+      return 0;
+    const int fi = nd.fi;
+    if (nd.ab[2] == 0)
+      return (1ULL << fi) | (1ULL << ((fi + k - 1) % k));
+    if (nd.ab[1] == 0)
+      return (1ULL << fi) | (1ULL << ((fi + 1) % k));
+    return 1ULL << fi;
+  }
+  /// orientation of three nodes in the chart: exact on the chart coordinates, except that
+  /// three points of one boundary edge (whose chart positions are rounded) are collinear
+  CGAL::Orientation orient_nodes(int a, int b, int c) const {
+    if ((boundary_edges(a) & boundary_edges(b) & boundary_edges(c)) != 0)
+      return CGAL::ZERO;
+    return orient2(nodes[a].c, nodes[b].c, nodes[c].c);
+  }
+
+  /// squared size of the chart
+  double scale2() const {
+    double m = 0;
+    for (const Pt& x : W)
+      m = std::max(m, x.x * x.x + x.y * x.y);
+    return m;
+  }
+
+  /// is the unfolded star valid (every star triangle strictly positive, exact)?
+  bool star_is_valid() const {
+    const Pt O{0, 0};
+    for (int i = 0; i < k; ++i)
+      if (orient2(O, W[i], W[(i + 1) % k]) != CGAL::POSITIVE)
+        return false;
+    return true;
+  }
+
+  bool relax() {
+    const int n = int(free_nodes.size());
+    if (n == 0)
+      return true;
+    std::unordered_map<int, int> col;
+    for (int j = 0; j < n; ++j)
+      col[free_nodes[j]] = j;
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
+    for (int j = 0; j < n; ++j)
+      for (const auto& e : mv[j]) {
+        M(j, j) += e.second;
+        auto it = col.find(e.first);
+        if (it != col.end())
+          M(j, it->second) -= e.second;
+        else {
+          rhs(j, 0) += e.second * nodes[e.first].c.x;
+          rhs(j, 1) += e.second * nodes[e.first].c.y;
+        }
+      }
+    Eigen::MatrixXd X = M.partialPivLu().solve(rhs);
+    for (int j = 0; j < n; ++j) {
+      if (!std::isfinite(X(j, 0)) || !std::isfinite(X(j, 1)))
+        return false;
+      nodes[free_nodes[j]].c = Pt{X(j, 0), X(j, 1)};
+    }
+    return true;
+  }
+
+  /// ear clipping of every piece with ears valid in the chart and on B
+  bool triangulate_pieces() {
+    taus.clear();
+    for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
+      const Piece& P = pieces[pi];
+      std::vector<int> idx(P.poly.size());
+      std::vector<Bary> bb(P.poly.size());
+      for (std::size_t j = 0; j < P.poly.size(); ++j) {
+        idx[j] = int(j);
+        if (!mm_.to_face(o, mm_.vertex(nodes[P.poly[j]].meta).loc[o], P.g, bb[j]))
+          return false;
+        const double sum = bb[j][0] + bb[j][1] + bb[j][2];
+        for (double& x : bb[j])
+          x /= sum;
+      }
+      // flags of the current polygon edges: original edge (j, j+1) or a diagonal (0)
+      std::vector<char> fl(P.on_bnd.begin(), P.on_bnd.end());
+      auto inside_closed = [&](int a, int b, int c, int x) {
+        const int na = P.poly[a], nb = P.poly[b], nc = P.poly[c], nx = P.poly[x];
+        const bool in2 = orient_nodes(na, nb, nx) != CGAL::NEGATIVE &&
+                         orient_nodes(nb, nc, nx) != CGAL::NEGATIVE &&
+                         orient_nodes(nc, na, nx) != CGAL::NEGATIVE;
+        const bool inB = !MM::positive(bb[b], bb[a], bb[x]) && !MM::positive(bb[c], bb[b], bb[x]) &&
+                         !MM::positive(bb[a], bb[c], bb[x]);
+        return in2 || inB;
+      };
+      // a valid ear: strictly positive in the chart and on B (exact), and not a sliver in the
+      // chart (nearly coincident points would make the chart -> B Jacobian meaningless)
+      auto valid = [&](int a, int b, int c) {
+        if (orient_nodes(P.poly[a], P.poly[b], P.poly[c]) != CGAL::POSITIVE ||
+            !MM::positive(bb[a], bb[b], bb[c]))
+          return false;
+        const Pt &pa = nodes[P.poly[a]].c, &pb = nodes[P.poly[b]].c, &pc = nodes[P.poly[c]].c;
+        auto l2 = [](const Pt& x, const Pt& y) {
+          return (x.x - y.x) * (x.x - y.x) + (x.y - y.y) * (x.y - y.y);
+        };
+        const double m = std::max(l2(pa, pb), std::max(l2(pb, pc), l2(pc, pa)));
+        return cross2(pa, pb, pc) > 1e-12 * m && std::min(l2(pa, pb), std::min(l2(pb, pc), l2(pc, pa))) > 1e-24 * scale2();
+      };
+      while (idx.size() > 3) {
+        const std::size_t n = idx.size();
+        std::size_t best = n;
+        double best_q = -1;
+        for (std::size_t j = 0; j < n; ++j) {
+          const int a = idx[(j + n - 1) % n], b = idx[j], c = idx[(j + 1) % n];
+          if (!valid(a, b, c))
+            continue;
+          bool empty = true;
+          for (std::size_t q = 0; q < n && empty; ++q) {
+            const int x = idx[q];
+            if (x == a || x == b || x == c)
+              continue;
+            if (inside_closed(a, b, c, x))
+              empty = false;
+          }
+          if (!empty)
+            continue;
+          // quality: smallest chart angle sine proxy
+          const Pt &pa = nodes[P.poly[a]].c, &pb = nodes[P.poly[b]].c, &pc = nodes[P.poly[c]].c;
+          const double ar = cross2(pa, pb, pc);
+          auto l2 = [](const Pt& x, const Pt& y) {
+            return (x.x - y.x) * (x.x - y.x) + (x.y - y.y) * (x.y - y.y);
+          };
+          const double q = ar / (l2(pa, pb) + l2(pb, pc) + l2(pc, pa));
+          if (q > best_q) {
+            best_q = q;
+            best = j;
+          }
+        }
+        if (best == n)
+          return false;
+        const int a = idx[(best + n - 1) % n], b = idx[best], c = idx[(best + 1) % n];
+        const char fab = fl[(best + n - 1) % n], fbc = fl[best];
+        Tau T;
+        T.n = {P.poly[a], P.poly[b], P.poly[c]};
+        T.piece = int(pi);
+        T.on_bnd = {fab, fbc, 0};
+        T.bb = {bb[a], bb[b], bb[c]};
+        taus.push_back(T);
+        // remove b: edge (a, c) becomes a diagonal
+        fl[(best + n - 1) % n] = 0;
+        fl.erase(fl.begin() + best);
+        idx.erase(idx.begin() + best);
+      }
+      const int a = idx[0], b = idx[1], c = idx[2];
+      if (!valid(a, b, c))
+        return false;
+      Tau T;
+      T.n = {P.poly[a], P.poly[b], P.poly[c]};
+      T.piece = int(pi);
+      T.on_bnd = {fl[0], fl[1], fl[2]};
+      T.bb = {bb[a], bb[b], bb[c]};
+      taus.push_back(T);
+    }
+    return true;
+  }
+};
+
+} // namespace internal
+} // namespace Surface_mesh_cross_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_LOCAL_CHART_H

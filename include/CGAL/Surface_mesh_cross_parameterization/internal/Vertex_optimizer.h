@@ -1,0 +1,870 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_VERTEX_OPTIMIZER_H
+#define CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_VERTEX_OPTIMIZER_H
+
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Local_chart.h>
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Meta_mesh.h>
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Stretch_metric.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+#ifdef CGAL_SMCP_DEBUG_OPTIMIZER
+#include <iostream>
+#endif
+
+namespace CGAL {
+namespace Surface_mesh_cross_parameterization {
+namespace internal {
+
+// The vertex optimization of Section 3.4.1: a vertex v of A = M[s] is moved on B = M[1-s]
+// inside its neighbourhood. In the local chart (Local_chart.h) the pieces of B are triangles
+// tau on which chart -> B is affine, and the star triangles t_i = (v^, w_i, w_i+1) on which
+// chart -> A is affine; the new map on N(v) is their overlay, so its distortion for a candidate
+// v^ is exactly sum_{tau, i} |tau n t_i| * L2-density(tau, t_i) (computed by clipping). The
+// candidates are searched by line searches inside the kernel of the chart polygon; the best
+// one is then rebuilt with exact predicates (which star triangle holds each free vertex of B,
+// which tau holds v^, which edges of which tau each spoke crosses), every new meta triangle is
+// checked to be strictly positive in its host face on both meshes, the boundary chain and the
+// covered areas of the neighbourhood to be unchanged, and the exact distortion to decrease;
+// otherwise the whole operation is discarded.
+//
+// Kinks (3.4.3): a spoke crossing a diagonal of a non-triangular piece gets a KINK vertex (the
+// image of the edge of A bends there on B); these break points are always inserted rather than
+// only when the straight segment would leave the piece, and are removed by the next
+// optimization of a neighbourhood that contains them.
+template <class Mesh>
+class Vertex_optimizer {
+public:
+  typedef Meta_mesh<Mesh> MM;
+  typedef Local_chart<Mesh> Chart;
+  typedef typename MM::vertex_descriptor vertex_descriptor;
+  typedef typename MM::face_descriptor face_descriptor;
+  typedef typename MM::Bary Bary;
+  typedef typename MM::Location Location;
+  typedef typename MM::Point_3 Point_3;
+
+  struct Options {
+    int line_search_rounds = 2;  // each round: two orthogonal line searches
+    int golden_iterations = 14;  // evaluations per line search
+    bool remove_unneeded_kinks = true; // remove kink / Steiner points when the polygon around
+                                       // them can be triangulated validly on both meshes
+  };
+  struct Statistics {
+    std::size_t attempted = 0, accepted = 0, no_gain = 0, folded = 0, degenerate = 0,
+                failed_check = 0, unsupported = 0, convex_fallbacks = 0;
+    double max_energy_mismatch = 0;
+    // reasons of failed local checks (diagnostics)
+    mutable std::size_t rebuild_fail[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+    mutable std::size_t check_outside = 0, check_orientation = 0, check_boundary = 0, check_area = 0; // |chart estimate - exact| / exact at the rebuilt point
+  };
+
+  explicit Vertex_optimizer(MM& mm, Options opt = Options()) : mm_(mm), opt_(opt) {}
+  const Statistics& statistics() const { return stats_; }
+
+  /// optimizes the image of the vertex `v` of M[s]; true if the map was changed
+  bool optimize(int s, vertex_descriptor v) {
+    ++stats_.attempted;
+    Chart C(mm_, s);
+    if (!C.build(v)) {
+      ++stats_.unsupported;
+      return false;
+    }
+    double e_old = 0;
+    for (int t : C.old_tris)
+      e_old += mm_.l2_squared(t);
+    bool ok = false;
+    C.set_chart(false);
+    if (C.star_is_valid() && C.relax() && C.triangulate_pieces())
+      ok = true;
+    if (!ok) {
+      ++stats_.convex_fallbacks;
+      C.set_chart(true);
+      ok = C.star_is_valid() && C.relax() && C.triangulate_pieces();
+    }
+    if (!ok) {
+      ++stats_.folded;
+      return false;
+    }
+    prepare(C);
+    Pt p = search(C);
+    double e_est = energy(C, p);
+    Patch P;
+    // a degenerate or sliver-producing optimum: retry closer to the start point
+    bool built = rebuild(C, p, P);
+    for (double f : {0.999, 0.99, 0.9, 0.5}) {
+      if (built)
+        break;
+      const Pt q{p.x * f, p.y * f};
+      P = Patch();
+      built = rebuild(C, q, P);
+      if (built)
+        e_est = energy(C, q);
+    }
+    if (!built) {
+      ++stats_.degenerate;
+      return false;
+    }
+    double e_new = 0;
+    if (!check_and_evaluate(C, P, e_new)) {
+      ++stats_.failed_check;
+      return false;
+    }
+    // kinks only where needed: try to remove every kink / Steiner point of the patch
+    if (opt_.remove_unneeded_kinks) {
+      Patch Q = P;
+      double e_q = 0;
+      if (remove_kinks(C, Q) && check_and_evaluate(C, Q, e_q) &&
+          (e_q <= e_new || !(e_new < e_old * (1 - 1e-12))) ) {
+        P = std::move(Q);
+        e_new = e_q;
+        e_est = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
+    if (std::isfinite(e_est) && e_new > 0) // (not after kink removal: the map changed)
+      stats_.max_energy_mismatch =
+          std::max(stats_.max_energy_mismatch, std::abs(e_est - e_new) / e_new);
+    if (!(e_new < e_old * (1 - 1e-12))) {
+      ++stats_.no_gain;
+      return false;
+    }
+    commit(C, P);
+    ++stats_.accepted;
+    return true;
+  }
+
+private:
+  // ------------------------------------------------------------------ energy in the chart
+  struct Form {
+    double a, b, c; // symmetric 2x2
+  };
+  struct Tau_data {
+    Pt c[3];
+    Form G; // chart -> B
+    double xmin, xmax, ymin, ymax;
+  };
+  std::vector<Tau_data> td_;
+  std::vector<Form> FA_; // per star triangle: Gram matrix of the A edge vectors (w_i - v, w_i+1 - v)
+
+  static Form gram(const Point_3& p0, const Point_3& p1, const Point_3& p2) {
+    const double ux = p1.x() - p0.x(), uy = p1.y() - p0.y(), uz = p1.z() - p0.z();
+    const double vx = p2.x() - p0.x(), vy = p2.y() - p0.y(), vz = p2.z() - p0.z();
+    return Form{ux * ux + uy * uy + uz * uz, ux * vx + uy * vy + uz * vz, vx * vx + vy * vy + vz * vz};
+  }
+  // pull back F (Gram matrix in the basis of the chart edge vectors u, v) to chart coordinates
+  static bool pull_back(const Pt& o, const Pt& u1, const Pt& v1, const Form& F, Form& G) {
+    const double ux = u1.x - o.x, uy = u1.y - o.y, vx = v1.x - o.x, vy = v1.y - o.y;
+    const double det = ux * vy - vx * uy;
+    if (!(det > 0))
+      return false;
+    // inverse of E = [[ux, vx], [uy, vy]]
+    const double i00 = vy / det, i01 = -vx / det, i10 = -uy / det, i11 = ux / det;
+    // G = inv^T F inv
+    const double f00 = F.a, f01 = F.b, f11 = F.c;
+    const double m00 = f00 * i00 + f01 * i10, m01 = f00 * i01 + f01 * i11;
+    const double m10 = f01 * i00 + f11 * i10, m11 = f01 * i01 + f11 * i11;
+    G.a = i00 * m00 + i10 * m10;
+    G.b = i00 * m01 + i10 * m11;
+    G.c = i01 * m01 + i11 * m11;
+    return true;
+  }
+
+  void prepare(const Chart& C) {
+    td_.clear();
+    for (const auto& T : C.taus) {
+      Tau_data d;
+      Point_3 q[3];
+      for (int j = 0; j < 3; ++j) {
+        d.c[j] = C.nodes[T.n[j]].c;
+        q[j] = mm_.position(C.o, Location(C.pieces[T.piece].g, T.bb[j]));
+      }
+      pull_back(d.c[0], d.c[1], d.c[2], gram(q[0], q[1], q[2]), d.G);
+      d.xmin = std::min({d.c[0].x, d.c[1].x, d.c[2].x});
+      d.xmax = std::max({d.c[0].x, d.c[1].x, d.c[2].x});
+      d.ymin = std::min({d.c[0].y, d.c[1].y, d.c[2].y});
+      d.ymax = std::max({d.c[0].y, d.c[1].y, d.c[2].y});
+      td_.push_back(d);
+    }
+    FA_.clear();
+    const Point_3& pv = mm_.point(C.s, C.v);
+    for (int i = 0; i < C.k; ++i)
+      FA_.push_back(gram(pv, mm_.point(C.s, C.w[i]), mm_.point(C.s, C.w[(i + 1) % C.k])));
+  }
+
+  static double clip_area(const Pt* tri, const Pt& t0, const Pt& t1, const Pt& t2) {
+    Pt buf[2][12];
+    int n = 3;
+    for (int j = 0; j < 3; ++j)
+      buf[0][j] = tri[j];
+    const Pt* E[3][2] = {{&t0, &t1}, {&t1, &t2}, {&t2, &t0}};
+    int cur = 0;
+    for (int e = 0; e < 3 && n > 0; ++e) {
+      const Pt &a = *E[e][0], &b = *E[e][1];
+      int m = 0;
+      for (int j = 0; j < n; ++j) {
+        const Pt &P = buf[cur][j], &Q = buf[cur][(j + 1) % n];
+        const double dp = cross2(a, b, P), dq = cross2(a, b, Q);
+        if (dp >= 0)
+          buf[1 - cur][m++] = P;
+        if ((dp >= 0) != (dq >= 0)) {
+          const double t = dp / (dp - dq);
+          buf[1 - cur][m++] = Pt{P.x + t * (Q.x - P.x), P.y + t * (Q.y - P.y)};
+        }
+      }
+      n = m;
+      cur = 1 - cur;
+    }
+    double area = 0;
+    for (int j = 1; j + 1 < n; ++j)
+      area += cross2(buf[cur][0], buf[cur][j], buf[cur][j + 1]);
+    return area / 2;
+  }
+
+  double energy(const Chart& C, const Pt& p) const {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double A1 = mm_.mesh_area(0), A2 = mm_.mesh_area(1);
+    double e = 0;
+    for (int i = 0; i < C.k; ++i) {
+      const Pt &wa = C.W[i], &wb = C.W[(i + 1) % C.k];
+      Form GA;
+      if (!pull_back(p, wa, wb, FA_[i], GA))
+        return inf;
+      const double xmin = std::min({p.x, wa.x, wb.x}), xmax = std::max({p.x, wa.x, wb.x});
+      const double ymin = std::min({p.y, wa.y, wb.y}), ymax = std::max({p.y, wa.y, wb.y});
+      for (const Tau_data& d : td_) {
+        if (d.xmax <= xmin || d.xmin >= xmax || d.ymax <= ymin || d.ymin >= ymax)
+          continue;
+        const double a = clip_area(d.c, p, wa, wb);
+        if (!(a > 0))
+          continue;
+        const Form& G1 = C.s == 0 ? GA : d.G;
+        const Form& G2 = C.s == 0 ? d.G : GA;
+        e += symmetric_l2_squared(distortion_from_forms(G1.a, G1.b, G1.c, G2.a, G2.b, G2.c, a), A1, A2);
+      }
+    }
+    return e;
+  }
+
+  Pt search(const Chart& C) const {
+    Pt p{0, 0};
+    double ep = energy(C, p);
+    const double golden = (std::sqrt(5.) - 1) / 2;
+    for (int r = 0; r < opt_.line_search_rounds; ++r)
+      for (int q = 0; q < 2; ++q) {
+        const double ang = 0.3 + 2.399963 * r + q * CGAL_PI / 2;
+        const Pt d{std::cos(ang), std::sin(ang)};
+        double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+        for (int i = 0; i < C.k; ++i) {
+          const Pt &a = C.W[i], &b = C.W[(i + 1) % C.k];
+          const double g0 = cross2(a, b, p);
+          const double sl = (b.x - a.x) * d.y - (b.y - a.y) * d.x;
+          if (sl > 0)
+            lo = std::max(lo, -g0 / sl);
+          else if (sl < 0)
+            hi = std::min(hi, -g0 / sl);
+        }
+        if (!(lo < 0 && hi > 0))
+          continue;
+        lo *= 0.98;
+        hi *= 0.98;
+        auto at = [&](double t) { return Pt{p.x + t * d.x, p.y + t * d.y}; };
+        double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+        double f1 = energy(C, at(x1)), f2 = energy(C, at(x2));
+        for (int it = 0; it < opt_.golden_iterations; ++it) {
+          if (f1 < f2) {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - golden * (hi - lo);
+            f1 = energy(C, at(x1));
+          } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + golden * (hi - lo);
+            f2 = energy(C, at(x2));
+          }
+        }
+        const double tb = f1 < f2 ? x1 : x2, fb = std::min(f1, f2);
+        if (fb < ep) {
+          ep = fb;
+          p = at(tb);
+        }
+      }
+    return p;
+  }
+
+  // ------------------------------------------------------------------ exact rebuild
+  // references to vertices of the patch: >= 0 a meta vertex, < 0 the new vertex -1-r
+  struct Patch {
+    std::vector<typename MM::Vertex> added;  // added[0] = v^
+    std::vector<std::pair<int, Location>> moved; // meta vertex (free vertex of B) -> A-location
+    std::vector<std::array<int, 3>> tris;
+    std::vector<std::array<face_descriptor, 2>> hosts; // host[0] on M1, host[1] on M2
+  };
+
+  Location a_location(const Chart& C, int i, double cv, double cw0, double cw1) const {
+    Bary b = {0, 0, 0};
+    b[C.cidx[i][0]] = cv;
+    b[C.cidx[i][1]] = cw0;
+    b[C.cidx[i][2]] = cw1;
+    return Location(C.f[i], b);
+  }
+  static Bary combine(const std::array<Bary, 3>& bb, double l0, double l1, double l2) {
+    Bary r;
+    for (int j = 0; j < 3; ++j)
+      r[j] = l0 * bb[0][j] + l1 * bb[1][j] + l2 * bb[2][j];
+    return r;
+  }
+
+  bool rebuild(const Chart& C, const Pt& p, Patch& P) const {
+    auto fail = [&](int r) {
+      ++stats_.rebuild_fail[std::min(r, 9)];
+      return false;
+    };
+    const int k = C.k;
+    for (int i = 0; i < k; ++i)
+      if (orient2(p, C.W[i], C.W[(i + 1) % k]) != CGAL::POSITIVE)
+        return fail(1);
+    // star triangle of every free vertex of B
+    std::unordered_map<int, int> tri_of;
+    for (int u : C.free_nodes) {
+      const Pt& X = C.nodes[u].c;
+      int found = -1;
+      for (int i = 0; i < k; ++i) {
+        const auto o1 = orient2(p, C.W[i], X);
+        const double dw = std::sqrt((C.W[i].x - p.x) * (C.W[i].x - p.x) + (C.W[i].y - p.y) * (C.W[i].y - p.y));
+        if (o1 == CGAL::ZERO || std::abs(cross2(p, C.W[i], X)) < 1e-10 * dw * std::sqrt(C.scale2()))
+          return fail(2);
+        if (o1 == CGAL::POSITIVE && orient2(p, C.W[(i + 1) % k], X) == CGAL::NEGATIVE)
+          found = i;
+      }
+      if (found < 0 || orient2(C.W[found], C.W[(found + 1) % k], X) != CGAL::POSITIVE)
+        return fail(3);
+      tri_of[u] = found;
+    }
+    // tau holding v^
+    int tp = -1;
+    for (std::size_t t = 0; t < C.taus.size() && tp < 0; ++t) {
+      const auto& T = C.taus[t];
+      bool in = true;
+      for (int j = 0; j < 3 && in; ++j)
+        in = orient2(C.nodes[T.n[j]].c, C.nodes[T.n[(j + 1) % 3]].c, p) == CGAL::POSITIVE;
+      if (in)
+        tp = int(t);
+    }
+    if (tp < 0)
+      return fail(4);
+    P.added.clear();
+    {
+      typename MM::Vertex nv;
+      nv.loc[C.s] = mm_.vertex_location(C.s, C.v);
+      const auto& T = C.taus[tp];
+      const Pt &c0 = C.nodes[T.n[0]].c, &c1 = C.nodes[T.n[1]].c, &c2 = C.nodes[T.n[2]].c;
+      const double D = cross2(c0, c1, c2);
+      nv.loc[C.o] = Location(C.pieces[T.piece].g,
+                             combine(T.bb, cross2(p, c1, c2) / D, cross2(c0, p, c2) / D,
+                                     cross2(c0, c1, p) / D));
+      nv.mesh_vertex[C.s] = int(C.v);
+      P.added.push_back(nv);
+    }
+    const int p_ref = -1;
+    // spoke crossings
+    struct Cross {
+      int ref;
+      Pt c;
+    };
+    std::map<std::array<int, 3>, Cross> crossings; // (spoke, a, b), a < b
+    std::set<std::pair<int, int>> done_edges;
+    for (std::size_t t = 0; t < C.taus.size(); ++t) {
+      const auto& T = C.taus[t];
+      for (int e = 0; e < 3; ++e) {
+        if (T.on_bnd[e])
+          continue;
+        const int a = T.n[e], b = T.n[(e + 1) % 3];
+        if (!done_edges.insert({std::min(a, b), std::max(a, b)}).second)
+          continue;
+        const Pt &pa = C.nodes[a].c, &pb = C.nodes[b].c;
+        for (int j = 0; j < k; ++j) {
+          const Pt& wj = C.W[j];
+          const int wn = C.wnode[j];
+          if (a == wn || b == wn) {
+            if (orient2(p, wj, a == wn ? pb : pa) == CGAL::ZERO)
+              return fail(5);
+            continue;
+          }
+          const auto oa = orient2(p, wj, pa), ob = orient2(p, wj, pb);
+          if (oa == CGAL::ZERO || ob == CGAL::ZERO || oa == ob)
+            continue;
+          const auto op = orient2(pa, pb, p), ow = orient2(pa, pb, wj);
+          if (op == CGAL::ZERO || ow == CGAL::ZERO)
+            return fail(6);
+          if (op == ow)
+            continue;
+          const double da = cross2(p, wj, pa), db = cross2(p, wj, pb);
+          const double tt = da / (da - db);
+          const Pt dvec{wj.x - p.x, wj.y - p.y};
+          const double den = (pb.x - pa.x) * dvec.y - (pb.y - pa.y) * dvec.x;
+          const double lam = ((pb.x - pa.x) * (pa.y - p.y) - (pb.y - pa.y) * (pa.x - p.x)) / den;
+          // keep clear of near-coincidences (they would only produce slivers)
+          if (!(tt > 1e-9 && tt < 1 - 1e-9 && lam > 1e-9 && lam < 1 - 1e-9))
+            return fail(7);
+          typename MM::Vertex nv;
+          nv.loc[C.s] = a_location(C, j, 1 - lam, lam, 0);
+          Bary bb;
+          for (int q = 0; q < 3; ++q)
+            bb[q] = (1 - tt) * T.bb[e][q] + tt * T.bb[(e + 1) % 3][q];
+          nv.loc[C.o] = Location(C.pieces[T.piece].g, bb);
+          P.added.push_back(nv);
+          crossings[{j, std::min(a, b), std::max(a, b)}] =
+              Cross{-int(P.added.size()), Pt{pa.x + tt * (pb.x - pa.x), pa.y + tt * (pb.y - pa.y)}};
+        }
+      }
+    }
+#ifdef CGAL_SMCP_DEBUG_OPTIMIZER
+    for (const auto& c1 : crossings)
+      for (const auto& c2 : crossings)
+        if (c1.first < c2.first && c1.first[0] == c2.first[0] &&
+            std::abs(c1.second.c.x - c2.second.c.x) + std::abs(c1.second.c.y - c2.second.c.y) < 1e-12) {
+          std::cerr << "duplicate crossing on spoke " << c1.first[0] << ": edges (" << c1.first[1]
+                    << "," << c1.first[2] << ") and (" << c2.first[1] << "," << c2.first[2] << ")\n";
+          for (int n : {c1.first[1], c1.first[2], c2.first[1], c2.first[2]}) {
+            const auto& nd = C.nodes[n];
+            std::cerr << "  node " << n << " meta " << nd.meta << " bnd " << nd.boundary << " free "
+                      << nd.is_free << " c " << nd.c.x << "," << nd.c.y << " fi " << nd.fi << " ab "
+                      << nd.ab[0] << "," << nd.ab[1] << "," << nd.ab[2] << "\n";
+          }
+          for (const auto& T : C.taus)
+            std::cerr << "  tau " << T.n[0] << " " << T.n[1] << " " << T.n[2] << " piece " << T.piece
+                      << " bnd " << int(T.on_bnd[0]) << int(T.on_bnd[1]) << int(T.on_bnd[2]) << "\n";
+        }
+#endif
+    // free vertices of B: new A-locations
+    P.moved.clear();
+    for (int u : C.free_nodes) {
+      const int i = tri_of[u];
+      const Pt &X = C.nodes[u].c, &wa = C.W[i], &wb = C.W[(i + 1) % k];
+      const double D = cross2(p, wa, wb);
+      P.moved.push_back({C.nodes[u].meta, a_location(C, i, cross2(X, wa, wb) / D,
+                                                     cross2(p, X, wb) / D, cross2(p, wa, X) / D)});
+    }
+    // cells tau n t_i; every item carries its coordinates in both host faces, and the fans are
+    // validated with the exact orientation of the stored coordinates (the certificate's test)
+    P.tris.clear();
+    P.hosts.clear();
+    std::unordered_map<int, int> moved_index;
+    for (std::size_t j = 0; j < P.moved.size(); ++j)
+      moved_index[P.moved[j].first] = int(j);
+    struct Item {
+      int ref;
+      Pt c;
+      double ang;
+      Bary b[2];
+    };
+    const double scale2 = C.scale2();
+    for (std::size_t t = 0; t < C.taus.size(); ++t) {
+      const auto& T = C.taus[t];
+      const face_descriptor g = C.pieces[T.piece].g;
+      for (int i = 0; i < k; ++i) {
+        face_descriptor host[2];
+        host[C.s] = C.f[i];
+        host[C.o] = g;
+        std::vector<Item> items;
+        auto push = [&](int ref, const Pt& c) {
+          Item it;
+          it.ref = ref;
+          it.c = c;
+          it.ang = 0;
+          for (int side = 0; side < 2; ++side)
+            if (!mm_.to_face(side, location(P, moved_index, ref, side, C.s), host[side], it.b[side]))
+              return false;
+          items.push_back(it);
+          return true;
+        };
+        for (int j = 0; j < 3; ++j) {
+          const auto& nd = C.nodes[T.n[j]];
+          bool in;
+          if (nd.boundary)
+            in = nd.tri[0] == i || nd.tri[1] == i;
+          else
+            in = tri_of[T.n[j]] == i;
+          if (in && !push(nd.meta, nd.c))
+            return fail(9);
+        }
+        if (int(t) == tp && !push(p_ref, p))
+          return fail(9);
+        for (int sp : {i, (i + 1) % k})
+          for (int e = 0; e < 3; ++e) {
+            const int a = T.n[e], b = T.n[(e + 1) % 3];
+            auto it = crossings.find({sp, std::min(a, b), std::max(a, b)});
+            if (it != crossings.end() && !push(it->second.ref, it->second.c))
+              return fail(9);
+          }
+        if (items.size() < 3)
+          continue;
+        Pt m{0, 0};
+        for (const Item& x : items) {
+          m.x += x.c.x / items.size();
+          m.y += x.c.y / items.size();
+        }
+        for (Item& x : items)
+          x.ang = std::atan2(x.c.y - m.y, x.c.x - m.x);
+        std::sort(items.begin(), items.end(),
+                  [](const Item& a, const Item& b) { return a.ang < b.ang; });
+        const std::size_t n = items.size();
+        // positive on both meshes (exact), and no edge shorter than 1e-7 times the chart size
+        // at a vertex placed by this operation (keeps the meta-mesh free of slivers whose
+        // coordinates would be dominated by rounding)
+        auto is_new = [&](const Item& x) { return x.ref < 0 || moved_index.count(x.ref) != 0; };
+        auto short_edge = [&](const Item& x, const Item& y) {
+          if (!is_new(x) && !is_new(y))
+            return false;
+          const double dx = x.c.x - y.c.x, dy = x.c.y - y.c.y;
+          return dx * dx + dy * dy < 1e-14 * scale2;
+        };
+        auto positive = [&](const Item& a, const Item& b, const Item& c) {
+          return MM::positive(a.b[0], b.b[0], c.b[0]) && MM::positive(a.b[1], b.b[1], c.b[1]) &&
+                 !short_edge(a, b) && !short_edge(b, c) && !short_edge(c, a);
+        };
+        bool done = false;
+        for (std::size_t a = 0; a < n && !done; ++a) {
+          bool ok = true;
+          for (std::size_t q = 1; q + 1 < n && ok; ++q)
+            ok = positive(items[a], items[(a + q) % n], items[(a + q + 1) % n]);
+          if (!ok)
+            continue;
+          for (std::size_t q = 1; q + 1 < n; ++q) {
+            P.tris.push_back({items[a].ref, items[(a + q) % n].ref, items[(a + q + 1) % n].ref});
+            P.hosts.push_back({host[0], host[1]});
+          }
+          done = true;
+        }
+        if (done)
+          continue;
+        // no positive fan from a corner: an empty (flat) cell, or a Steiner point at the center
+        double area = 0;
+        for (std::size_t q = 0; q < n; ++q)
+          area += cross2(m, items[q].c, items[(q + 1) % n].c);
+        bool any_positive = false;
+        for (std::size_t q = 0; q + 2 < n && !any_positive; ++q)
+          for (std::size_t r = q + 1; r + 1 < n && !any_positive; ++r)
+            for (std::size_t u = r + 1; u < n && !any_positive; ++u)
+              any_positive = MM::positive(items[q].b[C.s], items[r].b[C.s], items[u].b[C.s]);
+        if (!any_positive)
+          continue; // all points on one line of the host face of A: the cell is empty
+        const Pt &wa = C.W[i], &wb = C.W[(i + 1) % k];
+        const double D = cross2(p, wa, wb);
+        typename MM::Vertex nv;
+        nv.loc[C.s] = a_location(C, i, cross2(m, wa, wb) / D, cross2(p, m, wb) / D,
+                                 cross2(p, wa, m) / D);
+        const Pt &c0 = C.nodes[T.n[0]].c, &c1 = C.nodes[T.n[1]].c, &c2 = C.nodes[T.n[2]].c;
+        const double E = cross2(c0, c1, c2);
+        nv.loc[C.o] = Location(g, combine(T.bb, cross2(m, c1, c2) / E, cross2(c0, m, c2) / E,
+                                          cross2(c0, c1, m) / E));
+        P.added.push_back(nv);
+        Item st;
+        st.ref = -int(P.added.size());
+        for (int side = 0; side < 2; ++side)
+          mm_.to_face(side, nv.loc[side], host[side], st.b[side]);
+        (void)area;
+        for (std::size_t q = 0; q < n; ++q) {
+          if (!positive(st, items[q], items[(q + 1) % n]))
+            return fail(8);
+          P.tris.push_back({st.ref, items[q].ref, items[(q + 1) % n].ref});
+          P.hosts.push_back({host[0], host[1]});
+        }
+      }
+    }
+    return !P.tris.empty();
+  }
+
+  // Removes the kink and Steiner vertices of the patch whose star can be re-triangulated
+  // without them, validly on both meshes (the triangles on each side of the edge of A that
+  // holds a kink are re-triangulated separately, so that edge stays an edge). Returns true if
+  // any vertex was removed.
+  bool remove_kinks(const Chart& C, Patch& P) const {
+    std::unordered_map<int, int> moved_index;
+    for (std::size_t j = 0; j < P.moved.size(); ++j)
+      moved_index[P.moved[j].first] = int(j);
+    bool removed_any = false;
+    for (std::size_t a = 1; a < P.added.size(); ++a) {
+      const auto& nv = P.added[a];
+      if (MM::support_size(nv.loc[C.o].second) != 3)
+        continue; // a crossing (on an edge of B): a real vertex of the mutual tessellation
+      const int ref = -1 - int(a);
+      std::vector<std::size_t> star;
+      for (std::size_t t = 0; t < P.tris.size(); ++t)
+        if (P.tris[t][0] == ref || P.tris[t][1] == ref || P.tris[t][2] == ref)
+          star.push_back(t);
+      if (star.size() < 3)
+        continue;
+      const face_descriptor g = P.hosts[star[0]][C.o];
+      std::vector<face_descriptor> ahosts;
+      bool ok = true;
+      for (std::size_t t : star) {
+        if (P.hosts[t][C.o] != g)
+          ok = false;
+        if (std::find(ahosts.begin(), ahosts.end(), P.hosts[t][C.s]) == ahosts.end())
+          ahosts.push_back(P.hosts[t][C.s]);
+      }
+      if (!ok || ahosts.size() > 2)
+        continue;
+      std::vector<std::array<int, 3>> new_tris;
+      std::vector<std::array<face_descriptor, 2>> new_hosts;
+      for (face_descriptor fa : ahosts) {
+        // link path of the triangles of this side
+        std::unordered_map<int, int> nxt;
+        std::unordered_set<int> targets;
+        for (std::size_t t : star) {
+          if (P.hosts[t][C.s] != fa)
+            continue;
+          auto tr = P.tris[t];
+          while (tr[0] != ref)
+            std::rotate(tr.begin(), tr.begin() + 1, tr.end());
+          nxt[tr[1]] = tr[2];
+          targets.insert(tr[2]);
+        }
+        int start = nxt.begin()->first;
+        for (const auto& e : nxt)
+          if (!targets.count(e.first))
+            start = e.first;
+        std::vector<int> poly;
+        int x = start;
+        while (true) {
+          poly.push_back(x);
+          auto it = nxt.find(x);
+          if (it == nxt.end() || poly.size() > nxt.size() + 1)
+            break;
+          x = it->second;
+          if (x == start)
+            break;
+        }
+        const bool closed = x == start;
+        if ((closed && ahosts.size() != 1) || (!closed && poly.size() != nxt.size() + 1)) {
+          ok = false;
+          break;
+        }
+        if (poly.size() < 3) {
+          ok = false;
+          break;
+        }
+        face_descriptor host[2];
+        host[C.s] = fa;
+        host[C.o] = g;
+        std::vector<std::array<Bary, 2>> b(poly.size());
+        for (std::size_t j = 0; j < poly.size() && ok; ++j)
+          for (int side = 0; side < 2 && ok; ++side)
+            ok = mm_.to_face(side, location(P, moved_index, poly[j], side, C.s), host[side],
+                             b[j][side]);
+        if (!ok)
+          break;
+        std::vector<int> idx(poly.size());
+        for (std::size_t j = 0; j < idx.size(); ++j)
+          idx[j] = int(j);
+        auto pos = [&](int i, int j, int k) {
+          return MM::positive(b[i][0], b[j][0], b[k][0]) && MM::positive(b[i][1], b[j][1], b[k][1]);
+        };
+        auto inside = [&](int i, int j, int k, int q) {
+          for (int side = 0; side < 2; ++side)
+            if (!MM::positive(b[j][side], b[i][side], b[q][side]) &&
+                !MM::positive(b[k][side], b[j][side], b[q][side]) &&
+                !MM::positive(b[i][side], b[k][side], b[q][side]))
+              return true;
+          return false;
+        };
+        while (idx.size() > 3 && ok) {
+          const std::size_t n = idx.size();
+          std::size_t ear = n;
+          for (std::size_t j = 0; j < n && ear == n; ++j) {
+            const int i0 = idx[(j + n - 1) % n], i1 = idx[j], i2 = idx[(j + 1) % n];
+            if (!pos(i0, i1, i2))
+              continue;
+            bool empty = true;
+            for (std::size_t q = 0; q < n && empty; ++q)
+              if (idx[q] != i0 && idx[q] != i1 && idx[q] != i2 && inside(i0, i1, i2, idx[q]))
+                empty = false;
+            if (empty)
+              ear = j;
+          }
+          if (ear == n) {
+            ok = false;
+            break;
+          }
+          const int i0 = idx[(ear + n - 1) % n], i1 = idx[ear], i2 = idx[(ear + 1) % n];
+          new_tris.push_back({poly[i0], poly[i1], poly[i2]});
+          new_hosts.push_back({host[0], host[1]});
+          idx.erase(idx.begin() + ear);
+        }
+        if (!ok)
+          break;
+        if (!pos(idx[0], idx[1], idx[2])) {
+          ok = false;
+          break;
+        }
+        new_tris.push_back({poly[idx[0]], poly[idx[1]], poly[idx[2]]});
+        new_hosts.push_back({host[0], host[1]});
+      }
+      if (!ok)
+        continue;
+      // replace the star
+      std::vector<std::array<int, 3>> tris;
+      std::vector<std::array<face_descriptor, 2>> hosts;
+      std::size_t q = 0;
+      for (std::size_t t = 0; t < P.tris.size(); ++t) {
+        if (q < star.size() && star[q] == t) {
+          ++q;
+          continue;
+        }
+        tris.push_back(P.tris[t]);
+        hosts.push_back(P.hosts[t]);
+      }
+      tris.insert(tris.end(), new_tris.begin(), new_tris.end());
+      hosts.insert(hosts.end(), new_hosts.begin(), new_hosts.end());
+      P.tris.swap(tris);
+      P.hosts.swap(hosts);
+      removed_any = true;
+    }
+    return removed_any;
+  }
+
+  Location location(const Patch& P, const std::unordered_map<int, int>& moved_index, int ref,
+                    int side, int s) const {
+    if (ref < 0)
+      return P.added[-1 - ref].loc[side];
+    if (side == s) {
+      auto it = moved_index.find(ref);
+      if (it != moved_index.end())
+        return P.moved[it->second].second;
+    }
+    return mm_.vertex(ref).loc[side];
+  }
+
+  bool check_and_evaluate(const Chart& C, const Patch& P, double& e_new) const {
+    std::unordered_map<int, int> moved_index;
+    for (std::size_t j = 0; j < P.moved.size(); ++j)
+      moved_index[P.moved[j].first] = int(j);
+    const double A1 = mm_.mesh_area(0), A2 = mm_.mesh_area(1);
+    double area_new[2] = {0, 0}, area_old[2] = {0, 0};
+    e_new = 0;
+    std::multiset<std::pair<int, int>> new_edges, old_edges;
+    for (std::size_t t = 0; t < P.tris.size(); ++t) {
+      std::array<Bary, 3> b[2];
+      face_descriptor h[2] = {P.hosts[t][0], P.hosts[t][1]};
+      for (int side = 0; side < 2; ++side) {
+        for (int j = 0; j < 3; ++j) {
+          const Location l = location(P, moved_index, P.tris[t][j], side, C.s);
+          if (!mm_.to_face(side, l, h[side], b[side][j])) {
+            ++stats_.check_outside;
+            return false;
+          }
+        }
+        if (!MM::positive(b[side][0], b[side][1], b[side][2])) {
+#ifdef CGAL_SMCP_DEBUG_OPTIMIZER
+          if (stats_.check_orientation < 10) {
+            std::cerr << "orientation failure s=" << C.s << " side=" << side << " det="
+                      << MM::det(b[side][0], b[side][1], b[side][2]) << " refs";
+            for (int j = 0; j < 3; ++j) {
+              const int r = P.tris[t][j];
+              std::cerr << " " << r;
+              if (r >= 0) {
+                auto it = C.local.find(r);
+                std::cerr << "(n" << (it == C.local.end() ? -1 : it->second) << (it != C.local.end() && C.nodes[it->second].boundary ? "b" : "") << (it != C.local.end() && C.nodes[it->second].is_free ? "f" : "") << ")";
+              }
+              std::cerr << "[" << b[side][j][0] << "," << b[side][j][1] << "," << b[side][j][2] << "]";
+            }
+            std::cerr << std::endl;
+          }
+#endif
+          ++stats_.check_orientation;
+          return false;
+        }
+      }
+      const Triangle_distortion d = mm_.distortion(b, h);
+      if (d.degenerate) {
+        ++stats_.check_orientation;
+        return false;
+      }
+      e_new += symmetric_l2_squared(d, A1, A2);
+      area_new[0] += d.area1;
+      area_new[1] += d.area2;
+      for (int j = 0; j < 3; ++j)
+        new_edges.insert({P.tris[t][j], P.tris[t][(j + 1) % 3]});
+    }
+    for (int t : C.old_tris) {
+      const Triangle_distortion d = mm_.distortion(t);
+      area_old[0] += d.area1;
+      area_old[1] += d.area2;
+      const auto& v = mm_.triangle(t).v;
+      for (int j = 0; j < 3; ++j)
+        old_edges.insert({v[j], v[(j + 1) % 3]});
+    }
+    auto unmatched = [](const std::multiset<std::pair<int, int>>& es) {
+      std::multiset<std::pair<int, int>> u;
+      for (const auto& e : es)
+        if (es.count({e.second, e.first}) == 0)
+          u.insert(e);
+        else if (es.count(e) != 1)
+          u.insert({-1000000, -1000000}); // duplicated edge: never matches
+      return u;
+    };
+    if (unmatched(new_edges) != unmatched(old_edges)) {
+      ++stats_.check_boundary;
+      return false;
+    }
+    for (int side = 0; side < 2; ++side)
+      if (!(std::abs(area_new[side] - area_old[side]) <= 1e-9 * area_old[side])) {
+        ++stats_.check_area;
+        return false;
+      }
+    return true;
+  }
+
+  void commit(const Chart& C, const Patch& P) {
+    for (int t : C.old_tris)
+      mm_.remove_triangle(t);
+    for (std::size_t n = 0; n < C.nodes.size(); ++n) {
+      const auto& nd = C.nodes[n];
+      if (!nd.boundary && !nd.is_free)
+        mm_.remove_vertex(nd.meta);
+      else if (int(n) == C.vnode)
+        mm_.set_mesh_vertex(nd.meta, C.s, -1);
+    }
+    for (const auto& mvd : P.moved)
+      mm_.vertex(mvd.first).loc[C.s] = mvd.second;
+    std::vector<char> used(P.added.size(), 0);
+    used[0] = 1; // v^
+    for (const auto& t : P.tris)
+      for (int r : t)
+        if (r < 0)
+          used[-1 - r] = 1;
+    std::vector<int> id(P.added.size(), -1);
+    for (std::size_t j = 0; j < P.added.size(); ++j)
+      if (used[j])
+        id[j] = mm_.add_vertex(P.added[j]);
+    for (std::size_t t = 0; t < P.tris.size(); ++t) {
+      std::array<int, 3> v;
+      for (int j = 0; j < 3; ++j)
+        v[j] = P.tris[t][j] >= 0 ? P.tris[t][j] : id[-1 - P.tris[t][j]];
+      mm_.add_triangle(v, P.hosts[t][0], P.hosts[t][1]);
+    }
+  }
+
+  MM& mm_;
+  Options opt_;
+  Statistics stats_;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_cross_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_VERTEX_OPTIMIZER_H
