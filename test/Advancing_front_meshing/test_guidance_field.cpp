@@ -386,6 +386,14 @@ void test_sizes_and_inputs() {
             AFM::Error_code::INVALID_PARAMETER),
         "add_curve with fit_size 0 throws INVALID_PARAMETER");
   check(f.number_of_samples() == 3, "failed additions add nothing");
+  // reserve() changes no value
+  Field r(f.rho(), f.eta(), f.min_size(), f.max_size());
+  r.reserve(100);
+  for (const auto& s : f.samples())
+    r.add_size_sample(s.first, s.second);
+  check(r.number_of_samples() == 3 && r.trim() == f.trim() &&
+            r.brute_force(Point(0.3, 0.2, 0.1)) == f.brute_force(Point(0.3, 0.2, 0.1)),
+        "reserve() changes nothing");
 }
 
 // (4) curvature of polylines

@@ -788,6 +788,99 @@ void time_curvature(const std::string& file) {
   CHECK(k_seq == k_par, "parallel and sequential curvature agree");
 }
 
+// The fast degree-2 jet fit (Degree2_jet_fitter: normal equations, one refinement step) against
+// CGAL::Monge_via_jet_fitting on every vertex: kappa_max must agree to 1e-9 relative (floor:
+// 1/diagonal, for the flat vertices). Real models, the same with random vertex noise (up to
+// one mean edge length), and a random point cloud on a torus triangulated by its grid.
+void check_jet_fitting_against_monge(const std::string& name, const Mesh& m, std::size_t ring) {
+  AFM::internal::Triangle_mesh_vertex_adjacency adj;
+  std::vector<Point> pts;
+  CGAL::Bbox_3 bb;
+  for (vertex_descriptor v : vertices(m)) {
+    pts.push_back(m.point(v));
+    bb += m.point(v).bbox();
+  }
+  const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) +
+                                CGAL::square(bb.ymax() - bb.ymin()) +
+                                CGAL::square(bb.zmax() - bb.zmin()));
+  adj.offsets.push_back(0);
+  for (vertex_descriptor v : vertices(m)) {
+    for (auto h : CGAL::halfedges_around_target(v, m))
+      adj.neighbors.push_back(std::uint32_t(source(h, m)));
+    adj.offsets.push_back(adj.neighbors.size());
+  }
+  AFM::internal::Triangle_mesh_curvature_estimator<K> estimator(pts, adj, ring);
+  std::vector<FT> fast, reference;
+  CGAL::Real_timer t_fast, t_ref;
+  t_fast.start();
+  estimator.run(fast, false);
+  t_fast.stop();
+  estimator.set_use_monge_only(true);
+  t_ref.start();
+  estimator.run(reference, false);
+  t_ref.stop();
+  double worst = 0;
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double a = CGAL::to_double(fast[i]), b = CGAL::to_double(reference[i]);
+    const double d = std::abs(a - b) / (std::max)(std::abs(b), 1. / diag);
+    worst = (std::max)(worst, d);
+    if (!(d <= 1e-9))
+      ++bad;
+  }
+  std::cout << "  jet fit vs Monge_via_jet_fitting, " << name << " (" << pts.size()
+            << " vertices, ring " << ring << "): max relative difference " << worst << ", "
+            << t_ref.time() / t_fast.time() << " times faster" << std::endl;
+  CHECK(bad == 0, name << ": " << bad << " vertices where the jet fit differs from "
+                       << "Monge_via_jet_fitting by more than 1e-9 (max " << worst << ")");
+}
+
+void test_jet_fitting(const std::string& dir) {
+  std::mt19937 rng(7);
+  for (const char* file : {"bunny00.off", "fandisk.off", "mesh_with_border.off"}) {
+    Mesh m;
+    if (!read_mesh(dir + "/" + file, m))
+      continue;
+    check_jet_fitting_against_monge(file, m, 3);
+    if (std::string(file) == "fandisk.off")
+      check_jet_fitting_against_monge(std::string(file) + " 1-ring", m, 1);
+    double mean = 0;
+    for (auto e : edges(m))
+      mean += std::sqrt(CGAL::to_double(
+          CGAL::squared_distance(m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m)))));
+    mean /= double(num_edges(m));
+    for (double amplitude : {0.1, 1.0}) {
+      Mesh noisy = m;
+      std::uniform_real_distribution<double> u(-amplitude * mean, amplitude * mean);
+      for (vertex_descriptor v : vertices(noisy))
+        noisy.point(v) = noisy.point(v) + Vector(u(rng), u(rng), u(rng));
+      check_jet_fitting_against_monge(std::string(file) + " with noise " + std::to_string(amplitude),
+                                      noisy, 3);
+    }
+  }
+  // a torus grid with random radii and random vertex jitter
+  Mesh torus;
+  const int nu = 60, nv = 25;
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::vector<vertex_descriptor> grid(nu * nv);
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double a = 2 * CGAL_PI * (i + jitter(rng)) / nu, b = 2 * CGAL_PI * (j + jitter(rng)) / nv;
+      const double r = 1 + 0.05 * jitter(rng);
+      grid[i * nv + j] = torus.add_vertex(
+          Point((3 + r * std::cos(b)) * std::cos(a), (3 + r * std::cos(b)) * std::sin(a), r * std::sin(b)));
+    }
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const vertex_descriptor a = grid[i * nv + j], b = grid[((i + 1) % nu) * nv + j],
+                              c = grid[((i + 1) % nu) * nv + (j + 1) % nv],
+                              d = grid[i * nv + (j + 1) % nv];
+      torus.add_face(a, b, c);
+      torus.add_face(a, c, d);
+    }
+  check_jet_fitting_against_monge("random torus", torus, 3);
+}
+
 // ---------------------------------------------------------------------------------------------
 // (4) Polyhedron_3
 
@@ -986,6 +1079,7 @@ int main(int argc, char** argv) {
   if (!faces(elephant).empty())
     test_polyhedron(dir, elephant);
   time_curvature(dir + "/bunny00.off");
+  test_jet_fitting(dir);
   if (failures != 0) {
     std::cerr << failures << " check(s) failed" << std::endl;
     return 1;

@@ -147,6 +147,10 @@ public:
   /// \name Adding samples
   /// @{
 
+  /// reserves room for `n` samples in total: adding them then reallocates nothing (on large
+  /// inputs the reallocations of a growing sample vector hold it twice at the peak).
+  void reserve(std::size_t n) { samples_.reserve(n); }
+
   /*!
   adds the sample `p` with ideal size `ideal_size(kappa)`.
   \throws Meshing_error with code `Error_code::INVALID_INPUT` if a coordinate of `p` is not
@@ -208,29 +212,16 @@ public:
   /*!
   removes the dominated samples (Section 4.3.3, Fig. 4.11) with a 4D cone query in a kd-tree
   over \f$ (x, y, z, l) \f$, processing samples by increasing ideal size, then calls `build()`.
+  The samples are trimmed in place (the tree takes about 24 more bytes per sample).
   \f$ g \f$ is unchanged (up to rounding in the domination test). The remaining samples keep
   their relative order in `samples()`. Takes about 0.13 s for 100K samples and 2 s for 1M
   samples on one core.
   \returns the number of remaining samples.
   */
   std::size_t trim() {
-    std::vector<internal::Guidance_cone_tree::Sample> s(samples_.size());
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      const Point_3& p = samples_[i].first;
-      s[i] = internal::Guidance_cone_tree::Sample{
-          {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())},
-          CGAL::to_double(samples_[i].second)};
-    }
-    const std::vector<bool> keep = internal::Guidance_cone_tree::trim(s, eta_ - 1.);
-    std::size_t j = 0;
-    for (std::size_t i = 0; i < samples_.size(); ++i)
-      if (keep[i]) {
-        if (j != i)
-          samples_[j] = samples_[i];
-        ++j;
-      }
-    samples_.resize(j);
-    samples_.shrink_to_fit();
+    // in place: the cone tree permutes `samples_` and compacts it (no copy of the samples)
+    internal::Guidance_cone_tree<std::pair<Point_3, FT>, To_cone_sample>::trim(
+        samples_, To_cone_sample(), eta_ - 1.);
     build();
     return samples_.size();
   }
@@ -304,6 +295,15 @@ public:
   /// @}
 
 private:
+  struct To_cone_sample {
+    internal::Guidance_cone_sample operator()(const std::pair<Point_3, FT>& s) const {
+      return internal::Guidance_cone_sample{
+          {CGAL::to_double(s.first.x()), CGAL::to_double(s.first.y()),
+           CGAL::to_double(s.first.z())},
+          CGAL::to_double(s.second)};
+    }
+  };
+
   static double max_rho() { return 2. * std::acos(-1.) / 3.; }
 
   static std::string str(double v) { return std::to_string(v); }

@@ -37,19 +37,29 @@ namespace Advancing_front_meshing {
 reference): a model of `AdvancingFrontSurface` over any triangle mesh.
 
 At construction the input is validated and four phases are run once:
-- unit vertex normals with `CGAL::Polygon_mesh_processing::compute_vertex_normals()`, oriented
-  like the faces;
+- unit vertex normals, those of `CGAL::Polygon_mesh_processing::compute_vertex_normals()`
+  (computed vertex by vertex, without a normal stored per face), oriented like the faces;
 - the maximum absolute principal curvature \f$\kappa_{\max} = \max(|k_1|,|k_2|)\f$ at every
-  vertex, from a degree-2 jet fitted with `CGAL::Monge_via_jet_fitting` to the k-ring of the
+  vertex, from the degree-2 jet of `CGAL::Monge_via_jet_fitting` fitted to the k-ring of the
   vertex (k = `curvature_ring_size`, grown further ring by ring while it has fewer than 15
-  points; 0 if the component of the vertex has fewer than 6 vertices); in
-  parallel with TBB when `CGAL_LINKED_WITH_TBB` is defined;
-- an AABB tree over the faces, with accelerated distance queries;
+  points; 0 if the component of the vertex has fewer than 6 vertices). The fit follows
+  `Monge_via_jet_fitting` step by step with fixed-size matrices and solves the least-squares
+  system by its normal equations with one step of iterative refinement instead of a singular
+  value decomposition: about 7 times faster, with curvatures within \f$10^{-9}\f$ relative of
+  `Monge_via_jet_fitting` (measured: below \f$4 \cdot 10^{-13}\f$ on the CGAL demo meshes), which
+  is used itself for the rare ill-conditioned systems;
+- a compact bounding-volume hierarchy over the faces (a `CGAL::AABB_tree` with its accelerated
+  distance queries over the same faces would take about ten times its memory);
 - the boundary loops, the connected components and one seed per closed component.
+
+The normals and curvatures are computed in parallel with TBB when `CGAL_LINKED_WITH_TBB` is
+defined (the results do not depend on it). Memory: besides the input, about 60 bytes per
+vertex and 20 bytes per face are kept, and the peak of the construction is about 80 bytes
+per face.
 
 Normals and curvatures at an arbitrary point of the mesh are the barycentric interpolation of
 the vertex values in the face that contains the point. `project_on_ring()` computes the exact
-intersection of the ring with the mesh by an AABB tree traversal.
+intersection of the ring with the mesh by a traversal of the hierarchy.
 
 Requires Eigen 3 (`CGAL_EIGEN3_ENABLED`, e.g. by linking `CGAL::Eigen3_support`).
 
@@ -260,8 +270,8 @@ public:
 
   The ring is the circle of center \f$c = p_1 + a\,(p_2-p_1)/|p_2-p_1|\f$,
   \f$a = (|p_1p_2|^2 + d_1^2 - d_2^2) / (2|p_1p_2|)\f$, and radius \f$\sqrt{d_1^2-a^2}\f$ in the
-  plane orthogonal to \f$p_1p_2\f$. The faces it may cross are found with an AABB tree
-  traversal (boxes meeting both spherical shells, the ring plane and the bounding box of the
+  plane orthogonal to \f$p_1p_2\f$. The faces it may cross are found with a traversal of the
+  face hierarchy (boxes meeting both spherical shells, the ring plane and the bounding box of the
   half ring), and each is intersected with the ring analytically. `q` lies on the ring up to
   rounding and in the closure of a face up to a relative tolerance of \f$10^{-10}\f$.
 
@@ -281,12 +291,12 @@ public:
     internal::Triangle_mesh_ring_query query;
     if (!query.set(P1, P2, CGAL::to_double(d1), CGAL::to_double(d2), T, N))
       return false;
-    internal::Triangle_mesh_ring_traversal_traits<Data> traits(query, *data_);
-    data_->tree.traversal(query, traits);
-    if (!traits.found())
+    internal::Triangle_mesh_ring_search<Data> search(query, *data_);
+    search.run();
+    if (!search.found())
       return false;
-    const double* x = traits.point();
-    const double* m = traits.normal();
+    const double* x = search.point();
+    const double* m = search.normal();
     q = Point_3(FT(x[0]), FT(x[1]), FT(x[2]));
     n = Vector_3(FT(m[0]), FT(m[1]), FT(m[2]));
     return true;

@@ -42,17 +42,28 @@ namespace internal {
 // the cone" implies its failure, so the result is exactly the set of samples dominated (by the
 // floating-point point test) by some unmarked sample, and the survivors are pairwise
 // non-dominated under the same test.
+//
+// Memory: the samples are not copied. `trim()` permutes the caller's vector in place into the
+// tree's order (the tree reads them through `ToSample`), then compacts it to the survivors in
+// their original order; besides the vector it needs about 24 bytes per sample (input order,
+// nodes, marks, processing order).
+struct Guidance_cone_sample {
+  double p[3];
+  double l;
+};
+
+// `T` is the element type of the sample vector, `ToSample` a function object giving the
+// `Guidance_cone_sample` of a `T`.
+template <class T, class ToSample>
 class Guidance_cone_tree {
 public:
-  struct Sample {
-    double p[3];
-    double l;
-  };
+  typedef Guidance_cone_sample Sample;
 
-  /// Returns, for every input sample, whether it survives trimming. `e1 = eta - 1`.
-  static std::vector<bool> trim(const std::vector<Sample>& samples, double e1) {
-    Guidance_cone_tree t(samples, e1);
-    return t.run();
+  /// Removes from `samples` those that do not survive trimming; the others keep their relative
+  /// order. `e1 = eta - 1`.
+  static void trim(std::vector<T>& samples, const ToSample& to_sample, double e1) {
+    Guidance_cone_tree t(samples, to_sample, e1);
+    t.run();
   }
 
 private:
@@ -66,44 +77,72 @@ private:
     std::uint32_t unmarked;
   };
 
-  Guidance_cone_tree(const std::vector<Sample>& samples, double e1) : e1_(e1) {
+  Guidance_cone_tree(std::vector<T>& samples, const ToSample& to_sample, double e1)
+      : e1_(e1), v_(samples), to_sample_(to_sample) {
     const std::size_t n = samples.size();
     order_.resize(n);
     std::iota(order_.begin(), order_.end(), std::uint32_t(0));
-    src_ = &samples;
     if (n > 0) {
-      nodes_.reserve(2 * (n / leaf_size + 1));
+      nodes_.reserve(2 * ((n + leaf_size - 1) / leaf_size) - 1); // exactly: 2 * leaves - 1
       build_rec(0, static_cast<std::uint32_t>(n));
     }
-    pts_.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-      pts_[i] = samples[order_[i]];
+    // permute the samples into tree order in place: position i receives sample order_[i]
+    std::vector<bool> done(n, false);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (done[i])
+        continue;
+      T tmp = std::move(v_[i]);
+      std::size_t j = i;
+      for (;;) {
+        done[j] = true;
+        const std::size_t k = order_[j];
+        if (k == i) {
+          v_[j] = std::move(tmp);
+          break;
+        }
+        v_[j] = std::move(v_[k]);
+        j = k;
+      }
+    }
     marked_.assign(n, 0);
   }
 
-  std::vector<bool> run() {
-    const std::size_t n = pts_.size();
-    // process by increasing l; ties by input index, so that of several equal samples the first
-    // one given is kept
-    std::vector<std::uint32_t> by_l(n);
-    std::iota(by_l.begin(), by_l.end(), std::uint32_t(0));
-    std::sort(by_l.begin(), by_l.end(), [this](std::uint32_t a, std::uint32_t b) {
-      if (pts_[a].l != pts_[b].l)
-        return pts_[a].l < pts_[b].l;
-      return order_[a] < order_[b];
-    });
-    for (std::uint32_t pos : by_l) {
-      if (marked_[pos])
-        continue;
-      if (nodes_[0].unmarked <= 1)
-        break; // only this sample is left
-      mark(0, pts_[pos], pos);
+  Sample sample(std::size_t pos) const { return to_sample_(v_[pos]); }
+
+  void run() {
+    const std::size_t n = v_.size();
+    {
+      // process by increasing l; ties by input index, so that of several equal samples the first
+      // one given is kept
+      std::vector<std::uint32_t> by_l(n);
+      std::iota(by_l.begin(), by_l.end(), std::uint32_t(0));
+      std::sort(by_l.begin(), by_l.end(), [this](std::uint32_t a, std::uint32_t b) {
+        const double la = sample(a).l, lb = sample(b).l;
+        if (la != lb)
+          return la < lb;
+        return order_[a] < order_[b];
+      });
+      for (std::uint32_t pos : by_l) {
+        if (marked_[pos])
+          continue;
+        if (nodes_[0].unmarked <= 1)
+          break; // only this sample is left
+        mark(0, sample(pos), pos);
+      }
     }
-    std::vector<bool> keep(n, true);
+    std::vector<Node>().swap(nodes_);
+    // the survivors, in input order
+    std::vector<std::uint32_t> kept;
     for (std::size_t i = 0; i < n; ++i)
-      if (marked_[i])
-        keep[order_[i]] = false;
-    return keep;
+      if (!marked_[i])
+        kept.push_back(static_cast<std::uint32_t>(i));
+    std::sort(kept.begin(), kept.end(),
+              [this](std::uint32_t a, std::uint32_t b) { return order_[a] < order_[b]; });
+    std::vector<T> result;
+    result.reserve(kept.size());
+    for (std::uint32_t pos : kept)
+      result.push_back(std::move(v_[pos]));
+    v_.swap(result);
   }
 
   // number of samples newly marked below node `ni` by the cone of `apex` (tree position `self`)
@@ -137,7 +176,7 @@ private:
       for (std::uint32_t i = n.begin; i < n.end; ++i) {
         if (marked_[i] || i == self)
           continue;
-        const Sample& s = pts_[i];
+        const Sample s = sample(i);
         const double dx = s.p[0] - apex.p[0], dy = s.p[1] - apex.p[1], dz = s.p[2] - apex.p[2];
         if (s.l >= apex.l + e1_ * std::sqrt(dx * dx + dy * dy + dz * dz)) {
           marked_[i] = 1;
@@ -153,8 +192,10 @@ private:
     return count;
   }
 
+  // (before the permutation: the samples are read through order_)
   std::int32_t build_rec(std::uint32_t begin, std::uint32_t end) {
-    const std::vector<Sample>& s = *src_;
+    const std::vector<T>& s = v_;
+    const ToSample& f = to_sample_;
     Node n;
     for (int k = 0; k < 3; ++k) {
       n.lo[k] = std::numeric_limits<double>::infinity();
@@ -163,7 +204,7 @@ private:
     n.lmin = std::numeric_limits<double>::infinity();
     n.lmax = -std::numeric_limits<double>::infinity();
     for (std::uint32_t i = begin; i < end; ++i) {
-      const Sample& p = s[order_[i]];
+      const Sample p = f(s[order_[i]]);
       for (int k = 0; k < 3; ++k) {
         n.lo[k] = (std::min)(n.lo[k], p.p[k]);
         n.hi[k] = (std::max)(n.hi[k], p.p[k]);
@@ -191,11 +232,15 @@ private:
     const double lext = n.lmax - n.lmin; // may be inf - inf = nan: then never chosen
     if (lext / e1_ > ext)
       axis = 3;
-    const std::uint32_t mid = begin + (end - begin) / 2;
+    // the left child gets half of the leaves (rounded up), all full: ceil(n / leaf_size) leaves
+    // (the result does not depend on the tree's shape, only the speed and the memory do)
+    const std::uint32_t leaves = (end - begin + leaf_size - 1) / leaf_size;
+    const std::uint32_t mid = begin + (leaves + 1) / 2 * leaf_size;
     std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                     [&s, axis](std::uint32_t a, std::uint32_t b) {
-                       const double va = axis < 3 ? s[a].p[axis] : s[a].l;
-                       const double vb = axis < 3 ? s[b].p[axis] : s[b].l;
+                     [&s, &f, axis](std::uint32_t a, std::uint32_t b) {
+                       const Sample sa = f(s[a]), sb = f(s[b]);
+                       const double va = axis < 3 ? sa.p[axis] : sa.l;
+                       const double vb = axis < 3 ? sb.p[axis] : sb.l;
                        return va < vb;
                      });
     const std::int32_t l = build_rec(begin, mid);
@@ -206,9 +251,9 @@ private:
   }
 
   double e1_;
-  const std::vector<Sample>* src_ = nullptr;
+  std::vector<T>& v_; // the samples, in tree order after the constructor
+  ToSample to_sample_;
   std::vector<std::uint32_t> order_; // tree position -> input index
-  std::vector<Sample> pts_;          // samples in tree order
   std::vector<Node> nodes_;
   std::vector<unsigned char> marked_;
 };

@@ -6,7 +6,9 @@
 #define CGAL_ADVANCING_FRONT_MESHING_INTERNAL_TRIANGLE_MESH_BUILDER_H
 
 // Construction of a `Triangle_mesh_surface`, one method per phase: input validation, dense
-// indexing, vertex normals, curvature, AABB tree, boundary loops, components and seeds.
+// indexing, vertex normals, curvature, boundary loops, components and seeds, face tree. Each
+// phase frees its temporaries before the next one starts (the peak memory of the set-up is
+// what the "below 3 times the input" target measures on large inputs).
 
 #include <CGAL/Advancing_front_meshing/Meshing_error.h>
 #include <CGAL/Advancing_front_meshing/internal/Triangle_mesh_curvature.h>
@@ -23,6 +25,12 @@
 #ifdef CGAL_AFM_TRIANGLE_MESH_SURFACE_VERBOSE
 #include <CGAL/Real_timer.h>
 #include <iostream>
+#endif
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #endif
 
 #include <boost/graph/graph_traits.hpp>
@@ -85,6 +93,8 @@ public:
       std::cerr << "Triangle_mesh_surface: " << name << " " << timer.time() << " s\n";
       timer.reset();
     };
+#elif defined(CGAL_AFM_SURFACE_PHASE_HOOK)
+    auto phase = [](const char* name) { CGAL_AFM_SURFACE_PHASE_HOOK(name); };
 #else
     auto phase = [](const char*) {};
 #endif
@@ -94,12 +104,16 @@ public:
     phase("normals");
     compute_curvatures();
     phase("curvature");
-    data_.build_tree();
-    phase("AABB tree");
     extract_boundary_loops();
     phase("boundary loops");
     find_components_and_seeds();
     phase("components and seeds");
+    // the dense maps are no longer needed; the tree reorders the faces (after the phases that
+    // use the input's face order)
+    std::vector<std::uint32_t>().swap(dense_vertex_);
+    std::vector<std::uint32_t>().swap(dense_face_);
+    data_.build_tree();
+    phase("face tree");
   }
 
 private:
@@ -117,7 +131,7 @@ public:
     if (has_garbage(tm, 0))
       fail("the input mesh has removed elements (call collect_garbage())");
     if (num_vertices(tm) >= (std::numeric_limits<std::uint32_t>::max)() ||
-        num_faces(tm) >= (std::numeric_limits<std::uint32_t>::max)())
+        num_faces(tm) >= (std::uint32_t(1) << 31)) // (the face tree marks with the high bit)
       fail("the input mesh has too many elements");
     std::size_t isolated = 0;
     for (vertex_descriptor v : vertices(tm))
@@ -204,7 +218,6 @@ private:
     data_.diagonal = std::sqrt(CGAL::square(data_.bbox.xmax() - data_.bbox.xmin()) +
                                CGAL::square(data_.bbox.ymax() - data_.bbox.ymin()) +
                                CGAL::square(data_.bbox.zmax() - data_.bbox.zmin()));
-    data_.triangles.reserve(nf);
     data_.face_vertices.reserve(nf);
     double area = 0;
     for (face_descriptor f : faces(tm_)) {
@@ -213,8 +226,7 @@ private:
       for (int i = 0; i < 3; ++i, h = next(h, tm_))
         fv[i] = vertex_index(target(h, tm_));
       data_.face_vertices.push_back(fv);
-      data_.triangles.emplace_back(data_.points[fv[0]], data_.points[fv[1]], data_.points[fv[2]]);
-      area += std::sqrt(CGAL::to_double(data_.triangles.back().squared_area()));
+      area += std::sqrt(CGAL::to_double(data_.triangle(data_.face_vertices.size() - 1).squared_area()));
     }
     data_.area = FT(area);
   }
@@ -223,13 +235,67 @@ private:
     return dense_vertex_[static_cast<std::size_t>(get(vim_, v))];
   }
 
-  // Phase 3: unit vertex normals oriented like the faces.
+  // the normals of the faces around one vertex, as a face normal map for
+  // PMP::compute_vertex_normal() (linear search: a vertex has few faces)
+  struct Local_face_normals {
+    typedef face_descriptor key_type;
+    typedef Vector_3 value_type;
+    typedef const Vector_3& reference;
+    typedef boost::read_write_property_map_tag category;
+    std::vector<std::pair<face_descriptor, Vector_3>>* normals;
+    friend reference get(const Local_face_normals& m, face_descriptor f) {
+      for (const auto& fn : *m.normals)
+        if (fn.first == f)
+          return fn.second;
+      CGAL_assertion(false);
+      return m.normals->front().second;
+    }
+    // (compiled, not called: compute_vertex_normal() writes only when it computes the normals)
+    friend void put(const Local_face_normals& m, face_descriptor f, const Vector_3& n) {
+      for (auto& fn : *m.normals)
+        if (fn.first == f) {
+          fn.second = n;
+          return;
+        }
+      m.normals->emplace_back(f, n);
+    }
+  };
+
+  // Phase 3: unit vertex normals oriented like the faces: the normals of
+  // PMP::compute_vertex_normals(), computed vertex by vertex with the face normals of each
+  // umbrella (compute_vertex_normals() would store a normal per face: 24 bytes per face at the
+  // peak of the set-up).
+  // In parallel with TBB (CGAL_LINKED_WITH_TBB); the result does not depend on it.
   void compute_normals() {
-    data_.normals.assign(data_.points.size(), CGAL::NULL_VECTOR);
-    Triangle_mesh_dense_pmap<vertex_descriptor, Vector_3, VertexIndexMap> normal_map{
-        vim_, &dense_vertex_, &data_.normals};
-    CGAL::Polygon_mesh_processing::compute_vertex_normals(
-        tm_, normal_map, CGAL::parameters::vertex_point_map(vpm_).geom_traits(data_.traits));
+    const std::size_t nv = data_.points.size();
+    data_.normals.assign(nv, CGAL::NULL_VECTOR);
+    typedef std::vector<std::pair<face_descriptor, Vector_3>> Umbrella;
+    auto normal = [this](std::size_t i, Umbrella& umbrella) {
+      const auto np = CGAL::parameters::vertex_point_map(vpm_).geom_traits(data_.traits);
+      const vertex_descriptor v = data_.vertex_handles[i];
+      umbrella.clear();
+      for (face_descriptor f : CGAL::faces_around_target(halfedge(v, tm_), tm_))
+        if (f != Graph_traits::null_face())
+          umbrella.emplace_back(f, CGAL::Polygon_mesh_processing::compute_face_normal(f, tm_, np));
+      const Local_face_normals map{&umbrella};
+      data_.normals[i] =
+          CGAL::Polygon_mesh_processing::compute_vertex_normal(v, tm_, np.face_normal_map(map));
+    };
+#ifdef CGAL_LINKED_WITH_TBB
+    if (nv > 4096) {
+      tbb::enumerable_thread_specific<Umbrella> umbrellas;
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1024),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+                          Umbrella& umbrella = umbrellas.local();
+                          for (std::size_t i = range.begin(); i != range.end(); ++i)
+                            normal(i, umbrella);
+                        });
+      return;
+    }
+#endif
+    Umbrella umbrella;
+    for (std::size_t i = 0; i < nv; ++i)
+      normal(i, umbrella);
   }
 
   // Phase 4: kappa_max per vertex by jet fitting on k-rings.
@@ -237,7 +303,7 @@ private:
     Triangle_mesh_vertex_adjacency adjacency;
     const std::size_t nv = data_.points.size();
     adjacency.offsets.assign(nv + 1, 0);
-    adjacency.neighbors.reserve(2 * (nv + data_.triangles.size()));
+    adjacency.neighbors.reserve(3 * data_.face_vertices.size() + nv); // sum of the valences
     std::size_t i = 0;
     for (vertex_descriptor v : vertices(tm_)) {
       for (halfedge_descriptor h : CGAL::halfedges_around_target(v, tm_))
@@ -267,7 +333,7 @@ private:
   // Phase 7: connected components; a seed in each closed one, at the centroid of the face
   // whose largest vertex curvature is the smallest of the component.
   void find_components_and_seeds() {
-    std::vector<std::size_t> component(data_.triangles.size(), 0);
+    std::vector<std::size_t> component(data_.face_vertices.size(), 0);
     Triangle_mesh_dense_pmap<face_descriptor, std::size_t, FaceIndexMap> component_map{
         fim_, &dense_face_, &component};
     data_.number_of_components = CGAL::Polygon_mesh_processing::connected_components(
@@ -293,10 +359,11 @@ private:
       }
     }
     for (std::size_t c = 0; c < nc; ++c)
-      if (!has_border[c] && best_kappa[c] < inf)
-        data_.seeds.push_back(CGAL::centroid(data_.triangles[best_face[c]][0],
-                                             data_.triangles[best_face[c]][1],
-                                             data_.triangles[best_face[c]][2]));
+      if (!has_border[c] && best_kappa[c] < inf) {
+        const std::array<std::uint32_t, 3>& fv = data_.face_vertices[best_face[c]];
+        data_.seeds.push_back(
+            CGAL::centroid(data_.points[fv[0]], data_.points[fv[1]], data_.points[fv[2]]));
+      }
   }
 
   const TriangleMesh& tm_;

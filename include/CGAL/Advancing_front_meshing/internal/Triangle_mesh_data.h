@@ -6,59 +6,29 @@
 #define CGAL_ADVANCING_FRONT_MESHING_INTERNAL_TRIANGLE_MESH_DATA_H
 
 // The immutable data behind a `Triangle_mesh_surface`: dense per-vertex and per-face arrays,
-// the AABB tree over the faces, and point location with barycentric interpolation.
+// a compact bounding-volume hierarchy over the faces (`Triangle_mesh_face_tree`), and point
+// location with barycentric interpolation.
 //
-// The tree's primitives are dense face indices whose triangles live in one contiguous array
-// (`CGAL::AABB_primitive` with external property maps) rather than
-// `AABB_face_graph_triangle_primitive`: a query then yields the index of the face directly,
-// which is what the per-vertex normal and curvature arrays are indexed by, for any
-// `FaceListGraph` (a `Polyhedron_3` without ids has no constant-time face index).
+// Memory (the target is a peak below 3 times the input mesh): per vertex a point, a unit
+// normal (both double), kappa_max and the vertex descriptor; per face its three dense vertex
+// indices (in the tree's leaf order), and the tree (about 16 bytes per face). No per-face
+// geometry is stored: a face's triangle is built from its vertex indices when needed.
 
-#include <CGAL/AABB_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
+#include <CGAL/Advancing_front_meshing/internal/Triangle_mesh_face_tree.h>
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>
-
-#include <boost/iterator/counting_iterator.hpp>
-#include <boost/property_map/property_map.hpp>
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Advancing_front_meshing {
 namespace internal {
-
-// dense face index -> triangle
-template <class GeomTraits>
-struct Triangle_mesh_face_triangle_map {
-  typedef std::size_t key_type;
-  typedef typename GeomTraits::Triangle_3 value_type;
-  typedef const value_type& reference;
-  typedef boost::readable_property_map_tag category;
-  const std::vector<value_type>* triangles = nullptr;
-  friend reference get(const Triangle_mesh_face_triangle_map& m, std::size_t i) {
-    return (*m.triangles)[i];
-  }
-};
-
-// dense face index -> reference point (first vertex) of the triangle
-template <class GeomTraits>
-struct Triangle_mesh_face_point_map {
-  typedef std::size_t key_type;
-  typedef typename GeomTraits::Point_3 value_type;
-  typedef value_type reference;
-  typedef boost::readable_property_map_tag category;
-  const std::vector<typename GeomTraits::Triangle_3>* triangles = nullptr;
-  friend reference get(const Triangle_mesh_face_point_map& m, std::size_t i) {
-    return (*m.triangles)[i].vertex(0);
-  }
-};
 
 // a point of a face: dense face index, barycentric coordinates (>= 0, sum 1) and the point
 template <class GeomTraits>
@@ -107,13 +77,7 @@ struct Triangle_mesh_data {
   typedef typename GeomTraits::Point_3 Point_3;
   typedef typename GeomTraits::Vector_3 Vector_3;
   typedef typename GeomTraits::Triangle_3 Triangle_3;
-  typedef Triangle_mesh_face_triangle_map<GeomTraits> Triangle_map;
-  typedef Triangle_mesh_face_point_map<GeomTraits> Point_map;
-  typedef CGAL::AABB_primitive<std::size_t, Triangle_map, Point_map, CGAL::Tag_true,
-                               CGAL::Tag_false>
-      Primitive;
-  typedef CGAL::AABB_traits<GeomTraits, Primitive> Tree_traits;
-  typedef CGAL::AABB_tree<Tree_traits> Tree;
+  typedef Triangle_mesh_face_tree Tree;
   typedef Triangle_mesh_location<GeomTraits> Location;
 
   GeomTraits traits;
@@ -125,8 +89,8 @@ struct Triangle_mesh_data {
   std::vector<Vector_3> normals; // unit, oriented like the faces
   std::vector<FT> kappa;         // max(|k1|, |k2|)
 
-  // per face, in the order of `faces(tm)`; vertex order follows the face's halfedges
-  std::vector<Triangle_3> triangles;
+  // per face, in the order of `faces(tm)` until `build_tree()`, in the tree's order after it;
+  // vertex order follows the face's halfedges
   std::vector<std::array<std::uint32_t, 3>> face_vertices;
 
   std::vector<std::vector<Point_3>> boundary_loops;
@@ -142,39 +106,48 @@ struct Triangle_mesh_data {
   Triangle_mesh_data(const Triangle_mesh_data&) = delete;
   Triangle_mesh_data& operator=(const Triangle_mesh_data&) = delete;
 
-  // builds the tree over `triangles` (which must not change afterwards) and its k-d tree for
-  // distance queries, so that later const queries never trigger a lazy build
-  void build_tree() {
-    Triangle_map tm;
-    tm.triangles = &triangles;
-    Point_map pm;
-    pm.triangles = &triangles;
-    tree.clear();
-    tree.insert(boost::counting_iterator<std::size_t>(0),
-                boost::counting_iterator<std::size_t>(triangles.size()), tm, pm);
-    tree.build();
-    tree.accelerate_distance_queries();
+  // builds the tree over the faces, which it reorders (the face indices change)
+  void build_tree() { tree.build(points, face_vertices); }
+
+  Triangle_3 triangle(std::size_t f) const {
+    const std::array<std::uint32_t, 3>& fv = face_vertices[f];
+    return Triangle_3(points[fv[0]], points[fv[1]], points[fv[2]]);
   }
 
   void face_points(std::size_t f, double P[3][3]) const {
-    const Triangle_3& t = triangles[f];
+    const std::array<std::uint32_t, 3>& fv = face_vertices[f];
     for (int i = 0; i < 3; ++i) {
-      P[i][0] = CGAL::to_double(t[i].x());
-      P[i][1] = CGAL::to_double(t[i].y());
-      P[i][2] = CGAL::to_double(t[i].z());
+      const Point_3& p = points[fv[i]];
+      P[i][0] = CGAL::to_double(p.x());
+      P[i][1] = CGAL::to_double(p.y());
+      P[i][2] = CGAL::to_double(p.z());
     }
   }
 
-  // closest point of the mesh to `p`, with its face and barycentric coordinates
+  // closest point of the mesh to `p`, with its face and barycentric coordinates; the closest
+  // point of a face is the kernel's `Construct_projected_point_3` (as in CGAL::AABB_traits)
   Location locate(const Point_3& p) const {
-    const auto pp = tree.closest_point_and_primitive(p);
+    const double q[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    auto project = traits.construct_projected_point_3_object();
+    auto squared_distance = traits.compute_squared_distance_3_object();
     Location loc;
-    loc.face = pp.second;
-    loc.point = pp.first;
+    loc.face = 0;
+    loc.point = points[face_vertices[0][0]];
+    double best = std::numeric_limits<double>::infinity();
+    tree.nearest(q, [&](std::uint32_t f) {
+      const Point_3 c = project(triangle(f), p);
+      const double d2 = CGAL::to_double(squared_distance(p, c));
+      if (d2 < best) {
+        best = d2;
+        loc.face = f;
+        loc.point = c;
+      }
+      return best;
+    });
     double P[3][3];
     face_points(loc.face, P);
-    const double x[3] = {CGAL::to_double(pp.first.x()), CGAL::to_double(pp.first.y()),
-                         CGAL::to_double(pp.first.z())};
+    const double x[3] = {CGAL::to_double(loc.point.x()), CGAL::to_double(loc.point.y()),
+                         CGAL::to_double(loc.point.z())};
     loc.bary = clamp_barycentric(triangle_barycentric(P, x));
     return loc;
   }

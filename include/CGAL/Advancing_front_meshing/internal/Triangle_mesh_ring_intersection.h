@@ -6,9 +6,9 @@
 #define CGAL_ADVANCING_FRONT_MESHING_INTERNAL_TRIANGLE_MESH_RING_INTERSECTION_H
 
 // Edge-length-preserving projection on a triangle mesh (Section 4.2.1 of the reference): the
-// exact intersection of the ring {x : |x-p1| = d1, |x-p2| = d2} with the mesh, found by an AABB
-// tree traversal whose node test keeps the boxes that may meet the half ring around the
-// tentative point, and an analytic circle-triangle intersection at the leaves.
+// exact intersection of the ring {x : |x-p1| = d1, |x-p2| = d2} with the mesh, found by a
+// traversal of the face tree whose node test keeps the boxes that may meet the half ring around
+// the tentative point, and an analytic circle-triangle intersection at the leaves.
 //
 // The ring is c + r (cos(a) u + sin(a) v), with w the unit axis p1p2, u the unit direction of
 // the tentative point seen from c in the ring plane and v = w x u; only |a| <= 90 degrees is
@@ -21,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 namespace CGAL {
@@ -91,6 +92,10 @@ struct Triangle_mesh_ring_query {
   bool may_meet(const CGAL::Bbox_3& b) const {
     const double blo[3] = {b.xmin(), b.ymin(), b.zmin()};
     const double bhi[3] = {b.xmax(), b.ymax(), b.zmax()};
+    return may_meet(blo, bhi);
+  }
+
+  bool may_meet(const double blo[3], const double bhi[3]) const {
     for (int i = 0; i < 3; ++i)
       if (bhi[i] < lo[i] || blo[i] > hi[i])
         return false;
@@ -125,26 +130,20 @@ struct Triangle_mesh_ring_query {
   }
 };
 
-// AABB traversal traits (see AABB_node::traversal): visits every box the half ring may meet
-// and keeps, among the ring-face intersections whose interpolated normal agrees with the hint,
-// the one closest in angle to the tentative point. `Data` is a `Triangle_mesh_data`.
+// The ring search: `run()` traverses the face tree of the data, visiting every box the half
+// ring may meet, and keeps, among the ring-face intersections whose interpolated normal agrees
+// with the hint, the one closest in angle to the tentative point. `Data` is a
+// `Triangle_mesh_data`.
 template <class Data>
-class Triangle_mesh_ring_traversal_traits {
+class Triangle_mesh_ring_search {
   typedef Triangle_mesh_ring_query Query;
 
 public:
-  Triangle_mesh_ring_traversal_traits(const Query& q, const Data& data) : q_(q), data_(data) {}
+  Triangle_mesh_ring_search(const Query& q, const Data& data) : q_(q), data_(data) {}
 
-  bool go_further() const { return true; }
-
-  template <class Node>
-  bool do_intersect(const Query&, const Node& node) const {
-    return q_.may_meet(node.bbox());
-  }
-
-  template <class Primitive>
-  void intersection(const Query&, const Primitive& primitive) {
-    test_face(primitive.id());
+  void run() {
+    data_.tree.traverse([this](const double lo[3], const double hi[3]) { return q_.may_meet(lo, hi); },
+                        [this](std::uint32_t f) { test_face(f); });
   }
 
   bool found() const { return found_; }
