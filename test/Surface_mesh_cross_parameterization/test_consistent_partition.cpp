@@ -199,22 +199,48 @@ std::vector<std::pair<Vertex, Vertex>> extreme_landmarks(const Mesh& m1, const M
 // -------------------------------------------------------------------------------------------
 double area_of(const Mesh& m) { return PMP::area(m); }
 
+std::size_t boundary_loops(const Mesh& m) {
+  std::set<Mesh::Halfedge_index> seen;
+  std::size_t b = 0;
+  for (auto h : m.halfedges())
+    if (m.is_border(h) && !seen.count(h)) {
+      ++b;
+      auto g = h;
+      do {
+        seen.insert(g);
+        g = m.next(g);
+      } while (g != h);
+    }
+  return b;
+}
+
 void certify(const Partition& P, const Mesh& in1, const Mesh& in2, const std::string& name) {
   const Mesh* in[2] = {&in1, &in2};
   const std::size_t L = P.landmarks().size();
-  CHECK(P.paths().size() == 3 * L - 6, name << ": 3L-6 paths");
-  CHECK(P.patches().size() == 2 * L - 4, name << ": 2L-4 patches (Euler)");
+  // with b boundary loops carrying B landmarks (and B boundary paths): the closed-up meshes
+  // have L + b landmarks, 3(L+b)-6 paths and 2(L+b)-4 patches, B spokes and B hole patches
+  // are removed: 3L-6+3b-B paths, 2L-4+2b-B patches, V - E + F = 2 - b
+  const std::size_t b = boundary_loops(in1);
+  std::size_t B = 0;
+  for (const auto& l : P.landmarks())
+    B += P.mesh(0).is_border(l.vertices[0]);
+  CHECK(P.statistics().boundary_loops == b, name << ": statistics.boundary_loops");
+  CHECK(P.paths().size() + B == 3 * L + 3 * b - 6, name << ": 3L-6+3b-B paths");
+  CHECK(P.patches().size() + B == 2 * L + 2 * b - 4, name << ": 2L-4+2b-B patches (Euler)");
+  CHECK(long(L) - long(P.paths().size()) + long(P.patches().size()) == 2 - long(b),
+        name << ": patch layout V - E + F = 2 - b");
   CHECK(P.statistics().paths == P.paths().size(), name << ": statistics.paths");
   K::Orientation_2 orientation;
   for (std::size_t i = 0; i < 2; ++i) {
     const Mesh& m = P.mesh(i);
     const Mesh& im = *in[i];
     const std::string mi = name + " mesh " + std::to_string(i);
-    // valid, closed, triangle, genus 0
+    // valid, triangle, genus 0, b boundary loops
     CHECK(CGAL::is_valid_polygon_mesh(m), mi << " valid");
     CHECK(CGAL::is_triangle_mesh(m), mi << " triangle mesh");
-    CHECK(CGAL::is_closed(m), mi << " closed");
-    CHECK(long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()) == 2,
+    CHECK(boundary_loops(m) == b, mi << " boundary loops");
+    CHECK(long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()) ==
+              2 - long(b),
           mi << " genus 0");
     // same geometry: vertices where their input locations say, input vertices unchanged,
     // every refined face positively oriented inside its input face, same total area
@@ -300,6 +326,37 @@ void certify(const Partition& P, const Mesh& in1, const Mesh& in2, const std::st
       chain_edges += path.halfedges[i].size();
     CHECK(path_edges == chain_edges, mi << " path edges are exactly the chains");
 
+    // boundaries: a boundary path runs along boundary edges only, with the mesh on its left
+    // (on both meshes: same paths); an interior path touches a boundary only at its two ends;
+    // every boundary edge is on a boundary path (each loop is covered)
+    std::size_t boundary_paths = 0, touching = 0;
+    for (std::size_t p = 0; p < P.paths().size(); ++p) {
+      const auto& hs = P.paths()[p].halfedges[i];
+      const bool along = m.is_border(m.opposite(hs.front()));
+      boundary_paths += along;
+      CHECK(along == P.mesh(0).is_border(P.mesh(0).opposite(P.paths()[p].halfedges[0].front())),
+            mi << " path " << p << " is a boundary path on one mesh only");
+      for (std::size_t j = 0; j < hs.size(); ++j) {
+        if (along) {
+          CHECK(m.is_border(m.opposite(hs[j])), mi << " boundary path leaves the boundary");
+        } else {
+          touching += m.is_border(m.edge(hs[j]));
+          if (j > 0)
+            touching += m.is_border(m.source(hs[j]));
+        }
+      }
+    }
+    CHECK(touching == 0, mi << ": " << touching << " interior path elements on a boundary");
+    CHECK(boundary_paths == B,
+          mi << ": " << boundary_paths << " boundary paths, " << B << " boundary landmarks");
+    std::size_t uncovered = 0;
+    for (auto h : m.halfedges())
+      if (m.is_border(h)) {
+        const std::size_t p = P.path(i, m.edge(h));
+        uncovered += p == Partition::npos || !m.is_border(m.opposite(P.paths()[p].halfedges[i][0]));
+      }
+    CHECK(uncovered == 0, mi << ": " << uncovered << " boundary edges not on a boundary path");
+
     // patches: every face in one patch; each patch a disk (chi = 1) whose boundary is one loop
     // made of its three paths, visiting its corners in its counterclockwise order
     const std::size_t T = P.patches().size();
@@ -319,7 +376,7 @@ void certify(const Partition& P, const Mesh& in1, const Mesh& in2, const std::st
       for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
         pv[t].insert(std::size_t(m.target(h)));
         pe[t].insert(std::size_t(m.edge(h)));
-        if (P.patch(i, m.face(m.opposite(h))) != t)
+        if (m.is_border(m.opposite(h)) || P.patch(i, m.face(m.opposite(h))) != t)
           boundary[t].push_back(h);
         else
           CHECK(P.path(i, m.edge(h)) == Partition::npos, mi << " path edge inside a patch");
@@ -368,6 +425,14 @@ void certify(const Partition& P, const Mesh& in1, const Mesh& in2, const std::st
     for (int k = 0; k < 3; ++k) {
       const auto& patch = P.patches()[t];
       const std::size_t n = patch.neighbours[k];
+      const auto& bpath = P.paths()[patch.paths[k]];
+      const bool on_boundary = P.mesh(0).is_border(P.mesh(0).opposite(bpath.halfedges[0][0]));
+      if (on_boundary) { // no neighbour across a boundary path; the patch on its left
+        CHECK(n == Partition::npos && patch.forward[k] && bpath.patches[0] == t &&
+                  bpath.patches[1] == Partition::npos,
+              name << " patch across a boundary path");
+        continue;
+      }
       CHECK(n < P.patches().size() && n != t, name << " patch neighbour");
       if (n >= P.patches().size())
         continue;
@@ -496,7 +561,7 @@ void test_errors(const Mesh& sphere) {
   Mesh open = sphere;
   CGAL::Euler::remove_face(open.halfedge(*open.faces().begin()), open);
   open.collect_garbage();
-  expect_error("open mesh", SMCP::Error_code::INVALID_MESH,
+  expect_error("open vs closed mesh", SMCP::Error_code::TOPOLOGY_MISMATCH,
                [&] { SMCP::compute_consistent_partition(open, sphere, lm); });
   Mesh quads;
   {
@@ -660,6 +725,245 @@ void test_parameters(const Mesh& sphere, const Mesh& other) {
   }
 }
 
+// -------------------------------------------------------------------------------------------
+// meshes with boundaries (Section 3.3.4)
+// -------------------------------------------------------------------------------------------
+// removes the faces whose centroid direction is within `angle_deg` of one of `dirs` (caps)
+Mesh with_holes(const Mesh& in, const std::vector<std::array<double, 3>>& dirs, double angle_deg) {
+  Mesh m = in;
+  const double c = std::cos(angle_deg * CGAL_PI / 180.);
+  std::vector<Mesh::Face_index> doomed;
+  for (auto f : m.faces()) {
+    double x = 0, y = 0, z = 0;
+    for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      x += m.point(v).x();
+      y += m.point(v).y();
+      z += m.point(v).z();
+    }
+    const double n = std::sqrt(x * x + y * y + z * z);
+    for (const auto& d : dirs) {
+      const double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if ((x * d[0] + y * d[1] + z * d[2]) / (n * dn) > c) {
+        doomed.push_back(f);
+        break;
+      }
+    }
+  }
+  for (auto f : doomed)
+    CGAL::Euler::remove_face(m.halfedge(f), m);
+  m.collect_garbage();
+  return m;
+}
+
+// the vertex of m whose direction, after dividing the coordinates by s, is nearest to d
+Vertex direction_vertex(const Mesh& m, const std::array<double, 3>& d,
+                        const std::array<double, 3>& s, bool on_border = false) {
+  Vertex best;
+  double best_v = -1e300;
+  const double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  for (Vertex v : m.vertices()) {
+    if (on_border && !m.is_border(v))
+      continue;
+    const double x = m.point(v).x() / s[0], y = m.point(v).y() / s[1], z = m.point(v).z() / s[2];
+    const double val = (x * d[0] + y * d[1] + z * d[2]) / (dn * std::sqrt(x * x + y * y + z * z));
+    if (val > best_v) {
+      best_v = val;
+      best = v;
+    }
+  }
+  return best;
+}
+
+std::vector<std::pair<Vertex, Vertex>>
+direction_landmarks(const Mesh& a, const Mesh& b, const std::vector<std::array<double, 3>>& dirs,
+                    const std::array<double, 3>& sb, bool on_border = false) {
+  std::vector<std::pair<Vertex, Vertex>> lm;
+  for (const auto& d : dirs)
+    lm.emplace_back(direction_vertex(a, d, {{1, 1, 1}}, on_border),
+                    direction_vertex(b, d, sb, on_border));
+  return lm;
+}
+
+// a smooth non-affine deformation (keeps the connectivity)
+Mesh bent(const Mesh& in) {
+  Mesh m = in;
+  const CGAL::Bbox_3 bb = PMP::bbox(m);
+  const double sx = bb.xmax() - bb.xmin(), sy = bb.ymax() - bb.ymin(), sz = bb.zmax() - bb.zmin();
+  const double s = (std::max)(sx, (std::max)(sy, sz));
+  for (Vertex v : m.vertices()) {
+    const Point& q = m.point(v);
+    const double u = (q.x() - bb.xmin()) / s, w = (q.y() - bb.ymin()) / s;
+    m.point(v) = Point(1.3 * q.x() + 0.1 * s * std::sin(3 * w), 0.8 * q.y() + 0.05 * s * u * u,
+                       1.1 * q.z() + 0.15 * s * std::sin(2 * u + w));
+  }
+  return m;
+}
+
+void test_boundaries(const std::string& data) {
+  const std::vector<std::array<double, 3>> holes = {{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}};
+  const std::vector<std::array<double, 3>> away = {{{-1, 0, 0}},  {{0, -1, 0}},  {{0, 0, -1}},
+                                                   {{1, -1, -1}}, {{-1, 1, -1}}, {{-1, -1, 1}}};
+  const std::array<double, 3> sell{{2., 1., 0.5}};
+  const Mesh sphere = icosphere(3), fine = icosphere(4);
+  for (std::size_t nh = 1; nh <= 3; ++nh) {
+    const std::vector<std::array<double, 3>> hs(holes.begin(), holes.begin() + nh);
+    const Mesh a = with_holes(sphere, hs, 30.);
+    const Mesh b = scaled(with_holes(fine, hs, 30.), sell[0], sell[1], sell[2]);
+    const std::string base = "icosphere(3) with " + std::to_string(nh) +
+                             " holes vs ellipsoid(icosphere(4)) with the same holes";
+    {
+      Partition P = run_pair(base + ", no landmark", a, b, {});
+      CHECK(P.landmarks().size() == 3 * nh && P.statistics().automatic_landmarks == 3 * nh,
+            base << ": 3 automatic landmarks per loop");
+      for (const auto& l : P.landmarks())
+        CHECK(l.is_automatic && a.is_border(l.input_vertices[0]) &&
+                  b.is_border(l.input_vertices[1]),
+              base << ": automatic boundary landmarks are input boundary vertices");
+      // deterministic
+      Partition Q =
+          SMCP::compute_consistent_partition(a, b, std::vector<std::pair<Vertex, Vertex>>());
+      bool identical = Q.paths().size() == P.paths().size();
+      for (std::size_t p = 0; identical && p < P.paths().size(); ++p)
+        identical = Q.paths()[p].halfedges[0] == P.paths()[p].halfedges[0] &&
+                    Q.paths()[p].halfedges[1] == P.paths()[p].halfedges[1];
+      CHECK(identical, base << ": two runs give the same partition");
+      // scale invariance (by 4, exact in floating point): the same partition
+      Partition S = SMCP::compute_consistent_partition(scaled(a, 4, 4, 4), scaled(b, 4, 4, 4),
+                                                       std::vector<std::pair<Vertex, Vertex>>());
+      bool same = S.paths().size() == P.paths().size();
+      for (std::size_t p = 0; same && p < P.paths().size(); ++p)
+        same = S.paths()[p].halfedges[0] == P.paths()[p].halfedges[0] &&
+               S.paths()[p].halfedges[1] == P.paths()[p].halfedges[1];
+      CHECK(same, base << ": scaling both meshes by 4 gives the same partition");
+    }
+    run_pair(base + ", 6 interior landmarks", a, b, direction_landmarks(a, b, away, sell));
+  }
+  // given boundary landmarks: 1 on the loop (2 added), 4 on the loop (none added)
+  {
+    const Mesh a = with_holes(sphere, {holes[0]}, 30.);
+    const Mesh b = scaled(with_holes(fine, {holes[0]}, 30.), sell[0], sell[1], sell[2]);
+    auto lm = direction_landmarks(a, b, away, sell);
+    auto one = lm;
+    one.push_back(direction_landmarks(a, b, {{{1, 1, 0}}}, sell, true)[0]);
+    Partition P = run_pair("1 hole, 6 interior + 1 boundary landmark", a, b, one);
+    CHECK(P.landmarks().size() == 9 && P.statistics().automatic_landmarks == 2,
+          "1 boundary landmark: 2 added on its loop");
+    auto four = lm;
+    for (const auto& p : direction_landmarks(
+             a, b, {{{1, 1, 0}}, {{1, 0, 1}}, {{1, -1, 0}}, {{1, 0, -1}}}, sell, true))
+      four.push_back(p);
+    Partition Q = run_pair("1 hole, 6 interior + 4 boundary landmarks", a, b, four);
+    CHECK(Q.landmarks().size() == 10 && Q.statistics().automatic_landmarks == 0,
+          "4 boundary landmarks: none added");
+    // errors
+    auto reversed = lm;
+    const auto bl = direction_landmarks(a, b, {{{1, 1, 0}}, {{1, 0, 1}}, {{1, -1, 0}}}, sell, true);
+    reversed.emplace_back(bl[0].first, bl[0].second);
+    reversed.emplace_back(bl[1].first, bl[2].second);
+    reversed.emplace_back(bl[2].first, bl[1].second);
+    expect_error("boundary landmarks in opposite orders", SMCP::Error_code::INVALID_LANDMARKS,
+                 [&] { SMCP::compute_consistent_partition(a, b, reversed); });
+    auto half = lm;
+    half.emplace_back(bl[0].first, direction_vertex(b, {{0.6, 0.8, 0}}, sell));
+    expect_error("landmark on a boundary of one mesh only", SMCP::Error_code::INVALID_LANDMARKS,
+                 [&] { SMCP::compute_consistent_partition(a, b, half); });
+    expect_error("boundary loop without landmarks, automatic_landmarks(false)",
+                 SMCP::Error_code::INVALID_LANDMARKS, [&] {
+                   SMCP::compute_consistent_partition(a, b, lm,
+                                                      SMCP::parameters::automatic_landmarks(false));
+                 });
+    const Mesh two = with_holes(fine, {holes[0], holes[1]}, 30.);
+    expect_error("1 vs 2 boundary loops", SMCP::Error_code::TOPOLOGY_MISMATCH,
+                 [&] { SMCP::compute_consistent_partition(a, two, lm); });
+    Mesh t = torus(24, 12);
+    { // a hole: the star of a vertex
+      std::vector<Mesh::Face_index> star;
+      for (auto f : CGAL::faces_around_target(t.halfedge(Vertex(0)), t))
+        star.push_back(f);
+      for (auto f : star)
+        CGAL::Euler::remove_face(t.halfedge(f), t);
+      t.collect_garbage();
+    }
+    expect_error("genus 1 with a boundary", SMCP::Error_code::UNSUPPORTED_TOPOLOGY, [&] {
+      SMCP::compute_consistent_partition(t, t, index_landmarks({0, 1, 2, 3}));
+    });
+  }
+  // the pair with one boundary each: automatic landmarks only (one patch), and 6
+  // interior landmarks at the extremities (bounding boxes mapped to [-1,1]^3)
+  {
+    Mesh a, b;
+    if (!read_off(data + "/lion-head.off", a) || !read_off(data + "/mannequin-devil.off", b)) {
+      CHECK(false, "cannot read lion-head.off or mannequin-devil.off in " << data);
+    } else {
+      run_pair("lion-head.off vs mannequin-devil.off, no landmark", a, b, {});
+      std::set<Vertex> ua, ub;
+      for (Vertex v : a.vertices())
+        if (a.is_border(v))
+          ua.insert(v);
+      for (Vertex v : b.vertices())
+        if (b.is_border(v))
+          ub.insert(v);
+      std::vector<std::pair<Vertex, Vertex>> lm;
+      for (int k = 0; k < 6; ++k) {
+        std::array<double, 3> d{{0., 0., 0.}};
+        d[k / 2] = k % 2 ? -1. : 1.;
+        lm.emplace_back(extreme_vertex(a, d, ua), extreme_vertex(b, d, ub));
+        ua.insert(lm.back().first);
+        ub.insert(lm.back().second);
+      }
+      run_pair("lion-head.off vs mannequin-devil.off, 6 interior landmarks", a, b, lm);
+    }
+  }
+  // CGAL demo meshes: a disc and a sphere with 7 holes, against bent copies
+  for (const std::string file : {"mesh_with_border.off", "holes.off"}) {
+    Mesh a;
+    if (!read_off(data + "/" + file, a)) {
+      CHECK(false, "cannot read " << file << " in " << data);
+      continue;
+    }
+    const Mesh b = bent(a);
+    run_pair(file + " vs bent copy, no landmark", a, b, {});
+    // the extreme vertices of a (those not on a boundary) and the same vertices of b
+    std::set<Vertex> border;
+    for (Vertex v : a.vertices())
+      if (a.is_border(v))
+        border.insert(v);
+    std::vector<std::pair<Vertex, Vertex>> lm;
+    for (int k = 0; k < 6; ++k) {
+      const std::array<double, 3> d{{k == 0   ? 1.
+                                     : k == 1 ? -1.
+                                              : 0.,
+                                     k == 2   ? 1.
+                                     : k == 3 ? -1.
+                                              : 0.,
+                                     k == 4   ? 1.
+                                     : k == 5 ? -1.
+                                              : 0.}};
+      const Vertex v = extreme_vertex(a, d, border);
+      border.insert(v);
+      lm.emplace_back(v, v);
+    }
+    run_pair(file + " vs bent copy, 6 interior landmarks", a, b, lm);
+    // and 6 boundary landmarks when there are boundary vertices extreme in those directions
+    std::vector<std::pair<Vertex, Vertex>> bl;
+    for (int k = 0; k < 6; ++k) {
+      const std::array<double, 3> d{{k == 0   ? 1.
+                                     : k == 1 ? -1.
+                                              : 0.,
+                                     k == 2   ? 1.
+                                     : k == 3 ? -1.
+                                              : 0.,
+                                     k == 4   ? 1.
+                                     : k == 5 ? -1.
+                                              : 0.}};
+      const Vertex v = extreme_vertex(a, d, {});
+      if (a.is_border(v) && std::find(bl.begin(), bl.end(), std::make_pair(v, v)) == bl.end())
+        bl.emplace_back(v, v);
+    }
+    run_pair(file + " vs bent copy, " + std::to_string(bl.size()) + " extreme landmarks", a, b, bl);
+  }
+}
+
 int main(int argc, char** argv) {
   const std::string data = argc > 1 ? argv[1] : "data/meshes";
   std::cout.precision(4);
@@ -697,6 +1001,9 @@ int main(int argc, char** argv) {
 
   std::cout << "parameters" << std::endl;
   test_parameters(ico3, noisy);
+
+  std::cout << "(d) boundaries" << std::endl;
+  test_boundaries(data);
 
   std::cout << "(c) CGAL demo meshes" << std::endl;
   const std::vector<std::array<std::string, 2>> pairs = {{{"cow.off", "triceratops.off"}},

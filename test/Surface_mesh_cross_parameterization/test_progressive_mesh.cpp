@@ -14,6 +14,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
@@ -176,6 +177,95 @@ std::vector<std::pair<Vertex, Vertex>> extreme_landmarks(const Mesh& m1, const M
   return lm;
 }
 
+// -------------------------------------------------------------------------------------------
+// meshes with boundaries (as in test_consistent_partition.cpp)
+// -------------------------------------------------------------------------------------------
+// removes the faces whose centroid direction is within `angle_deg` of one of `dirs` (caps)
+Mesh with_holes(const Mesh& in, const std::vector<std::array<double, 3>>& dirs, double angle_deg) {
+  Mesh m = in;
+  const double c = std::cos(angle_deg * CGAL_PI / 180.);
+  std::vector<Mesh::Face_index> doomed;
+  for (auto f : m.faces()) {
+    double x = 0, y = 0, z = 0;
+    for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      x += m.point(v).x();
+      y += m.point(v).y();
+      z += m.point(v).z();
+    }
+    const double n = std::sqrt(x * x + y * y + z * z);
+    for (const auto& d : dirs) {
+      const double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if ((x * d[0] + y * d[1] + z * d[2]) / (n * dn) > c) {
+        doomed.push_back(f);
+        break;
+      }
+    }
+  }
+  for (auto f : doomed)
+    CGAL::Euler::remove_face(m.halfedge(f), m);
+  m.collect_garbage();
+  return m;
+}
+
+// the vertex of m whose direction, after dividing the coordinates by s, is nearest to d
+Vertex direction_vertex(const Mesh& m, const std::array<double, 3>& d,
+                        const std::array<double, 3>& s, bool on_border = false) {
+  Vertex best;
+  double best_v = -1e300;
+  const double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  for (Vertex v : m.vertices()) {
+    if (on_border && !m.is_border(v))
+      continue;
+    const double x = m.point(v).x() / s[0], y = m.point(v).y() / s[1], z = m.point(v).z() / s[2];
+    const double val = (x * d[0] + y * d[1] + z * d[2]) / (dn * std::sqrt(x * x + y * y + z * z));
+    if (val > best_v) {
+      best_v = val;
+      best = v;
+    }
+  }
+  return best;
+}
+
+std::vector<std::pair<Vertex, Vertex>>
+direction_landmarks(const Mesh& a, const Mesh& b, const std::vector<std::array<double, 3>>& dirs,
+                    const std::array<double, 3>& sb, bool on_border = false) {
+  std::vector<std::pair<Vertex, Vertex>> lm;
+  for (const auto& d : dirs)
+    lm.emplace_back(direction_vertex(a, d, {{1, 1, 1}}, on_border),
+                    direction_vertex(b, d, sb, on_border));
+  return lm;
+}
+
+// a smooth non-affine deformation (keeps the connectivity)
+Mesh bent(const Mesh& in) {
+  Mesh m = in;
+  const CGAL::Bbox_3 bb = PMP::bbox(m);
+  const double sx = bb.xmax() - bb.xmin(), sy = bb.ymax() - bb.ymin(), sz = bb.zmax() - bb.zmin();
+  const double s = (std::max)(sx, (std::max)(sy, sz));
+  for (Vertex v : m.vertices()) {
+    const Point& q = m.point(v);
+    const double u = (q.x() - bb.xmin()) / s, w = (q.y() - bb.ymin()) / s;
+    m.point(v) = Point(1.3 * q.x() + 0.1 * s * std::sin(3 * w), 0.8 * q.y() + 0.05 * s * u * u,
+                       1.1 * q.z() + 0.15 * s * std::sin(2 * u + w));
+  }
+  return m;
+}
+
+std::size_t boundary_loops(const Mesh& m) {
+  std::set<Mesh::Halfedge_index> seen;
+  std::size_t b = 0;
+  for (auto h : m.halfedges())
+    if (m.is_border(h) && !seen.count(h)) {
+      ++b;
+      auto g = h;
+      do {
+        seen.insert(g);
+        g = m.next(g);
+      } while (g != h);
+    }
+  return b;
+}
+
 std::vector<std::pair<Vertex, Vertex>> index_landmarks(const std::vector<int>& ids) {
   std::vector<std::pair<Vertex, Vertex>> lm;
   for (int i : ids)
@@ -200,9 +290,11 @@ int check_network(const Partition& P, std::size_t i, const PM::Refiner& R,
   const int before = failures;
   const Mesh& m = R.mesh();
   auto landmark = [&](Vertex v) { return P.landmark(i, Vertex(Mesh::size_type(R.full_index(v)))); };
-  CHECK(CGAL::is_valid_polygon_mesh(m) && CGAL::is_triangle_mesh(m) && CGAL::is_closed(m),
-        name << ": valid closed triangle mesh");
-  CHECK(long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()) == 2,
+  const long b = long(boundary_loops(P.mesh(i)));
+  CHECK(CGAL::is_valid_polygon_mesh(m) && CGAL::is_triangle_mesh(m) && long(boundary_loops(m)) == b,
+        name << ": valid triangle mesh with the boundary loops of mesh(i)");
+  CHECK(long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()) ==
+            2 - b,
         name << ": genus 0");
   const std::size_t T = P.patches().size();
   std::vector<long> fc(T, 0);
@@ -217,7 +309,7 @@ int check_network(const Partition& P, std::size_t i, const PM::Refiner& R,
     for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
       pv[t].insert(std::size_t(m.target(h)));
       pe[t].insert(std::size_t(m.edge(h)));
-      if (R.patch(m.face(m.opposite(h))) != t) {
+      if (m.is_border(m.opposite(h)) || R.patch(m.face(m.opposite(h))) != t) {
         boundary[t].push_back(h);
         CHECK(R.path(m.edge(h)) != npos, name << ": patch boundary edge not on a path");
       } else
@@ -278,8 +370,10 @@ int check_network(const Partition& P, std::size_t i, const PM::Refiner& R,
       ok = count == 1 && (steps == 0 || landmark(v) == npos);
       if (!ok)
         break;
+      const bool border = m.is_border(m.opposite(next)); // a boundary path: no right patch
       CHECK(R.patch(m.face(next)) == path.patches[0] &&
-                R.patch(m.face(m.opposite(next))) == path.patches[1],
+                (border ? path.patches[1] == npos
+                        : R.patch(m.face(m.opposite(next))) == path.patches[1]),
             name << ": path " << p << " left/right patches");
       prev = v;
       v = m.target(next);
@@ -327,7 +421,14 @@ void check_progressive_mesh(const Partition& P, std::size_t i, const PM& pm,
   // the base mesh: the landmarks at their positions, one face per patch with its corners
   CHECK(base.number_of_vertices() == L && base.number_of_faces() == P.patches().size(),
         name << ": base size");
-  CHECK(CGAL::is_valid_polygon_mesh(base) && CGAL::is_closed(base), name << ": base valid");
+  CHECK(CGAL::is_valid_polygon_mesh(base) && boundary_loops(base) == boundary_loops(full),
+        name << ": base valid, with the boundary loops of mesh(i)");
+  // the base boundary edges are the boundary paths
+  for (auto e : base.edges()) {
+    const auto& path = P.paths()[pm.base_path(e)];
+    CHECK(base.is_border(e) == full.is_border(full.edge(path.halfedges[i].front())),
+          name << ": base boundary edge <=> boundary path");
+  }
   for (std::size_t k = 0; k < L; ++k) {
     const Vertex lv = P.landmarks()[k].vertices[i];
     CHECK(base.point(Vertex(Mesh::size_type(k))) == full.point(lv), name << ": base vertex " << k);
@@ -585,6 +686,69 @@ int main(int argc, char** argv) {
     CHECK(v.calls == both[0].statistics().collapses + both[1].statistics().collapses,
           "CGAL's visitor tag");
     CHECK(SMCP::have_identical_base_connectivity(both[0], both[1]), "simplify_to_base_meshes");
+  }
+
+  std::cout << "(e) boundaries" << std::endl;
+  {
+    const std::vector<std::array<double, 3>> holes = {{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}};
+    const std::vector<std::array<double, 3>> away = {{{-1, 0, 0}},  {{0, -1, 0}},  {{0, 0, -1}},
+                                                     {{1, -1, -1}}, {{-1, 1, -1}}, {{-1, -1, 1}}};
+    const std::array<double, 3> sell{{2., 1., 0.5}};
+    const Mesh sphere = icosphere(3), fine = icosphere(4);
+    for (std::size_t nh = 1; nh <= 3; ++nh) {
+      const std::vector<std::array<double, 3>> hs(holes.begin(), holes.begin() + nh);
+      const Mesh a = with_holes(sphere, hs, 30.);
+      const Mesh b = scaled(with_holes(fine, hs, 30.), sell[0], sell[1], sell[2]);
+      const std::string base = "icosphere(3) with " + std::to_string(nh) +
+                               " holes vs ellipsoid(icosphere(4)) with the same holes";
+      run_pair(base + ", 6 interior landmarks", a, b, direction_landmarks(a, b, away, sell),
+               nh == 1 ? 4 : 10);
+      if (nh == 1) // the disc-like base: one triangle per patch of 3 automatic landmarks
+        run_pair(base + ", no landmark", a, b, {}, 10);
+    }
+    for (const std::string file : {"mesh_with_border.off", "holes.off"}) {
+      Mesh a;
+      if (!read_off(data + "/" + file, a)) {
+        CHECK(false, "cannot read " << file << " in " << data);
+        continue;
+      }
+      std::set<Vertex> border;
+      for (Vertex v : a.vertices())
+        if (a.is_border(v))
+          border.insert(v);
+      std::vector<std::pair<Vertex, Vertex>> lm;
+      for (int k = 0; k < 6; ++k) {
+        std::array<double, 3> d{{0., 0., 0.}};
+        d[k / 2] = k % 2 ? -1. : 1.;
+        const Vertex v = extreme_vertex(a, d, border);
+        border.insert(v);
+        lm.emplace_back(v, v);
+      }
+      run_pair(file + " vs bent copy, 6 interior landmarks", a, bent(a), lm,
+               file == "holes.off" ? 50 : 1);
+    }
+    // the pair with one boundary each, 6 interior landmarks at the extremities
+    Mesh a, b;
+    if (!read_off(data + "/lion-head.off", a) || !read_off(data + "/mannequin-devil.off", b)) {
+      CHECK(false, "cannot read lion-head.off or mannequin-devil.off in " << data);
+    } else {
+      std::set<Vertex> ua, ub;
+      for (Vertex v : a.vertices())
+        if (a.is_border(v))
+          ua.insert(v);
+      for (Vertex v : b.vertices())
+        if (b.is_border(v))
+          ub.insert(v);
+      std::vector<std::pair<Vertex, Vertex>> lm;
+      for (int k = 0; k < 6; ++k) {
+        std::array<double, 3> d{{0., 0., 0.}};
+        d[k / 2] = k % 2 ? -1. : 1.;
+        lm.emplace_back(extreme_vertex(a, d, ua), extreme_vertex(b, d, ub));
+        ua.insert(lm.back().first);
+        ub.insert(lm.back().second);
+      }
+      run_pair("lion-head.off vs mannequin-devil.off, 6 interior landmarks", a, b, lm, 2000);
+    }
   }
 
   std::cout << "(d) CGAL demo meshes" << std::endl;

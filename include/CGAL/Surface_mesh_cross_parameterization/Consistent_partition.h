@@ -36,8 +36,11 @@ enum class Phase {
 struct Partition_statistics {
   std::size_t landmarks = 0;           ///< landmark pairs of the partition (given + automatic)
   std::size_t automatic_landmarks = 0; ///< landmark pairs added automatically
-  std::size_t paths = 0;               ///< paths inserted (3L-6 for L landmarks, genus 0)
-  std::size_t patches = 0;             ///< triangular patches (2L-4)
+  std::size_t boundary_loops = 0;      ///< boundary loops b of each mesh
+  /// paths (3L-6 for L landmarks on a closed genus-0 mesh; 3L-6+3b-B with b boundary loops
+  /// carrying B landmarks in all, B of them boundary paths)
+  std::size_t paths = 0;
+  std::size_t patches = 0; ///< triangular patches (2L-4; 2L-4+2b-B with boundaries)
   std::array<std::size_t, 2> steiner_vertices{{0, 0}}; ///< Steiner vertices added to each mesh
   std::size_t candidates_traced = 0;      ///< candidate pairs traced (initial traces and re-traces)
   std::size_t candidates_revalidated = 0; ///< stale candidates found still valid when popped
@@ -88,7 +91,11 @@ class Consistent_partitioner;
 /// vertex of each refined mesh; path `p` joins landmarks `source` and `target` on both
 /// meshes; patch `t` is a topological disk bounded by three paths on both meshes, with the
 /// same corners in the same counterclockwise order (with respect to each mesh's face
-/// orientation). The per-element indices are also stored as named properties of the
+/// orientation). On meshes with boundaries, every boundary edge lies on a *boundary path*, which
+/// runs along the boundary between two consecutive landmarks of one boundary loop with the mesh
+/// on its left (`Path::patches[1]` and the `Patch::neighbours` entry across it are `npos`); all
+/// other paths are interior and touch a boundary only at their two end landmarks. The per-element
+/// indices are also stored as named properties of the
 /// refined meshes (`v:smcp_landmark`, `e:smcp_path`, `f:smcp_patch`, `v:smcp_input_vertex`,
 /// `v:smcp_location_face`, `v:smcp_location_coords`, `f:smcp_input_face`; ids index
 /// `input_vertices()` / `input_faces()`), so they follow copies of the meshes.
@@ -137,7 +144,8 @@ public:
     std::array<std::vector<halfedge_descriptor>, 2> halfedges;
     std::array<double, 2> length{{0., 0.}}; ///< length on each mesh
     /// the patches on the left (`patches[0]`) and on the right of the path, going from
-    /// `source` to `target` (the same on both meshes)
+    /// `source` to `target` (the same on both meshes); `patches[1]` is `npos` for a boundary
+    /// path (the mesh is on its left)
     std::array<std::size_t, 2> patches{{npos, npos}};
   };
 
@@ -149,7 +157,7 @@ public:
     std::array<std::size_t, 3> paths;
     /// whether `paths[k]` goes from `corners[k]` to `corners[(k+1)%3]`
     std::array<bool, 3> forward;
-    /// the patch on the other side of `paths[k]`
+    /// the patch on the other side of `paths[k]` (`npos` if it is a boundary path)
     std::array<std::size_t, 3> neighbours;
   };
 
@@ -235,8 +243,9 @@ namespace CGAL {
 namespace Surface_mesh_cross_parameterization {
 
 /// \ingroup PkgSurfaceMeshCrossParameterizationRef
-/// \brief partitions two closed genus-0 triangle meshes into corresponding triangular patches
-/// whose corners are corresponding landmarks (Section 3.3 of the reference).
+/// \brief partitions two genus-0 triangle meshes, closed or with the same number of boundary
+/// loops, into corresponding triangular patches whose corners are corresponding landmarks
+/// (Section 3.3 of the reference).
 ///
 /// Corresponding paths are traced between landmark pairs by Dijkstra searches on the mesh
 /// vertices and edge midpoints (Steiner vertices are inserted only for the midpoints a path
@@ -257,7 +266,25 @@ namespace Surface_mesh_cross_parameterization {
 /// landmark's shortest route meets the path; a route that meets it nearer to an end than half
 /// its own length is ignored, its side being meaningless).
 ///
-/// With L landmarks, the result has 3L-6 paths and 2L-4 patches. If fewer than
+/// Boundaries (Section 3.3.4). The boundary loops of the two meshes correspond: two loops carrying
+/// corresponding given landmarks correspond (a landmark on a boundary of one mesh only, or loops
+/// that would correspond to two different loops, is an error); the remaining loops are matched
+/// by decreasing length (relative to the square root of their mesh's area). Every pair of loops
+/// carries at least 3 landmarks: the given ones (they must appear in the same cyclic order along
+/// both loops, both traversed with the mesh on the left) and automatic ones: with none given, one
+/// at the loop vertex nearest (edge-graph geodesic) to the first landmark, or, without any
+/// landmark at all, at the loop vertex smallest by (x, y, z); then, while fewer than 3, one in
+/// the longest loop piece between consecutive landmarks (lengths summed over both meshes as
+/// above), at the loop vertex nearest to arc-length fraction 1/3 of the piece after a single
+/// landmark, else 1/2. The loop pieces between consecutive landmarks become boundary paths.
+/// While the paths are traced, each loop is closed by a fan of temporary faces around a
+/// boundary center joined to the loop's landmarks; the paths never enter these faces, so
+/// interior paths are clipped to the boundary by construction, and the centers, their faces and
+/// their patches are removed at the end.
+///
+/// With L landmarks, the result has 3L-6 paths and 2L-4 patches; with b boundary loops
+/// carrying B landmarks in all, it has 3L-6+3b-B paths (B of them boundary paths) and
+/// 2L-4+2b-B patches (L - paths + patches = 2 - b). If fewer than
 /// `minimum_number_of_landmarks` pairs are given, pairs are added automatically: by
 /// farthest-point sampling (edge-graph geodesic, on each mesh) up to 3 landmarks, then one at a
 /// time at the center (the vertex farthest from the boundary) of the largest patch,
@@ -269,8 +296,8 @@ namespace Surface_mesh_cross_parameterization {
 ///   (a vertex of `tm1`, the corresponding vertex of `tm2`)
 /// \tparam NamedParameters a sequence of named parameters
 ///
-/// \param tm1, tm2 closed, connected, manifold triangle meshes of genus 0, consistently
-///   oriented (e.g. both outward); they are not modified
+/// \param tm1, tm2 connected, manifold triangle meshes of genus 0, closed or with the same
+///   number of boundary loops, consistently oriented (e.g. both outward); they are not modified
 /// \param landmarks the corresponding vertex pairs
 /// \param np optional named parameters among:
 /// \cgalNamedParamsBegin
@@ -300,11 +327,13 @@ namespace Surface_mesh_cross_parameterization {
 ///   \cgalParamNBegin{minimum_number_of_landmarks}
 ///     \cgalParamDescription{landmark pairs are added automatically up to this number}
 ///     \cgalParamType{`std::size_t`, at least 3 (3 landmarks give two triangles sharing their
-///       three sides)}
+///       three sides); on meshes with boundaries each loop's boundary center counts, and the
+///       3 landmarks per loop are added even if the minimum is reached}
 ///     \cgalParamDefault{4}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{automatic_landmarks}
-///     \cgalParamDescription{if `false`, too few landmarks raise an error instead}
+///     \cgalParamDescription{if `false`, too few landmarks (or fewer than 3 on a boundary loop)
+///       raise an error instead}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
@@ -328,9 +357,11 @@ namespace Surface_mesh_cross_parameterization {
 /// \cgalNamedParamsEnd
 ///
 /// \returns the partition, with refined copies of both meshes
-/// \throws Cross_parameterization_error on invalid meshes (`INVALID_MESH`), different genus
-///   (`TOPOLOGY_MISMATCH`), positive genus (`UNSUPPORTED_TOPOLOGY`), invalid or repeated
-///   landmarks or too few with `automatic_landmarks(false)` (`INVALID_LANDMARKS`), parameters
+/// \throws Cross_parameterization_error on invalid meshes (`INVALID_MESH`), different genus or
+///   numbers of boundary loops (`TOPOLOGY_MISMATCH`), positive genus (`UNSUPPORTED_TOPOLOGY`),
+///   invalid or repeated landmarks, too few with `automatic_landmarks(false)`, a landmark on a
+///   boundary of one mesh only or boundary landmarks in different orders along corresponding
+///   loops (`INVALID_LANDMARKS`), parameters
 ///   out of range (`INVALID_PARAMETER`), or if the partition cannot be completed or fails its
 ///   certificate (`PARTITION_FAILED`). All checks of the input are made before any long work.
 template <class TriangleMesh, class LandmarkRange,

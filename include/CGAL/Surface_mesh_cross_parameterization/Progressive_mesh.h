@@ -42,6 +42,12 @@ struct Progressive_mesh_builder;
 /// `vertex` at `position`, creates the faces (`vertex`, `target`, `left`) and (`target`,
 /// `vertex`, `right`) (counterclockwise) and moves to `vertex` the faces around `target` that lie
 /// counterclockwise between `left` and `right`.
+///
+/// On a mesh with boundaries, a vertex on a boundary is split off along the boundary: the edge
+/// `vertex`-`target` is then a boundary edge and the side without a face has `left` (or
+/// `right`) equal to `Progressive_mesh::npos`, as its entry in `face_patches` and its two
+/// entries in `edge_paths`; the border halfedge into `target` takes the place of the missing
+/// neighbour (the faces between it and the other neighbour move to `vertex`).
 template <class Point_3>
 struct Vertex_split {
   std::size_t vertex; ///< full-mesh index of the vertex re-inserted by the split
@@ -165,34 +171,83 @@ public:
     if (done_ == pm_->splits().size())
       return false;
     const Split& s = pm_->splits()[done_];
-    const vertex_descriptor t = vertex_of_[s.target], l = vertex_of_[s.left],
-                            r = vertex_of_[s.right];
-    CGAL_assertion(t != Mesh::null_vertex() && l != Mesh::null_vertex() &&
-                   r != Mesh::null_vertex());
-    const halfedge_descriptor h1 = mesh_.halfedge(r, t), h2 = mesh_.halfedge(l, t);
+    // a split of a boundary vertex along its boundary has no face on one side (left or right
+    // npos): there the border halfedge into t takes the place of (l, t) or (r, t)
+    const bool top = s.left != npos, bottom = s.right != npos;
+    const vertex_descriptor t = vertex_of_[s.target];
+    const vertex_descriptor l = top ? vertex_of_[s.left] : Mesh::null_vertex();
+    const vertex_descriptor r = bottom ? vertex_of_[s.right] : Mesh::null_vertex();
+    CGAL_assertion(t != Mesh::null_vertex() && (!top || l != Mesh::null_vertex()) &&
+                   (!bottom || r != Mesh::null_vertex()));
+    halfedge_descriptor h1 = bottom ? mesh_.halfedge(r, t) : border_halfedge_into(t);
+    halfedge_descriptor h2 = top ? mesh_.halfedge(l, t) : border_halfedge_into(t);
     CGAL_assertion(h1 != Mesh::null_halfedge() && h2 != Mesh::null_halfedge());
-    const std::size_t fan_patch = get(patch_, mesh_.face(h1));
-    const std::size_t other_patch = get(patch_, mesh_.face(h2));
-    // the faces around t counterclockwise from l to r (clockwise from r, exclusive, to l)
-    // move to the new vertex; the faces of h1 and h2 become quadrilaterals
-    const halfedge_descriptor hnew = CGAL::Euler::split_vertex(h1, h2, mesh_); // v -> t
-    const vertex_descriptor v = mesh_.source(hnew);
-    mesh_.point(v) = s.position;
-    put(full_, v, s.vertex);
-    vertex_of_[s.vertex] = v;
-    // (r, t, v, x) -> (r, t, v) + (r, v, x);  (l, v, t, y) -> (l, v, t) + (l, t, y)
-    const halfedge_descriptor hr =
-        CGAL::Euler::split_face(mesh_.prev(h1), mesh_.opposite(hnew), mesh_);
-    const halfedge_descriptor hl = CGAL::Euler::split_face(mesh_.prev(h2), hnew, mesh_);
-    put(patch_, mesh_.face(h1), s.face_patches[1]);
-    put(patch_, mesh_.face(hr), fan_patch);
-    put(patch_, mesh_.face(h2), s.face_patches[0]);
-    put(patch_, mesh_.face(hl), other_patch);
+    // (t, l) on the boundary: the left face had its third edge on the boundary (no face of t
+    // across it), so (l, t) is now a border halfedge and the left face is re-created by closing
+    // the border notch l -> v -> t
+    const bool top_on_border = top && mesh_.is_border(h2);
+    // (vertex, right) on the boundary: vertex was a boundary corner with the single face
+    // (t, vertex, r), so (r, t) is now a border halfedge; the face is added back outside it
+    const bool bottom_on_border = bottom && mesh_.is_border(h1);
+    const std::size_t fan_patch = bottom && !bottom_on_border ? get(patch_, mesh_.face(h1)) : npos;
+    halfedge_descriptor hnew;
+    if (bottom_on_border) {
+      CGAL_assertion(!top);
+      const halfedge_descriptor hn =
+          CGAL::Euler::add_vertex_and_face_to_border(mesh_.prev(h1), h1, mesh_);
+      const vertex_descriptor v =
+          mesh_.target(hn) == t || mesh_.target(hn) == r ? mesh_.source(hn) : mesh_.target(hn);
+      hnew = mesh_.halfedge(v, t);
+      place_new_vertex(hnew, s);
+      put(patch_, mesh_.face(h1), s.face_patches[1]);
+      put(path_, mesh_.edge(mesh_.halfedge(v, r)), s.edge_paths[2]);
+      put(path_, mesh_.edge(h1), s.edge_paths[4]);
+    } else if (top_on_border && !bottom) {
+      // t was a boundary corner with the single face (vertex, t, l): vertex takes all the
+      // edges of t but (l, t), and the face of t across (t, l) is split into (z, v, l) and
+      // (v, t, l)
+      h1 = h2;                             // l -> t, border
+      h2 = mesh_.prev(mesh_.opposite(h1)); // z -> t, followed by t -> l
+      const std::size_t quad_patch = get(patch_, mesh_.face(h2));
+      hnew = CGAL::Euler::split_vertex(h1, h2, mesh_); // v -> t
+      place_new_vertex(hnew, s);
+      const halfedge_descriptor h3 =
+          CGAL::Euler::split_face(h2, mesh_.next(mesh_.next(h2)), mesh_); // v -> l
+      put(patch_, mesh_.face(h3), quad_patch);
+      put(patch_, mesh_.face(hnew), s.face_patches[0]);
+      put(path_, mesh_.edge(h3), s.edge_paths[1]);
+      put(path_, mesh_.edge(h1), s.edge_paths[3]);
+    } else {
+      const std::size_t other_patch = top && !top_on_border ? get(patch_, mesh_.face(h2)) : npos;
+      // the faces around t counterclockwise from l to r (clockwise from r, exclusive, to l)
+      // move to the new vertex; the faces of h1 and h2 become quadrilaterals
+      hnew = CGAL::Euler::split_vertex(h1, h2, mesh_); // v -> t
+      place_new_vertex(hnew, s);
+      // (r, t, v, x) -> (r, t, v) + (r, v, x);  (l, v, t, y) -> (l, v, t) + (l, t, y)
+      if (bottom) {
+        const halfedge_descriptor hr =
+            CGAL::Euler::split_face(mesh_.prev(h1), mesh_.opposite(hnew), mesh_);
+        put(patch_, mesh_.face(h1), s.face_patches[1]);
+        put(patch_, mesh_.face(hr), fan_patch);
+        put(path_, mesh_.edge(hr), s.edge_paths[2]);
+        put(path_, mesh_.edge(h1), s.edge_paths[4]);
+      }
+      if (top && !top_on_border) {
+        const halfedge_descriptor hl = CGAL::Euler::split_face(mesh_.prev(h2), hnew, mesh_);
+        put(patch_, mesh_.face(h2), s.face_patches[0]);
+        put(patch_, mesh_.face(hl), other_patch);
+        put(path_, mesh_.edge(h2), s.edge_paths[1]);
+        put(path_, mesh_.edge(hl), s.edge_paths[3]);
+      }
+      if (top_on_border) { // h2 is now the border halfedge l -> v, followed by hnew = v -> t
+        const halfedge_descriptor hn =
+            CGAL::Euler::add_face_to_border(mesh_.prev(h2), hnew, mesh_); // t -> l
+        put(patch_, mesh_.face(hn), s.face_patches[0]);
+        put(path_, mesh_.edge(h2), s.edge_paths[1]);
+        put(path_, mesh_.edge(hn), s.edge_paths[3]);
+      }
+    }
     put(path_, mesh_.edge(hnew), s.edge_paths[0]);
-    put(path_, mesh_.edge(h2), s.edge_paths[1]);
-    put(path_, mesh_.edge(hr), s.edge_paths[2]);
-    put(path_, mesh_.edge(hl), s.edge_paths[3]);
-    put(path_, mesh_.edge(h1), s.edge_paths[4]);
     last_ = hnew;
     ++done_;
     return true;
@@ -220,6 +275,20 @@ public:
   halfedge_descriptor last_split_halfedge() const { return last_; }
 
 private:
+  void place_new_vertex(halfedge_descriptor hnew, const Split& s) {
+    const vertex_descriptor v = mesh_.source(hnew);
+    mesh_.point(v) = s.position;
+    put(full_, v, s.vertex);
+    vertex_of_[s.vertex] = v;
+  }
+
+  halfedge_descriptor border_halfedge_into(vertex_descriptor t) const {
+    for (halfedge_descriptor h : CGAL::halfedges_around_target(t, mesh_))
+      if (mesh_.is_border(h))
+        return h;
+    return Mesh::null_halfedge();
+  }
+
   const Progressive_mesh* pm_;
   Mesh mesh_;
   std::vector<vertex_descriptor> vertex_of_;
@@ -320,10 +389,13 @@ simplify_to_base_mesh_impl(const Consistent_partition<TriangleMesh, GeomTraits>&
   if (i > 1)
     fail(Error_code::INVALID_PARAMETER, "simplify_to_base_mesh: mesh index must be 0 or 1");
   const std::size_t L = partition.landmarks().size();
-  if (L < 4)
-    fail(Error_code::INVALID_LANDMARKS,
-         "simplify_to_base_mesh needs at least 4 landmarks (got " + std::to_string(L) + ")");
   const Mesh& m = partition.mesh(i);
+  // (a closed base mesh needs a tetrahedron; one with a boundary may be a single triangle)
+  const std::size_t min_landmarks = CGAL::is_closed(m) ? 4 : 3;
+  if (L < min_landmarks)
+    fail(Error_code::INVALID_LANDMARKS, "simplify_to_base_mesh needs at least " +
+                                            std::to_string(min_landmarks) + " landmarks (got " +
+                                            std::to_string(L) + ")");
   if (m.has_garbage())
     fail(Error_code::INVALID_MESH, "simplify_to_base_mesh: the refined mesh has garbage");
   {
@@ -412,7 +484,7 @@ simplify_to_base_mesh_impl(const Consistent_partition<TriangleMesh, GeomTraits>&
     const face_descriptor f =
         base.add_face(vd(patch.corners[0]), vd(patch.corners[1]), vd(patch.corners[2]));
     if (f == Mesh::null_face())
-      certificate_failed("the patch table is not a valid closed mesh");
+      certificate_failed("the patch table is not a valid mesh");
     put(fpatch, f, t);
     auto h = base.halfedge(f);
     while (base.source(h) != vd(patch.corners[0]))
@@ -457,7 +529,8 @@ simplify_to_base_mesh_impl(const Consistent_partition<TriangleMesh, GeomTraits>&
 ///
 /// Every non-landmark vertex is removed by a half-edge collapse into a neighbour (which keeps
 /// its position, so the base vertices are exactly the landmarks), under constraints that keep
-/// the patch network (Sander et al. 2001): landmarks are never removed; a vertex inside a patch
+/// the patch network (Sander et al. 2001): landmarks are never removed; a boundary vertex
+/// collapses only along its boundary path (every boundary edge is on one); a vertex inside a patch
 /// collapses only into a vertex of the same patch's closure; a vertex on a path collapses only
 /// along the path; the link condition holds; two paths are never merged; so every patch stays
 /// a disc bounded by its three paths and the result has one triangle per patch. The collapses
@@ -477,7 +550,8 @@ simplify_to_base_mesh_impl(const Consistent_partition<TriangleMesh, GeomTraits>&
 ///
 /// \tparam TriangleMesh, GeomTraits the types of the partition
 /// \tparam NamedParameters a sequence of named parameters
-/// \param partition the consistent partition (genus 0, at least 4 landmarks)
+/// \param partition the consistent partition (genus 0, at least 4 landmarks, or 3 with
+///   boundaries)
 /// \param i the mesh of the partition to simplify: 0 or 1
 /// \param np optional named parameters among:
 /// \cgalNamedParamsBegin
@@ -492,7 +566,8 @@ simplify_to_base_mesh_impl(const Consistent_partition<TriangleMesh, GeomTraits>&
 /// \returns the progressive mesh; its base meshes for `i = 0` and `i = 1` have identical
 ///   connectivity (`have_identical_base_connectivity()`)
 /// \throws Cross_parameterization_error `INVALID_PARAMETER` if `i > 1`; `INVALID_LANDMARKS` with
-///   fewer than 4 landmarks (the base mesh would not be a valid closed mesh);
+///   fewer than 4 landmarks on closed meshes or 3 with boundaries (the base mesh would not be a
+///   valid mesh);
 ///   `PARTITION_FAILED` if two paths join the same two landmarks (a double base edge) or if the
 ///   simplification cannot end at the base mesh (never observed; an internal certificate)
 template <class TriangleMesh, class GeomTraits,

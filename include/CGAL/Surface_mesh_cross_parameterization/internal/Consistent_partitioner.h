@@ -96,7 +96,8 @@ struct Partition_parameters {
   }
 };
 
-// The consistent partitioning of Section 3.3 for closed genus-0 meshes, one method per phase:
+// The consistent partitioning of Section 3.3 for genus-0 meshes (closed, or with boundaries:
+// set_up_boundaries() and remove_boundary_centers(), Section 3.3.4), one method per phase:
 // set_up (checks and copies), farthest_point_landmarks and add_distance_row (landmark
 // distances), spanning_tree, completion, add_patch_center_landmark (automatic landmarks)
 // and extract_patches (with the certificate).
@@ -167,7 +168,9 @@ public:
       res_.statistics_.searches += tracer_[k]->runs;
       rm_[k]->remove_internal_properties();
     }
-    res_.statistics_.landmarks = lm_.size();
+    remove_boundary_centers();
+    res_.statistics_.boundary_loops = boundary_loops_;
+    res_.statistics_.landmarks = res_.landmarks_.size();
     res_.statistics_.paths = res_.paths_.size();
     res_.statistics_.patches = res_.patches_.size();
     res_.statistics_.time_total = seconds_since(t0);
@@ -210,6 +213,8 @@ private:
   std::vector<Candidate> pool_;
   std::priority_queue<Key, std::vector<Key>, std::greater<Key>> queue_;
   std::vector<std::size_t> deferred_;
+  std::vector<char> is_center_; // per landmark: a boundary center (removed at the end)
+  std::size_t boundary_loops_ = 0;
 
   // -----------------------------------------------------------------------------------------
   // set-up
@@ -223,6 +228,11 @@ private:
                                          "the meshes have different genus (" +
                                              std::to_string(in1.genus) + " and " +
                                              std::to_string(in2.genus) + ")");
+    if (in1.boundary_loops != in2.boundary_loops)
+      throw Cross_parameterization_error(Error_code::TOPOLOGY_MISMATCH,
+                                         "the meshes have different numbers of boundary loops (" +
+                                             std::to_string(in1.boundary_loops) + " and " +
+                                             std::to_string(in2.boundary_loops) + ")");
     if (in1.genus != 0)
       throw Cross_parameterization_error(Error_code::UNSUPPORTED_TOPOLOGY,
                                          "the meshes have genus " + std::to_string(in1.genus) +
@@ -248,7 +258,9 @@ private:
                                            which + ": its tm2 vertex is already a landmark");
       ids.push_back({{i1, i2}});
     }
-    if (ids.size() < prm_.minimum_landmarks && !prm_.automatic_landmarks)
+    // (each boundary loop's center counts: the minimum applies to the closed-up meshes)
+    if (ids.size() + std::size_t(in1.boundary_loops) < prm_.minimum_landmarks &&
+        !prm_.automatic_landmarks)
       throw Cross_parameterization_error(
           Error_code::INVALID_LANDMARKS,
           std::to_string(ids.size()) + " landmark pairs given, at least " +
@@ -274,15 +286,18 @@ private:
     }
     for (const auto& id : ids)
       add_landmark(rm_[0]->refined_vertex[id[0]], rm_[1]->refined_vertex[id[1]], false);
+    if (in1.boundary_loops > 0)
+      set_up_boundaries();
   }
 
-  void add_landmark(Vertex v0, Vertex v1, bool automatic) {
+  void add_landmark(Vertex v0, Vertex v1, bool automatic, bool center = false) {
     const std::size_t i = lm_.size();
     lm_.push_back({{v0, v1}});
     rm_[0]->v_landmark[v0] = i;
     rm_[1]->v_landmark[v1] = i;
     uf_.push_back(i);
     degree_.push_back(0);
+    is_center_.push_back(center ? 1 : 0);
     typename Result::Landmark l;
     l.vertices = {{v0, v1}};
     for (int k = 0; k < 2; ++k) {
@@ -290,9 +305,9 @@ private:
       l.input_vertices[k] = id == npos ? boost::graph_traits<TriangleMesh>::null_vertex()
                                        : res_.input_vertices_[k][id];
     }
-    l.is_automatic = automatic;
+    l.is_automatic = automatic || center;
     res_.landmarks_.push_back(l);
-    if (automatic)
+    if (automatic && !center)
       ++res_.statistics_.automatic_landmarks;
   }
 
@@ -334,7 +349,14 @@ private:
       std::vector<Vertex> targets;
       for (const auto& l : lm_)
         targets.push_back(l[k]);
-      const std::vector<double> dk = geodesic_distances(rm_[k]->mesh, lm_[i][k], targets);
+      std::vector<char> blocked;
+      if (boundary_loops_ > 0) {
+        blocked.assign(rm_[k]->mesh.number_of_vertices(), 0);
+        for (Vertex v : rm_[k]->mesh.vertices())
+          blocked[std::size_t(v)] = rm_[k]->is_hole_vertex(v) ? 1 : 0;
+      }
+      const std::vector<double> dk = geodesic_distances(rm_[k]->mesh, lm_[i][k], targets,
+                                                        blocked.empty() ? nullptr : &blocked);
       for (std::size_t j = 0; j < n; ++j)
         d[j] += dk[j] / scale_[k];
     }
@@ -350,8 +372,10 @@ private:
     std::vector<double> spread(n, 0.);
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<std::size_t>& nb = neighbours_[i];
+      if (is_center_[i])
+        continue; // boundary centers are joined by construction and are no one's neighbour
       for (std::size_t j = 0; j < n; ++j)
-        if (j != i)
+        if (j != i && !is_center_[j])
           nb.push_back(j);
       std::sort(nb.begin(), nb.end(), [&](std::size_t a, std::size_t b) {
         return std::make_pair(dist_[i][a], a) < std::make_pair(dist_[i][b], b);
@@ -369,6 +393,377 @@ private:
     const std::size_t top = std::size_t(std::ceil(prm_.extremity_fraction * double(n)));
     for (std::size_t j = 0; j < top && j < n; ++j)
       extremal_[order[j]] = 1;
+  }
+
+  // -----------------------------------------------------------------------------------------
+  // boundaries (Section 3.3.4)
+  //
+  // Each pair of corresponding boundary loops carries at least 3 corresponding landmarks; the
+  // loop pieces between consecutive ones are "boundary paths" (chains of boundary edges, the
+  // mesh on their left). Each loop is then closed by a fan of hole faces around a boundary
+  // center, a landmark joined to every landmark of its loop by a one-edge "spoke" path. The
+  // closed-up meshes are partitioned as closed ones (the tracer never enters a hole face, so
+  // that interior paths touch a boundary only at their end landmarks: they are clipped by
+  // construction), and remove_boundary_centers() deletes centers, hole faces, spokes and hole
+  // patches at the end. The hole patches (center, l_i, l_i+1) are triangles by construction,
+  // so all remaining patches are triangles with corners on landmarks.
+  // -----------------------------------------------------------------------------------------
+  double edge_length(int k, Halfedge h) const {
+    const auto& m = rm_[k]->mesh;
+    return std::sqrt(
+        CGAL::to_double(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h)))));
+  }
+
+  struct Loop_landmark {
+    std::size_t landmark;
+    std::array<std::size_t, 2> pos; // index of the landmark's vertex in each loop
+  };
+
+  void set_up_boundaries() {
+    auto fail = [](Error_code c, const std::string& m) {
+      throw Cross_parameterization_error(c, m);
+    };
+    std::array<std::vector<std::vector<Halfedge>>, 2> loops;
+    std::array<std::vector<std::size_t>, 2> loop_of;
+    for (int k = 0; k < 2; ++k) {
+      loops[k] = rm_[k]->border_loops();
+      loop_of[k].assign(rm_[k]->mesh.number_of_vertices(), npos);
+      for (std::size_t j = 0; j < loops[k].size(); ++j)
+        for (Halfedge h : loops[k][j])
+          loop_of[k][std::size_t(rm_[k]->mesh.source(h))] = j;
+    }
+    const std::size_t b = loops[0].size();
+    boundary_loops_ = b;
+    // 1. corresponding loops: those of the given boundary landmarks, then the others by
+    //    decreasing length (relative to the square root of the mesh area)
+    std::vector<std::size_t> match(b, npos), matched(b, npos);
+    for (std::size_t i = 0; i < lm_.size(); ++i) {
+      const std::size_t j0 = loop_of[0][std::size_t(lm_[i][0])];
+      const std::size_t j1 = loop_of[1][std::size_t(lm_[i][1])];
+      if ((j0 == npos) != (j1 == npos))
+        fail(Error_code::INVALID_LANDMARKS, "landmark " + std::to_string(i) +
+                                                ": on a boundary of " +
+                                                (j0 == npos ? "tm2" : "tm1") + " only");
+      if (j0 == npos)
+        continue;
+      if (match[j0] == npos && matched[j1] == npos) {
+        match[j0] = j1;
+        matched[j1] = j0;
+      } else if (match[j0] != j1) {
+        fail(Error_code::INVALID_LANDMARKS,
+             "landmark " + std::to_string(i) +
+                 ": its boundary loops do not correspond like those of other boundary landmarks");
+      }
+    }
+    std::array<std::vector<std::size_t>, 2> rest;
+    for (std::size_t j = 0; j < b; ++j) {
+      if (match[j] == npos)
+        rest[0].push_back(j);
+      if (matched[j] == npos)
+        rest[1].push_back(j);
+    }
+    for (int k = 0; k < 2; ++k) {
+      std::vector<double> len(b, 0.);
+      for (std::size_t j = 0; j < b; ++j)
+        for (Halfedge h : loops[k][j])
+          len[j] += edge_length(k, h) / scale_[k];
+      std::stable_sort(rest[k].begin(), rest[k].end(),
+                       [&](std::size_t x, std::size_t y) { return len[x] > len[y]; });
+    }
+    for (std::size_t q = 0; q < rest[0].size(); ++q)
+      match[rest[0][q]] = rest[1][q];
+
+    // 2. at least 3 corresponding landmarks on each pair of loops
+    std::vector<std::vector<Loop_landmark>> on_loop(b);
+    for (std::size_t j = 0; j < b; ++j)
+      on_loop[j] = boundary_landmarks({{&loops[0][j], &loops[1][match[j]]}}, j);
+
+    // 3. close the loops; 4. boundary paths, then spokes, loop by loop
+    for (std::size_t j = 0; j < b; ++j) {
+      const std::array<const std::vector<Halfedge>*, 2> loop{{&loops[0][j], &loops[1][match[j]]}};
+      const Vertex c0 = rm_[0]->fill_hole(*loop[0]), c1 = rm_[1]->fill_hole(*loop[1]);
+      const std::size_t center = lm_.size();
+      add_landmark(c0, c1, true, true);
+      const std::vector<Loop_landmark>& ll = on_loop[j];
+      const std::size_t m = ll.size();
+      for (std::size_t q = 0; q < m; ++q) {
+        const Loop_landmark &x = ll[q], &y = ll[(q + 1) % m];
+        std::array<std::vector<Halfedge>, 2> hs;
+        for (int k = 0; k < 2; ++k) {
+          const std::size_t n = loop[k]->size();
+          // border halfedges x..y reversed and flipped: from y to x with the mesh on the left
+          for (std::size_t i = x.pos[k]; i != y.pos[k]; i = (i + 1) % n)
+            hs[k].push_back(rm_[k]->mesh.opposite((*loop[k])[i]));
+          std::reverse(hs[k].begin(), hs[k].end());
+        }
+        insert_fixed(y.landmark, x.landmark, hs);
+      }
+      for (std::size_t q = 0; q < m; ++q) {
+        std::array<std::vector<Halfedge>, 2> hs;
+        for (int k = 0; k < 2; ++k) {
+          const auto he = CGAL::halfedge(lm_[center][k], lm_[ll[q].landmark][k], rm_[k]->mesh);
+          CGAL_assertion(he.second);
+          hs[k].push_back(he.first);
+        }
+        insert_fixed(center, ll[q].landmark, hs);
+      }
+    }
+  }
+
+  // The landmarks of one pair of loops in the order of loop 0 (given ones, checked for the
+  // same cyclic order on both loops, plus automatic ones up to 3; see set_up_boundaries()).
+  std::vector<Loop_landmark>
+  boundary_landmarks(const std::array<const std::vector<Halfedge>*, 2>& loop, std::size_t j) {
+    auto fail = [](Error_code c, const std::string& m) {
+      throw Cross_parameterization_error(c, m);
+    };
+    std::array<std::vector<double>, 2> arc; // arc length from the loop start to each vertex
+    std::array<std::vector<std::size_t>, 2> index_of; // refined vertex -> loop index
+    for (int k = 0; k < 2; ++k) {
+      const auto& m = rm_[k]->mesh;
+      const std::vector<Halfedge>& l = *loop[k];
+      arc[k].assign(l.size() + 1, 0.);
+      index_of[k].assign(m.number_of_vertices(), npos);
+      for (std::size_t q = 0; q < l.size(); ++q) {
+        index_of[k][std::size_t(m.source(l[q]))] = q;
+        arc[k][q + 1] = arc[k][q] + edge_length(k, l[q]);
+      }
+    }
+    std::vector<Loop_landmark> ll;
+    for (std::size_t i = 0; i < lm_.size(); ++i) {
+      const std::size_t p0 = index_of[0][std::size_t(lm_[i][0])];
+      if (p0 != npos)
+        ll.push_back(Loop_landmark{i, {{p0, index_of[1][std::size_t(lm_[i][1])]}}});
+    }
+    std::sort(ll.begin(), ll.end(),
+              [](const Loop_landmark& x, const Loop_landmark& y) { return x.pos[0] < y.pos[0]; });
+    std::size_t descents = 0;
+    for (std::size_t q = 0; q < ll.size(); ++q)
+      descents += ll[(q + 1) % ll.size()].pos[1] < ll[q].pos[1];
+    if (ll.size() >= 3 && descents > 1)
+      fail(Error_code::INVALID_LANDMARKS, "the landmarks on boundary loop " + std::to_string(j) +
+                                              " are not in the same order on both meshes");
+    if (ll.size() < 3 && !prm_.automatic_landmarks)
+      fail(Error_code::INVALID_LANDMARKS,
+           "boundary loop " + std::to_string(j) + " has " + std::to_string(ll.size()) +
+               " landmarks, at least 3 needed (automatic_landmarks is off)");
+    if (ll.empty()) {
+      // the start: the loop vertex nearest to the first landmark (edge-graph geodesic), or,
+      // without any landmark, the smallest loop vertex by (x, y, z)
+      std::array<std::size_t, 2> start{{0, 0}};
+      for (int k = 0; k < 2; ++k) {
+        const auto& m = rm_[k]->mesh;
+        const std::vector<Halfedge>& l = *loop[k];
+        std::vector<double> d;
+        if (!lm_.empty())
+          geodesic_distances(m, lm_[0][k], d);
+        for (std::size_t q = 1; q < l.size(); ++q) {
+          const Vertex v = m.source(l[q]), w = m.source(l[start[k]]);
+          const Point_3 &p = m.point(v), &r = m.point(w);
+          const bool better = lm_.empty() ? std::make_tuple(p.x(), p.y(), p.z()) <
+                                                std::make_tuple(r.x(), r.y(), r.z())
+                                          : d[std::size_t(v)] < d[std::size_t(w)];
+          if (better)
+            start[k] = q;
+        }
+      }
+      ll.push_back(Loop_landmark{lm_.size(), start});
+      add_landmark(rm_[0]->mesh.source((*loop[0])[start[0]]),
+                   rm_[1]->mesh.source((*loop[1])[start[1]]), true);
+    }
+    while (ll.size() < 3) {
+      // the longest piece (summed relative length) with a free vertex inside on both loops,
+      // cut at its arc-length fraction 1/3 (a single landmark) or 1/2
+      const double fraction = ll.size() == 1 ? 1. / 3. : 0.5;
+      std::size_t best = npos;
+      double best_len = -1;
+      std::array<std::size_t, 2> best_pos{{npos, npos}};
+      for (std::size_t q = 0; q < ll.size(); ++q) {
+        const Loop_landmark &x = ll[q], &y = ll[(q + 1) % ll.size()];
+        double len = 0;
+        std::array<std::size_t, 2> pos{{npos, npos}};
+        for (int k = 0; k < 2; ++k) {
+          const std::size_t n = loop[k]->size();
+          const double total = arc[k][n];
+          auto offset = [&](std::size_t i) {
+            double o = arc[k][i] - arc[k][x.pos[k]];
+            return o < 0 ? o + total : o;
+          };
+          const double piece = y.pos[k] == x.pos[k] ? total : offset(y.pos[k]);
+          len += piece / scale_[k];
+          double err = 2;
+          for (std::size_t i = (x.pos[k] + 1) % n; i != y.pos[k]; i = (i + 1) % n) {
+            const double e = std::abs(offset(i) / piece - fraction);
+            if (e < err) {
+              err = e;
+              pos[k] = i;
+            }
+          }
+        }
+        if (pos[0] != npos && pos[1] != npos && len > best_len) {
+          best = q;
+          best_len = len;
+          best_pos = pos;
+        }
+      }
+      if (best == npos)
+        fail(Error_code::PARTITION_FAILED, "consistent partition: boundary loop " +
+                                               std::to_string(j) +
+                                               " has too few vertices for 3 landmarks");
+      ll.insert(ll.begin() + std::ptrdiff_t(best + 1), Loop_landmark{lm_.size(), best_pos});
+      add_landmark(rm_[0]->mesh.source((*loop[0])[best_pos[0]]),
+                   rm_[1]->mesh.source((*loop[1])[best_pos[1]]), true);
+    }
+    return ll;
+  }
+
+  // inserts a path whose halfedges already exist (a boundary path or a spoke)
+  void insert_fixed(std::size_t a, std::size_t b, const std::array<std::vector<Halfedge>, 2>& hs) {
+    const std::size_t p = res_.paths_.size();
+    typename Result::Path path;
+    path.source = a;
+    path.target = b;
+    for (int k = 0; k < 2; ++k) {
+      const auto& m = rm_[k]->mesh;
+      double len = 0;
+      for (std::size_t q = 0; q < hs[k].size(); ++q) {
+        rm_[k]->e_path[m.edge(hs[k][q])] = p;
+        if (q > 0)
+          rm_[k]->v_path[m.source(hs[k][q])] = p;
+        len += edge_length(k, hs[k][q]);
+      }
+      ++rm_[k]->version;
+      path.halfedges[k] = hs[k];
+      path.length[k] = len;
+    }
+    res_.paths_.push_back(path);
+    connected_.insert(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+    uf_[find(a)] = find(b);
+    ++degree_[a];
+    ++degree_[b];
+    for (std::size_t e : {a, b})
+      if (!same_cycle(tracer_[0]->rotation(lm_[e][0]), tracer_[1]->rotation(lm_[e][1])))
+        throw Cross_parameterization_error(Error_code::PARTITION_FAILED,
+                                           "consistent partition: the boundary paths around "
+                                           "landmark " +
+                                               std::to_string(e) +
+                                               " are not in the same order on both meshes");
+  }
+
+  // Removes the boundary centers, their hole faces, spokes and hole patches from the result,
+  // renumbering landmarks, paths and patches (keeping their order) and rebuilding the refined
+  // meshes without the hole elements (vertex and face order kept).
+  void remove_boundary_centers() {
+    if (boundary_loops_ == 0)
+      return;
+    const std::size_t L = lm_.size();
+    std::vector<std::size_t> lnew(L, npos), pnew(res_.paths_.size(), npos),
+        tnew(res_.patches_.size(), npos);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < L; ++i)
+      if (!is_center_[i])
+        lnew[i] = n++;
+    n = 0;
+    for (std::size_t p = 0; p < res_.paths_.size(); ++p)
+      if (!is_center_[res_.paths_[p].source] && !is_center_[res_.paths_[p].target])
+        pnew[p] = n++;
+    n = 0;
+    for (std::size_t t = 0; t < res_.patches_.size(); ++t) {
+      const auto& c = res_.patches_[t].corners;
+      if (!is_center_[c[0]] && !is_center_[c[1]] && !is_center_[c[2]])
+        tnew[t] = n++;
+    }
+    auto remap = [](const std::vector<std::size_t>& table, std::size_t x) {
+      return x == npos ? npos : table[x];
+    };
+    typedef typename RM::Mesh Mesh;
+    std::array<std::vector<Vertex>, 2> vmap;
+    std::array<Mesh, 2> out;
+    for (int k = 0; k < 2; ++k) {
+      const Mesh& old = res_.meshes_[k];
+      const RM& r = *rm_[k];
+      RM rn(out[k]);
+      vmap[k].assign(old.number_of_vertices(), Mesh::null_vertex());
+      for (Vertex v : old.vertices()) {
+        if (r.is_hole_vertex(v))
+          continue;
+        const Vertex w = out[k].add_vertex(old.point(v));
+        vmap[k][std::size_t(v)] = w;
+        rn.v_loc_face[w] = r.v_loc_face[v];
+        rn.v_loc_coords[w] = r.v_loc_coords[v];
+        rn.v_input[w] = r.v_input[v];
+        rn.v_landmark[w] = remap(lnew, r.v_landmark[v]);
+        rn.v_path[w] = remap(pnew, r.v_path[v]);
+      }
+      for (Face f : old.faces()) {
+        if (r.is_hole_face(f))
+          continue;
+        std::vector<Vertex> vs;
+        for (Halfedge h : CGAL::halfedges_around_face(old.halfedge(f), old))
+          vs.push_back(vmap[k][std::size_t(old.source(h))]);
+        const Face g = out[k].add_face(vs);
+        if (g == Mesh::null_face())
+          throw Cross_parameterization_error(Error_code::PARTITION_FAILED,
+                                             "consistent partition: the refined mesh could not "
+                                             "be rebuilt without its boundary centers");
+        rn.f_input[g] = r.f_input[f];
+        rn.f_patch[g] = remap(tnew, r.f_patch[f]);
+      }
+      for (auto e : old.edges()) {
+        const Halfedge h = old.halfedge(e);
+        const Vertex s = vmap[k][std::size_t(old.source(h))],
+                     t = vmap[k][std::size_t(old.target(h))];
+        if (s == Mesh::null_vertex() || t == Mesh::null_vertex())
+          continue;
+        const auto he = CGAL::halfedge(s, t, out[k]);
+        if (he.second)
+          rn.e_path[out[k].edge(he.first)] = remap(pnew, r.e_path[e]);
+      }
+      rn.remove_internal_properties();
+    }
+    std::vector<typename Result::Landmark> landmarks;
+    for (std::size_t i = 0; i < L; ++i)
+      if (lnew[i] != npos) {
+        typename Result::Landmark l = res_.landmarks_[i];
+        for (int k = 0; k < 2; ++k)
+          l.vertices[k] = vmap[k][std::size_t(l.vertices[k])];
+        landmarks.push_back(l);
+      }
+    std::vector<typename Result::Path> paths;
+    for (std::size_t p = 0; p < res_.paths_.size(); ++p)
+      if (pnew[p] != npos) {
+        typename Result::Path path = res_.paths_[p];
+        path.source = lnew[path.source];
+        path.target = lnew[path.target];
+        for (int k = 0; k < 2; ++k)
+          for (Halfedge& h : path.halfedges[k]) {
+            const Mesh& old = res_.meshes_[k];
+            h = CGAL::halfedge(vmap[k][std::size_t(old.source(h))],
+                               vmap[k][std::size_t(old.target(h))], out[k])
+                    .first;
+          }
+        for (std::size_t& t : path.patches)
+          t = remap(tnew, t);
+        paths.push_back(path);
+      }
+    std::vector<typename Result::Patch> patches;
+    for (std::size_t t = 0; t < res_.patches_.size(); ++t)
+      if (tnew[t] != npos) {
+        typename Result::Patch patch = res_.patches_[t];
+        for (int j = 0; j < 3; ++j) {
+          patch.corners[j] = lnew[patch.corners[j]];
+          patch.paths[j] = pnew[patch.paths[j]];
+          patch.neighbours[j] = remap(tnew, patch.neighbours[j]);
+        }
+        patches.push_back(patch);
+      }
+    for (int k = 0; k < 2; ++k) {
+      rm_[k].reset();
+      res_.meshes_[k] = std::move(out[k]);
+    }
+    res_.landmarks_.swap(landmarks);
+    res_.paths_.swap(paths);
+    res_.patches_.swap(patches);
   }
 
   // -----------------------------------------------------------------------------------------
@@ -594,6 +989,8 @@ private:
   }
 
   void add_candidate(std::size_t a, std::size_t b, bool tree_phase) {
+    if (is_center_[a] || is_center_[b])
+      return; // complete by construction (its regions are the hole triangles)
     Candidate c;
     if (!trace_pair(a, b, c))
       return;

@@ -33,7 +33,11 @@ namespace internal {
 //  - a vertex interior to a patch (no incident path edge) collapses into any neighbour (which is
 //    then in the closure of the same patch);
 //  - a vertex on a path collapses only along that path, into one of its two path neighbours;
-//  - the link condition holds (the mesh stays a closed 2-manifold, no double edge);
+//  - the link condition holds (the mesh stays a 2-manifold, no double edge; CGAL's test, which
+//    also forbids an interior edge joining two boundary vertices);
+//  - boundaries: every boundary edge is on a boundary path, so a boundary vertex moves only
+//    along its boundary path (a boundary edge collapse: only one face is removed, the missing
+//    side's `left` or `right` is npos) and the boundary loops keep their topology;
 //  - the two edges merged on each side of the collapsed edge are never both path edges (no two
 //    paths merged; the merged edge inherits the path label of the one that is);
 //  - strict level only: no new edge joins two vertices of the same path through a patch
@@ -52,14 +56,15 @@ namespace internal {
 //  3: topology only (must succeed whenever a topologically valid collapse exists).
 //
 // Cost of v -> t: the Garland-Heckbert quadric error at t of the accumulated (area-weighted)
-// planes of v and t, plus a regularization `length_weight * area(star of v) * |vt|^2` (same
-// units, length^4, so the order is invariant under scaling). The quadric keeps the coarse
-// meshes close to the input surface (low geometric distortion of each level); the length term
-// breaks the ties of flat and uniformly curved regions in favour of short edges, which spreads
-// the collapses uniformly and keeps the intermediate triangles well shaped. (Measured on
-// cow/triceratops and bear/bear_bis: weight 0.1 raises the mean triangle quality of the levels
-// at 10-30 % of the vertices from 0.64 to 0.72 for 1.7x the RMS distance to the input, still
-// ~0.2 % of the bounding-box diagonal; weight 1 or 10 gains little quality and adds folds.)
+// planes of v and t (with boundaries, plus the planes perpendicular to the boundary faces
+// through the boundary edges, weighted by squared length), plus a regularization `length_weight *
+// area(star of v) * |vt|^2` (same units, length^4, so the order is invariant under scaling). The
+// quadric keeps the coarse meshes close to the input surface (low geometric distortion of each
+// level); the length term breaks the ties of flat and uniformly curved regions in favour of short
+// edges, which spreads the collapses uniformly and keeps the intermediate triangles well shaped.
+// (Measured on cow/triceratops and bear/bear_bis: weight 0.1 raises the mean triangle quality of
+// the levels at 10-30 % of the vertices from 0.64 to 0.72 for 1.7x the RMS distance to the input,
+// still ~0.2 % of the bounding-box diagonal; weight 1 or 10 gains little quality and adds folds.)
 //
 // CGAL's Surface_mesh_simplification::edge_collapse() is not used: it collapses undirected edges
 // to a placement (here the direction matters for both the cost and the constraints, and the
@@ -75,6 +80,7 @@ struct Simplification_parameters {
   // (true) or than the face it replaces (false)
   bool quality_relative_to_star = true;
   double min_dihedral_cos = -0.5; // level 0: no new fold sharper than 120 degrees between normals
+  bool boundary_quadrics = true;  // add the boundary-edge planes to the quadrics
 };
 
 struct Simplification_counts {
@@ -88,7 +94,7 @@ struct Simplification_counts {
 
 template <class Point_3>
 struct Collapse_record {
-  std::size_t vertex, target, left, right; // input (full-mesh) vertex indices
+  std::size_t vertex, target, left, right; // input (full-mesh) vertex indices (npos: no face)
   Point_3 position;                        // position of `vertex`
   std::array<std::size_t, 2> face_patches; // patches of the faces (v,t,l) and (t,v,r)
   // path labels, before the collapse, of the edges vt, vl, vr, tl, tr
@@ -96,8 +102,8 @@ struct Collapse_record {
   int level; // geometric level the collapse was accepted at (0 = strict)
 };
 
-// The input of the simplifier: a closed triangle mesh without garbage and its labels, indexed by
-// the element indices of the mesh.
+// The input of the simplifier: a triangle mesh without garbage (closed, or with boundary edges
+// all on paths) and its labels, indexed by the element indices of the mesh.
 struct Simplification_input_labels {
   std::vector<std::size_t> landmark_of_vertex; // npos if none
   std::vector<std::size_t> path_of_edge;       // npos if none
@@ -246,6 +252,29 @@ private:
           q[k] += area * qf[k];
       }
     }
+    // boundaries (Garland and Heckbert): for each boundary edge, the plane through it
+    // perpendicular to its face, weighted by the squared edge length (the units of the face
+    // terms), so that collapses along a boundary keep the boundary curve
+    for (H h : w_.halfedges()) {
+      if (!param_.boundary_quadrics || !w_.is_border(w_.opposite(h)) || w_.is_border(h))
+        continue;
+      const V a = w_.source(h), b = w_.target(h), c = w_.target(w_.next(h));
+      const Vec pa = pos(a), pb = pos(b), e = sub(pb, pa);
+      const Vec nf = normal(pa, pb, pos(c));
+      Vec m = cross(e, nf);
+      const double lm = norm(m), le2 = dot(e, e);
+      if (!(lm > 0))
+        continue;
+      m = {{m[0] / lm, m[1] / lm, m[2] / lm}};
+      const double d = -dot(m, pa);
+      const Quadric qb = {{m[0] * m[0], m[0] * m[1], m[0] * m[2], m[0] * d, m[1] * m[1],
+                           m[1] * m[2], m[1] * d, m[2] * m[2], m[2] * d, d * d}};
+      for (V v : {a, b}) {
+        Quadric& q = q_[std::size_t(v)];
+        for (int k = 0; k < 10; ++k)
+          q[k] += le2 * qb[k];
+      }
+    }
   }
   static double eval(const Quadric& q, const Vec& p) {
     const double x = p[0], y = p[1], z = p[2];
@@ -324,14 +353,16 @@ private:
     if (!CGAL::Euler::does_satisfy_link_condition(w_.edge(h), w_))
       return reject(TOPOLOGY);
     const H ho = w_.opposite(h);
-    // merged edges on each side: never two path edges
-    if (epath_[std::size_t(w_.edge(w_.prev(h)))] != npos &&
+    const bool top = !w_.is_border(h), bottom = !w_.is_border(ho);
+    // merged edges on each side with a face: never two path edges
+    if (top && epath_[std::size_t(w_.edge(w_.prev(h)))] != npos &&
         epath_[std::size_t(w_.edge(w_.next(h)))] != npos)
       return reject(TOPOLOGY);
-    if (epath_[std::size_t(w_.edge(w_.next(ho)))] != npos &&
+    if (bottom && epath_[std::size_t(w_.edge(w_.next(ho)))] != npos &&
         epath_[std::size_t(w_.edge(w_.prev(ho)))] != npos)
       return reject(TOPOLOGY);
-    const V l = w_.target(w_.next(h)), r = w_.target(w_.next(ho));
+    const V l = top ? w_.target(w_.next(h)) : Mesh::null_vertex();
+    const V r = bottom ? w_.target(w_.next(ho)) : Mesh::null_vertex();
 
     // strict level: no shortcut of a path through a patch interior
     if (level_ == 0 && param_.forbid_shortcuts) {
@@ -362,11 +393,16 @@ private:
     double star_quality = 1.;
     if (param_.quality_relative_to_star)
       for (H g : CGAL::halfedges_around_target(v, w_))
-        star_quality =
-            (std::min)(star_quality, quality(pos(w_.source(g)), pv, pos(w_.target(w_.next(g)))));
+        if (!w_.is_border(g))
+          star_quality =
+              (std::min)(star_quality, quality(pos(w_.source(g)), pv, pos(w_.target(w_.next(g)))));
     // (starting at the removed face (t, v, r), so that consecutive surviving faces are
     // consecutive in the iteration)
     for (H g : CGAL::halfedges_around_target(ho, w_)) {
+      if (w_.is_border(g)) { // the boundary side of a boundary vertex: no face
+        has_previous = false;
+        continue;
+      }
       const V a = w_.source(g), b = w_.target(w_.next(g));
       const Vec pa = pos(a), pb = pos(b);
       const Vec n_old = normal(pa, pv, pb);
@@ -395,7 +431,7 @@ private:
         const std::array<Vec, 2> n = {{unit(n_old), unit(n_new)}};
         const H outer = w_.opposite(w_.next(w_.next(g))); // a -> b
         const V c = w_.target(w_.next(outer));
-        if (c != v && c != t) {
+        if (!w_.is_border(outer) && c != v && c != t) {
           const Vec no = unit(normal(pa, pb, pos(c)));
           if (folds({{no, no}}, n))
             return reject(FOLD);
@@ -482,19 +518,23 @@ private:
       level_ = level;
     }
     const H h = w_.halfedge(v, t), ho = w_.opposite(h);
-    const V l = w_.target(w_.next(h)), r = w_.target(w_.next(ho));
+    const bool top = !w_.is_border(h), bottom = !w_.is_border(ho);
+    const V l = top ? w_.target(w_.next(h)) : Mesh::null_vertex();
+    const V r = bottom ? w_.target(w_.next(ho)) : Mesh::null_vertex();
     Record rec;
     rec.vertex = full_[std::size_t(v)];
     rec.target = full_[std::size_t(t)];
-    rec.left = full_[std::size_t(l)];
-    rec.right = full_[std::size_t(r)];
+    rec.left = top ? full_[std::size_t(l)] : npos;
+    rec.right = bottom ? full_[std::size_t(r)] : npos;
     rec.position = w_.point(v);
-    rec.face_patches = {{fpatch_[std::size_t(w_.face(h))], fpatch_[std::size_t(w_.face(ho))]}};
+    rec.face_patches = {{top ? fpatch_[std::size_t(w_.face(h))] : npos,
+                         bottom ? fpatch_[std::size_t(w_.face(ho))] : npos}};
+    // (on a boundary side the two boundary edges are not merged: they keep their labels)
     const std::size_t vt = epath_[std::size_t(w_.edge(h))];
-    const std::size_t vl = epath_[std::size_t(w_.edge(w_.prev(h)))];
-    const std::size_t tl = epath_[std::size_t(w_.edge(w_.next(h)))];
-    const std::size_t vr = epath_[std::size_t(w_.edge(w_.next(ho)))];
-    const std::size_t tr = epath_[std::size_t(w_.edge(w_.prev(ho)))];
+    const std::size_t vl = top ? epath_[std::size_t(w_.edge(w_.prev(h)))] : npos;
+    const std::size_t tl = top ? epath_[std::size_t(w_.edge(w_.next(h)))] : npos;
+    const std::size_t vr = bottom ? epath_[std::size_t(w_.edge(w_.next(ho)))] : npos;
+    const std::size_t tr = bottom ? epath_[std::size_t(w_.edge(w_.prev(ho)))] : npos;
     rec.edge_paths = {{vt, vl, vr, tl, tr}};
     rec.level = level_;
     records_.push_back(rec);
@@ -511,10 +551,16 @@ private:
     full_[std::size_t(s)] = full_t;
     lm_[std::size_t(s)] = lm_t;
     q_[std::size_t(s)] = q;
-    const H sl = w_.halfedge(s, l), sr = w_.halfedge(s, r);
-    CGAL_assertion(sl != Mesh::null_halfedge() && sr != Mesh::null_halfedge());
-    epath_[std::size_t(w_.edge(sl))] = vl != npos ? vl : tl;
-    epath_[std::size_t(w_.edge(sr))] = vr != npos ? vr : tr;
+    if (top) {
+      const H sl = w_.halfedge(s, l);
+      CGAL_assertion(sl != Mesh::null_halfedge());
+      epath_[std::size_t(w_.edge(sl))] = vl != npos ? vl : tl;
+    }
+    if (bottom) {
+      const H sr = w_.halfedge(s, r);
+      CGAL_assertion(sr != Mesh::null_halfedge());
+      epath_[std::size_t(w_.edge(sr))] = vr != npos ? vr : tr;
+    }
 
     --remaining_;
     ++counts_.collapses;

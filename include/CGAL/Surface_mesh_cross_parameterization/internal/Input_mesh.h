@@ -24,9 +24,10 @@ namespace CGAL {
 namespace Surface_mesh_cross_parameterization {
 namespace internal {
 
-// An input triangle mesh read into index form, with its checks (closed, triangles, manifold,
-// connected, finite) and its genus. The ids are those of the refined mesh's bookkeeping
-// (v:smcp_input_vertex, f:smcp_input_face); the descriptors are kept to answer queries.
+// An input triangle mesh read into index form, with its checks (triangles, manifold,
+// connected, finite), its number of boundary loops and its genus. The ids are those of the refined
+// mesh's bookkeeping (v:smcp_input_vertex, f:smcp_input_face); the descriptors are kept to answer
+// queries.
 template <class TriangleMesh, class Point_3>
 struct Input_mesh {
   typedef boost::graph_traits<TriangleMesh> GTr;
@@ -40,6 +41,7 @@ struct Input_mesh {
   typename boost::property_map<
       TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t>>::const_type id_of_vertex;
   int genus = 0;
+  int boundary_loops = 0;
 
   template <class VPM>
   Input_mesh(const TriangleMesh& tm, VPM vpm, const std::string& name)
@@ -53,8 +55,6 @@ struct Input_mesh {
       fail("is not a valid polygon mesh");
     if (!CGAL::is_triangle_mesh(tm))
       fail("is not a triangle mesh");
-    if (!CGAL::is_closed(tm))
-      fail("is not closed (it has boundary edges)");
     std::vector<typename GTr::halfedge_descriptor> nm;
     CGAL::Polygon_mesh_processing::non_manifold_vertices(tm, std::back_inserter(nm));
     if (!nm.empty())
@@ -98,9 +98,27 @@ struct Input_mesh {
     for (std::size_t i = 0; i < points.size(); ++i)
       if (find(i) != find(0))
         fail("is not connected");
-    const long long chi = (long long)points.size() - (long long)(3 * triangles.size() / 2) +
+    // boundary loops (cycles of border halfedges) and the Euler characteristic
+    // V - E + F = 2 - 2 genus - boundary_loops, with E = (3 F + border halfedges) / 2
+    auto visited = get(CGAL::dynamic_halfedge_property_t<bool>(), tm);
+    for (auto h : halfedges(tm))
+      put(visited, h, false);
+    long long border_halfedges = 0;
+    for (auto h : halfedges(tm)) {
+      if (!CGAL::is_border(h, tm) || get(visited, h))
+        continue;
+      ++boundary_loops;
+      auto g = h;
+      do {
+        put(visited, g, true);
+        ++border_halfedges;
+        g = next(g, tm);
+      } while (g != h);
+    }
+    const long long chi = (long long)points.size() -
+                          (long long)((3 * triangles.size() + border_halfedges) / 2) +
                           (long long)triangles.size();
-    genus = int((2 - chi) / 2);
+    genus = int((2 - chi - boundary_loops) / 2);
   }
 
   bool is_vertex(vertex_descriptor v, const TriangleMesh& tm) const {

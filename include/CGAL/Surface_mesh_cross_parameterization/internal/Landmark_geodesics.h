@@ -14,6 +14,7 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -24,18 +25,37 @@ namespace CGAL {
 namespace Surface_mesh_cross_parameterization {
 namespace internal {
 
+// Edge weights for the landmark distances: the edge length, or a prohibitive weight for an
+// edge incident to a blocked vertex (a boundary center: distances must not cut across holes).
+template <class Point>
+struct Blocking_edge_weight {
+  typedef typename CGAL::Surface_mesh<Point>::Edge_index key_type;
+  typedef double value_type;
+  typedef double reference;
+  typedef boost::readable_property_map_tag category;
+  const CGAL::Surface_mesh<Point>* m;
+  const std::vector<char>* blocked;
+  friend double get(const Blocking_edge_weight& w, key_type e) {
+    const auto h = w.m->halfedge(e);
+    const auto s = w.m->source(h), t = w.m->target(h);
+    if (w.blocked && ((*w.blocked)[std::size_t(s)] || (*w.blocked)[std::size_t(t)]))
+      return 1e300;
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(w.m->point(s), w.m->point(t))));
+  }
+};
+
 // Edge-graph geodesic distances from `source` to all vertices (BGL Dijkstra on the
-// Surface_mesh, edge lengths as weights).
+// Surface_mesh, edge lengths as weights); edges at `blocked` vertices are not used.
 template <class Point>
 void geodesic_distances(const CGAL::Surface_mesh<Point>& m,
                         typename CGAL::Surface_mesh<Point>::Vertex_index source,
-                        std::vector<double>& all) {
+                        std::vector<double>& all, const std::vector<char>* blocked = nullptr) {
   all.assign(m.number_of_vertices(), 0.);
   auto index = get(boost::vertex_index, m);
   boost::dijkstra_shortest_paths(
       m, source,
       boost::distance_map(boost::make_iterator_property_map(all.begin(), index))
-          .weight_map(get(boost::edge_weight, m))
+          .weight_map(Blocking_edge_weight<Point>{&m, blocked})
           .vertex_index_map(index));
 }
 
@@ -44,9 +64,10 @@ template <class Point>
 std::vector<double>
 geodesic_distances(const CGAL::Surface_mesh<Point>& m,
                    typename CGAL::Surface_mesh<Point>::Vertex_index source,
-                   const std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index>& targets) {
+                   const std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index>& targets,
+                   const std::vector<char>* blocked = nullptr) {
   std::vector<double> all;
-  geodesic_distances(m, source, all);
+  geodesic_distances(m, source, all, blocked);
   std::vector<double> out;
   out.reserve(targets.size());
   for (auto t : targets)

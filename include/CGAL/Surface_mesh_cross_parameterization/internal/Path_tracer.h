@@ -30,7 +30,10 @@ namespace internal {
 // five boundary nodes of its two faces. A step costs its length, times (1 + steiner_penalty)
 // when it uses a midpoint, so that paths without Steiner vertices are preferred.
 //
-// Constraints. The embedded network (paths are chains of mesh edges) blocks its vertices, the
+// Constraints. The hole faces that close the boundary loops while the network is traced (see
+// Refined_mesh::fill_hole) are never entered, nor their centers and edge midpoints, so a path
+// meets a boundary only at its end landmarks. The embedded network (paths are chains of mesh
+// edges) blocks its vertices, the
 // midpoints of its edges and the steps along its edges; face interiors are always free, so a
 // chord never crosses an embedded path. Landmarks other than the two ends are blocked. The
 // first and last steps can be restricted to sets of nodes (the sectors between the paths
@@ -588,6 +591,10 @@ private:
       const double dx = dist_[x];
       for_each_neighbour(x, [&](Node y, std::size_t face, Node through) {
         if (y >= done_.size() || done_[y] == run_)
+          return;
+        // never into the hole faces closing the boundary loops (Section 3.3.4)
+        if ((face != npos && rm.is_hole_face(Face(typename Mesh::size_type(face)))) ||
+            rm.is_hole_node(y))
           return;
         if (x == src && !departure.contains(y))
           return;

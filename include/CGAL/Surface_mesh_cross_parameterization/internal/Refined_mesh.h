@@ -195,6 +195,73 @@ public:
 
   bool is_path_edge(Edge e) const { return e_path[e] != npos; }
 
+  // ---------------------------------------------------------------------------------------
+  // boundaries (Section 3.3.4): while the network is traced, every boundary loop is closed by
+  // a fan of "hole" faces around a boundary-center vertex; hole elements have no input
+  // location (v_loc_face / f_input are npos) and the path tracer never enters them
+  // ---------------------------------------------------------------------------------------
+  // the boundary loops, each as its border halfedges in order (next() along the loop)
+  std::vector<std::vector<Halfedge>> border_loops() const {
+    std::vector<std::vector<Halfedge>> out;
+    std::vector<char> seen(mesh.number_of_halfedges(), 0);
+    for (Halfedge h : mesh.halfedges()) {
+      if (!mesh.is_border(h) || seen[std::size_t(h)])
+        continue;
+      out.emplace_back();
+      Halfedge g = h;
+      do {
+        seen[std::size_t(g)] = 1;
+        out.back().push_back(g);
+        g = mesh.next(g);
+      } while (g != h);
+    }
+    return out;
+  }
+
+  // closes the boundary loop `loop` (border halfedges in order) by a fan of hole faces around a
+  // new center vertex (at the centroid of the loop); returns the center
+  Vertex fill_hole(const std::vector<Halfedge>& loop) {
+    double x = 0, y = 0, z = 0;
+    for (Halfedge h : loop) {
+      const Point_3& p = mesh.point(mesh.source(h));
+      x += CGAL::to_double(p.x());
+      y += CGAL::to_double(p.y());
+      z += CGAL::to_double(p.z());
+    }
+    const double n = double(loop.size());
+    const Vertex c = mesh.add_vertex(Point_3(x / n, y / n, z / n));
+    v_loc_face[c] = npos;
+    v_input[c] = npos;
+    v_landmark[c] = npos;
+    v_path[c] = npos;
+    std::vector<std::array<Vertex, 2>> sides;
+    for (Halfedge h : loop)
+      sides.push_back({{mesh.source(h), mesh.target(h)}});
+    for (const auto& s : sides) {
+      const Face f = mesh.add_face(s[0], s[1], c);
+      if (f == Mesh::null_face())
+        throw Cross_parameterization_error(Error_code::INVALID_MESH,
+                                           "a boundary loop could not be closed (non-manifold?)");
+      f_input[f] = npos;
+      f_patch[f] = npos;
+    }
+    for (Halfedge h : CGAL::halfedges_around_source(c, mesh))
+      e_path[mesh.edge(h)] = npos;
+    ++version;
+    return c;
+  }
+
+  bool is_hole_vertex(Vertex v) const { return v_loc_face[v] == npos; }
+  bool is_hole_face(Face f) const { return f_input[f] == npos; }
+  // a graph node the path tracer must not use: a boundary center, or the midpoint of an edge
+  // of a hole face
+  bool is_hole_node(Node n) const {
+    if (is_vertex_node(n))
+      return is_hole_vertex(node_vertex(n));
+    const Halfedge h = mesh.halfedge(node_edge(n));
+    return is_hole_face(mesh.face(h)) || is_hole_face(mesh.face(mesh.opposite(h)));
+  }
+
   // Is face f counterclockwise in the barycentric plane of its input face?
   bool is_positive(Face f) const {
     const std::size_t H = f_input[f];
