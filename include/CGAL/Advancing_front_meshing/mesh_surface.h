@@ -12,6 +12,8 @@
 #include <CGAL/Advancing_front_meshing/internal/Triangulator.h>
 #include <CGAL/Advancing_front_meshing/parameters.h>
 
+#include <boost/iterator/function_output_iterator.hpp>
+
 #include <CGAL/Named_function_parameters.h>
 
 #include <array>
@@ -269,14 +271,12 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
       bbox[d + 3] = (std::max)(bbox[d + 3], x[d]);
     }
   };
-  {
-    std::vector<std::pair<Point_3, FT>> samples;
-    surface.curvature_samples(std::back_inserter(samples));
-    for (const auto& s : samples) {
-      field.add_curvature_sample(s.first, s.second);
-      extend(s.first);
-    }
-  }
+  // streamed into the field: no temporary copy of the samples (the peak memory of large inputs)
+  surface.curvature_samples(boost::make_function_output_iterator(
+      [&field, &extend](const std::pair<Point_3, FT>& s) {
+        field.add_curvature_sample(s.first, s.second);
+        extend(s.first);
+      }));
   std::vector<std::vector<Point_3>> loops;
   surface.boundary_loops(std::back_inserter(loops));
   for (const auto& loop : loops) {

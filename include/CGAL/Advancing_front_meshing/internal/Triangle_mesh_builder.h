@@ -94,6 +94,8 @@ public:
       timer.reset();
     };
 #elif defined(CGAL_AFM_SURFACE_PHASE_HOOK)
+    // a measurement hook (e.g. the resident set per phase): CGAL_AFM_SURFACE_PHASE_HOOK(name)
+    // is called after each phase
     auto phase = [](const char* name) { CGAL_AFM_SURFACE_PHASE_HOOK(name); };
 #else
     auto phase = [](const char*) {};
