@@ -10,21 +10,24 @@
 ///
 /// The package builds a continuous, bijective, piecewise-linear map between two triangle
 /// meshes of the same topology, optimized directly between the two surfaces (Chapter 3 of
-/// the reference, Schreiner's dissertation). Its first layer, available now, is the
-/// *consistent partitioning* (Section 3.3): `compute_consistent_partition()` cuts two closed
-/// genus-0 meshes into corresponding triangular patches whose corners are corresponding
-/// landmarks, by tracing corresponding non-crossing shortest paths and embedding them as edge
-/// chains of refined copies of the meshes (`Consistent_partition`). The patch networks are
-/// what the next layers consume: the constrained simplification into base meshes of
-/// identical connectivity (each patch becomes one base triangle, each path one base edge),
-/// then the coarse-to-fine optimization of the map.
+/// the reference, Schreiner's dissertation): `compute_intersurface_map()` partitions the two
+/// meshes consistently (`compute_consistent_partition()`), simplifies both into progressive
+/// meshes whose base meshes have identical connectivity (`simplify_to_base_mesh()`), and refines
+/// the trivial base map by vertex splits with local and global optimization of a symmetric
+/// stretch metric (`Intersurface_map`). The result, a `Cross_parameterization`, maps points of
+/// one input mesh to the other and exports the meta-mesh; `Morph` and
+/// `transfer_vertex_attribute()` are built on it. Closed genus-0 meshes are mapped end to end;
+/// the partitioning and the simplification also handle boundaries.
 ///
 /// Named parameters are in `CGAL::Surface_mesh_cross_parameterization::parameters`; errors
 /// are reported by `Cross_parameterization_error`.
 
 #include <CGAL/Surface_mesh_cross_parameterization/Consistent_partition.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Cross_parameterization_error.h>
+#include <CGAL/Surface_mesh_cross_parameterization/Intersurface_map.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Progressive_mesh.h>
+#include <CGAL/Surface_mesh_cross_parameterization/compute_intersurface_map.h>
+#include <CGAL/Surface_mesh_cross_parameterization/morph.h>
 #include <CGAL/Surface_mesh_cross_parameterization/parameters.h>
 
 #endif // CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_H

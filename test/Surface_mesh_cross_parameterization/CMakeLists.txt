@@ -23,7 +23,27 @@ set_tests_properties(test_progressive_mesh PROPERTIES
   LABELS "Surface_mesh_cross_parameterization;unit"
   TIMEOUT ${SMCP_TEST_TIMEOUT})
 
-# the map core: meta-mesh, metrics, certificate, vertex optimization
+# end to end: compute_intersurface_map(), morph, attribute transfer
+add_executable(test_compute_intersurface_map test_compute_intersurface_map.cpp)
+target_link_libraries(test_compute_intersurface_map PRIVATE CGAL::Surface_mesh_cross_parameterization)
+add_test(NAME test_compute_intersurface_map COMMAND test_compute_intersurface_map ${SMCP_MESH_DIR})
+set_tests_properties(test_compute_intersurface_map PROPERTIES
+  LABELS "Surface_mesh_cross_parameterization;unit"
+  TIMEOUT ${SMCP_TEST_TIMEOUT})
+
+# the command-line tool
+if(TARGET cross_parameterize)
+  add_test(NAME test_cross_parameterize_tool
+           COMMAND ${CMAKE_COMMAND}
+             -DTOOL=$<TARGET_FILE:cross_parameterize>
+             -DDATA_DIR=${SMCP_MESH_DIR}
+             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross_parameterize_tool
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/test_cross_parameterize_tool.cmake)
+  set_tests_properties(test_cross_parameterize_tool PROPERTIES
+    LABELS "Surface_mesh_cross_parameterization;tool"
+    TIMEOUT ${SMCP_TEST_TIMEOUT})
+endif()
+
 add_executable(test_intersurface_map test_intersurface_map.cpp)
 target_link_libraries(test_intersurface_map PRIVATE CGAL::Surface_mesh_cross_parameterization)
 add_test(NAME test_intersurface_map COMMAND test_intersurface_map ${SMCP_MESH_DIR})

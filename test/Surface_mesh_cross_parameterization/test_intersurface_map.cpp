@@ -15,6 +15,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
 #include <array>
@@ -314,12 +315,125 @@ void test_certificate_can_fail() {
   CHECK(!r.is_valid(), "certificate accepted a corrupted map");
 }
 
+// the vertex split of Progressive_mesh::Refiner::split_next(): the faces around t
+// counterclockwise from l to r move to the new vertex, placed at `pos`
+Vertex split(Mesh& m, Vertex t, Vertex l, Vertex r, const Point& pos) {
+  const auto h1 = m.halfedge(r, t), h2 = m.halfedge(l, t);
+  const auto hnew = CGAL::Euler::split_vertex(h1, h2, m);
+  const Vertex v = m.source(hnew);
+  m.point(v) = pos;
+  CGAL::Euler::split_face(m.prev(h1), m.opposite(hnew), m);
+  CGAL::Euler::split_face(m.prev(h2), hnew, m);
+  return v;
+}
+
+// refinement by vertex splits of both meshes (as in the coarse-to-fine driver): the map is
+// updated after each split, then the new vertex, its parent and their neighbours are optimized
+void test_vertex_splits() {
+  Mesh m1 = icosphere(1), m2 = transformed(icosphere(1), 1.5, 1, 0.6);
+  const double scale[2][3] = {{1, 1, 1}, {1.5, 1, 0.6}};
+  Map map(m1, m2);
+  map.initialize_identical_connectivity();
+  Lcg rng{7};
+  std::size_t failed = 0, done = 0;
+  for (int round = 0; round < 4; ++round)
+    for (int side : {1, 0}) {
+      Mesh& m = side == 0 ? m1 : m2;
+      for (int it = 0; it < 25; ++it) {
+        const Vertex t = Vertex(Mesh::size_type(rng.next() * m.number_of_vertices()));
+        std::vector<Vertex> ring;
+        const auto h0 = m.opposite(m.halfedge(t));
+        auto h = h0;
+        do {
+          ring.push_back(m.target(h));
+          h = m.opposite(m.prev(h));
+        } while (h != h0);
+        const std::size_t k = ring.size();
+        const Vertex l = ring[0], r = ring[k / 2];
+        double c[3] = {0, 0, 0};
+        for (std::size_t j = 0; j <= k / 2; ++j) {
+          c[0] += m.point(ring[j]).x() / (k / 2 + 1);
+          c[1] += m.point(ring[j]).y() / (k / 2 + 1);
+          c[2] += m.point(ring[j]).z() / (k / 2 + 1);
+        }
+        const Point& pt = m.point(t);
+        double q[3] = {pt.x() + 0.35 * (c[0] - pt.x()), pt.y() + 0.35 * (c[1] - pt.y()),
+                       pt.z() + 0.35 * (c[2] - pt.z())};
+        // back onto the sphere / ellipsoid
+        double n = 0;
+        for (int j = 0; j < 3; ++j)
+          n += (q[j] / scale[side][j]) * (q[j] / scale[side][j]);
+        n = std::sqrt(n);
+        const Vertex v = split(m, t, l, r, Point(q[0] / n, q[1] / n, q[2] / n));
+        ++done;
+        if (!map.split_vertex(side, t, v)) {
+          ++failed;
+          continue;
+        }
+        std::vector<Vertex> local{t, v};
+        for (Vertex w : vertices_around_target(m.halfedge(v), m))
+          local.push_back(w);
+        for (Vertex w : local)
+          map.optimize_vertex(side, w);
+      }
+      check_certificate(map, "vertex splits, round " + std::to_string(round) + " side " +
+                                 std::to_string(side));
+    }
+  CHECK(failed == 0, "vertex splits: " << failed << " of " << done << " map updates failed");
+  double e0;
+  run_sweeps(map, 2, "after vertex splits", &e0);
+  check_export(map, m1, m2, "after vertex splits");
+  check_round_trip(map, m1, m2, "after vertex splits");
+  std::cout << "vertex splits: " << done << " splits, meshes " << m1.number_of_vertices() << " / "
+            << m2.number_of_vertices() << " vertices" << std::endl;
+}
+
+// the optimizer options, and fixed vertices (landmarks) whose images never move
+void test_options_and_fixed() {
+  Mesh s = icosphere(2), ell = transformed(s, 1.5, 1, 0.6);
+  for (int variant = 0; variant < 2; ++variant) {
+    Map::Optimizer_options opt;
+    opt.try_current_layout = variant == 0;
+    opt.remove_unneeded_kinks = variant == 1;
+    opt.line_search_rounds = 1 + variant;
+    Map map(s, ell, opt);
+    map.initialize_identical_connectivity();
+    std::vector<Vertex> fixed = {Vertex(0), Vertex(5), Vertex(11), Vertex(40)};
+    for (Vertex v : fixed) {
+      map.set_fixed(0, v);
+      map.set_fixed(1, v);
+    }
+    const double e0 = map.stretch_efficiency();
+    map.optimize_sweep();
+    map.optimize_sweep();
+    const double e1 = map.stretch_efficiency();
+    CHECK(e1 > e0, "options variant " << variant << ": no improvement");
+    check_certificate(map, "options variant " + std::to_string(variant));
+    // the fixed pairs are still coincident: image of the vertex is the vertex
+    for (Vertex v : fixed) {
+      const auto& mm = map.meta_mesh();
+      const int m = mm.meta_vertex_of(0, v);
+      CHECK(m >= 0 && mm.meta_vertex_of(1, v) == m &&
+                mm.kind(m) == SMCP::Meta_vertex_kind::COINCIDENT,
+            "fixed vertex " << v << " moved (variant " << variant << ")");
+    }
+    std::size_t kinks = 0;
+    const auto& mm = map.meta_mesh();
+    for (std::size_t i = 0; i < mm.vertex_capacity(); ++i)
+      kinks += mm.vertex(int(i)).alive && mm.kind(int(i)) == SMCP::Meta_vertex_kind::KINK;
+    std::cout << "options variant " << variant << ": efficiency " << e0 << " -> " << e1
+              << ", kinks " << kinks << std::endl;
+  }
+}
+
 int main(int argc, char** argv) {
   (void)argc;
   (void)argv;
   const auto t0 = std::chrono::steady_clock::now();
   test_metrics();
   test_certificate_can_fail();
+  test_vertex_splits();
+  test_options_and_fixed();
 
   // identical-connectivity pairs: trivial map, then sweeps
   Mesh s = icosphere(2);

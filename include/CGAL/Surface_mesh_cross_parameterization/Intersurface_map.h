@@ -101,6 +101,16 @@ public:
   }
   const Optimizer_statistics& optimizer_statistics() const { return optimizer().statistics(); }
 
+  /// updates the map after M_{i+1} was refined in place by a vertex split (as done by
+  /// `Progressive_mesh::Refiner::split_next()`): `new_vertex` was split off `target` (the
+  /// halfedge `new_vertex -> target` is `last_split_halfedge()`); the mesh must be the one
+  /// given to the constructor. Returns false (map unchanged, but then inconsistent with the
+  /// refined mesh) if the region could not be rebuilt; the new vertex is then not optimized.
+  bool split_vertex(int i, vertex_descriptor target, vertex_descriptor new_vertex) {
+    fixed_[i].resize(num_vertices(mm_->mesh(i)), false);
+    return optimizer().split_vertex(i, target, new_vertex, fixed_[i][std::size_t(target)]);
+  }
+
   /// the internal representation
   const Meta_mesh& meta_mesh() const { return *mm_; }
   Meta_mesh& meta_mesh() { return *mm_; }

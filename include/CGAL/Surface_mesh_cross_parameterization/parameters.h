@@ -23,7 +23,8 @@
   X(automatic_landmarks_t, automatic_landmarks_v, automatic_landmarks)                             \
   X(steiner_penalty_t, steiner_penalty_v, steiner_penalty)                                         \
   X(avoid_swirls_t, avoid_swirls_v, avoid_swirls)                                                  \
-  X(visitor_t, visitor_v, visitor)
+  X(visitor_t, visitor_v, visitor)                                                                 \
+  X(keep_landmarks_t, keep_landmarks_v, keep_landmarks)
 
 namespace CGAL {
 namespace Surface_mesh_cross_parameterization {

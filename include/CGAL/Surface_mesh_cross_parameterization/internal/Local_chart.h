@@ -456,6 +456,16 @@ public:
     return true;
   }
 
+  /// the free vertices of B at their current chart positions (from their A-locations)
+  bool place_free_at_current() {
+    for (int u : free_nodes) {
+      Node& nd = nodes[u];
+      const Pt &a = W[nd.fi], &b = W[(nd.fi + 1) % k];
+      nd.c = Pt{nd.ab[1] * a.x + nd.ab[2] * b.x, nd.ab[1] * a.y + nd.ab[2] * b.y};
+    }
+    return true;
+  }
+
   bool relax() {
     const int n = int(free_nodes.size());
     if (n == 0)

@@ -23,9 +23,6 @@
 #include <unordered_map>
 #include <utility>
 #include <vector>
-#ifdef CGAL_SMCP_DEBUG_OPTIMIZER
-#include <iostream>
-#endif
 
 namespace CGAL {
 namespace Surface_mesh_cross_parameterization {
@@ -108,12 +105,69 @@ public:
       for (face_descriptor f : faces(*m_[s]))
         area_[s] += face_area(s, f);
       cone_[s].assign(num_vertices(*m_[s]), 0.);
+      cached_[s].assign(num_faces(*m_[s]), {});
       for (face_descriptor f : faces(*m_[s])) {
         auto c = corners(s, f);
+        cached_[s][std::size_t(f)] = c;
         for (int i = 0; i < 3; ++i)
           cone_[s][c[i]] += angle(point(s, c[i]), point(s, c[(i + 1) % 3]),
                                   point(s, c[(i + 2) % 3]));
       }
+    }
+  }
+
+  // ---------------------------------------------------------------- growing meshes
+  // The meshes may be refined in place by vertex splits (Progressive_mesh::Refiner); the corners
+  // of every face as the meta-mesh last saw them are cached, so that the locations stored in
+  // faces changed by a split can still be interpreted (see Vertex_optimizer::split_vertex).
+  const std::array<vertex_descriptor, 3>& cached_corners(int s, face_descriptor f) const {
+    return cached_[s][std::size_t(f)];
+  }
+  double cached_face_area(int s, face_descriptor f) const {
+    const auto& c = cached_corners(s, f);
+    return std::sqrt(CGAL::to_double(
+        K().compute_squared_area_3_object()(point(s, c[0]), point(s, c[1]), point(s, c[2]))));
+  }
+  /// grows the per-face and per-vertex arrays to the current size of M[s]
+  void grow(int s) {
+    const std::size_t nf = num_faces(*m_[s]) + 1, nv = num_vertices(*m_[s]);
+    if (in_host_[s].size() < nf)
+      in_host_[s].resize(nf);
+    if (cached_[s].size() < nf)
+      cached_[s].resize(nf);
+    if (vertex_of_[s].size() < nv)
+      vertex_of_[s].resize(nv, -1);
+    if (cone_[s].size() < nv)
+      cone_[s].resize(nv, 0.);
+  }
+  /// after a split: the faces `changed` of M[s] have new corners (old ones in the cache);
+  /// updates the cache, the mesh area and the cone angles of the vertices involved
+  void update_faces(int s, const std::vector<face_descriptor>& old_faces,
+                    const std::vector<face_descriptor>& new_faces) {
+    grow(s);
+    std::vector<vertex_descriptor> vs;
+    for (face_descriptor f : old_faces)
+      area_[s] -= cached_face_area(s, f);
+    for (face_descriptor f : new_faces) {
+      cached_[s][std::size_t(f)] = corners(s, f);
+      area_[s] += face_area(s, f);
+      for (vertex_descriptor v : corners(s, f))
+        vs.push_back(v);
+    }
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    for (vertex_descriptor v : vs) {
+      double a = 0;
+      for (face_descriptor f : faces_around_target(halfedge(v, *m_[s]), *m_[s])) {
+        if (f == boost::graph_traits<Mesh>::null_face())
+          continue;
+        auto c = corners(s, f);
+        int i = 0;
+        while (c[i] != v)
+          ++i;
+        a += angle(point(s, c[i]), point(s, c[(i + 1) % 3]), point(s, c[(i + 2) % 3]));
+      }
+      cone_[s][v] = a;
     }
   }
 
@@ -578,12 +632,6 @@ public:
         if (support_size(l.second) == 1)
           cone = cone_[s][location_vertex(s, l)];
         if (std::abs(angle_sum[s][i] - cone) > 1e-6 * cone) {
-#ifdef CGAL_SMCP_DEBUG_OPTIMIZER
-          std::cerr << "angle sum: vertex " << i << " side " << s << " kind " << int(kind(int(i)))
-                    << " sum " << angle_sum[s][i] << " cone " << cone << " support "
-                    << support_size(l.second) << " triangles " << link[i].size() << " loc ["
-                    << l.second[0] << "," << l.second[1] << "," << l.second[2] << "]" << std::endl;
-#endif
           ++r.bad_angle_sums[s];
         }
         const int mv = V_[i].mesh_vertex[s];
@@ -614,6 +662,7 @@ private:
   const Mesh* m_[2];
   double area_[2];
   std::vector<double> cone_[2];
+  std::vector<std::array<vertex_descriptor, 3>> cached_[2];
   std::vector<Vertex> V_;
   std::vector<Triangle> T_;
   std::vector<int> free_v_, free_t_;

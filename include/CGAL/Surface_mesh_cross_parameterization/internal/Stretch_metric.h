@@ -21,23 +21,27 @@ namespace internal {
 //   s12 = Gamma^2 + gamma^2          = |J|_F^2,
 //   s21 = Gamma^-2 + gamma^-2        = |J^-1|_F^2,   A(T2) = Gamma gamma A(T1).
 //
-// Eq. 3.2 as printed is not unit-less: with A_T, A_M1 in U1^2 and A_T~, A_M2 in U2^2 (as the
-// text says) its first term has units (U2/U1)^2 and its second (U1/U2)^2; the printed factors
-// A_M2/A_M1^2 and A_M1/A_M2^2 correspond to scaling the Jacobian by the area ratio A_M1/A_M2
-// instead of its square root. The normalization used here: scale both meshes to unit area
-// (M1 by 1/sqrt(A_M1), M2 by 1/sqrt(A_M2)); the normalized Jacobian is J' = J sqrt(A_M1/A_M2).
-// The L2 stretch of Sander et al. of M1 -> M2 on the normalized meshes (whose domain has unit
-// area) and the one of the inverse map are
-//   L2(M1->M2)^2 = sum_T A1(T)/A_M1 (Gamma'^2+gamma'^2)/2  = sum_T A1(T) s12 / (2 A_M2),
-//   L2(M2->M1)^2 = sum_T A2(T)/A_M2 (Gamma'^-2+gamma'^-2)/2 = sum_T A2(T) s21 / (2 A_M1),
-// and the per-piece symmetric term of eq. 3.1 is
-//   L2(T)^2 = A1(T) s12 / (2 A_M2) + A2(T) s21 / (2 A_M1)          (unit-less).
-// Each of the two sums is >= 1 ((x^2+y^2)/2 >= xy and sum A1' Gamma' gamma' = sum A2' = 1), so
-// the symmetric stretch efficiency 2 / sum_T L2(T)^2 is <= 1, with equality iff J' is a
-// rotation everywhere (phi is a global similarity; an isometry when A_M1 = A_M2). Scaling M1
-// by a multiplies A1, A_M1 by a^2 and divides s12 by a^2, multiplies s21 by a^2: every term is
-// unchanged; swapping the meshes swaps (A1, s12, A_M1) with (A2, s21, A_M2): the sum is
-// unchanged.
+// Eq. 3.2 reads  A_T~ A_M2 / A_M1^2 (1/gamma^2 + 1/Gamma^2) + A_T A_M1 / A_M2^2 (gamma^2 + Gamma^2).
+// With the units the text assigns (A_T, A_M1 in U1^2; A_T~, A_M2 in U2^2) its first term has
+// units (U2/U1)^2 and its second (U1/U2)^2: as written it is not unit-less. It is unit-less, and
+// it is the stretch of Sander et al. 2001 in both directions, when T~ is the piece on M1 and T
+// the piece on M2 (as in Figs. 3.6-3.7: N(v~) lies on M1): Sander's L2 stretch of a
+// parameterization weighs (Gamma^2 + gamma^2)/2 by the area of the *image* surface, after
+// scaling the domain to the area of the surface. Normalizing both meshes to unit area (M1 by
+// 1/sqrt(A_M1), M2 by 1/sqrt(A_M2); then J' = J sqrt(A_M1/A_M2)):
+//   L2(M1->M2)^2 = sum_T A2(T)/A_M2 (Gamma'^2+gamma'^2)/2   = sum_T A2(T) s12 A_M1 / (2 A_M2^2),
+//   L2(M2->M1)^2 = sum_T A1(T)/A_M1 (Gamma'^-2+gamma'^-2)/2 = sum_T A1(T) s21 A_M2 / (2 A_M1^2),
+//   L2(T)^2 = [A2(T) s12 A_M1 / A_M2^2 + A1(T) s21 A_M2 / A_M1^2] / 2,
+// i.e. eq. 3.2 with T on M2, T~ on M1 and a factor 1/2 (which makes the efficiency exactly 1,
+// not 1/2, at an isometry). Each direction is >= 1: with a = A1(T)/A_M1 (sum 1) and A2/A_M2 =
+// a Gamma' gamma', sum a G'g' (G'^2+g'^2)/2 >= sum a (G'g')^2 >= (sum a G'g')^2 = 1, with
+// equality iff Gamma' = gamma' = 1 everywhere. Hence the symmetric stretch efficiency
+// 2 / sum_T L2(T)^2 is <= 1, and = 1 iff phi is a global similarity (an isometry if A_M1 = A_M2).
+// Weighting each direction by the area of its *domain* instead would give exactly 1 for every
+// conformal map (sum a G'^2 = 1 and sum a G'g'(1/G'^2 + 1/g'^2)/2 = 1 when G' = g'): it would not
+// penalize scale distortion. Scaling M1 by c multiplies A1, A_M1 by c^2, divides s12 by c^2 and
+// multiplies s21 by c^2: every term is unchanged; swapping the meshes swaps (A1, s12, A_M1) and
+// (A2, s21, A_M2): the sum is unchanged.
 //
 // The area-normalized symmetric Dirichlet energy integrates |J'|_F^2 + |J'^-1|_F^2 (= 4 at a
 // rotation, >= 4 everywhere since x^2 + x^-2 >= 2) against the mean of the two normalized area
@@ -109,7 +113,9 @@ inline double symmetric_l2_squared(const Triangle_distortion& d, double mesh_are
                                    double mesh_area_2) {
   if (d.degenerate)
     return std::numeric_limits<double>::infinity();
-  return d.area1 * d.s12 / (2 * mesh_area_2) + d.area2 * d.s21 / (2 * mesh_area_1);
+  return (d.area2 * d.s12 * mesh_area_1 / (mesh_area_2 * mesh_area_2) +
+          d.area1 * d.s21 * mesh_area_2 / (mesh_area_1 * mesh_area_1)) /
+         2;
 }
 
 /// The term of the area-normalized symmetric Dirichlet energy of one pair of pieces.
@@ -129,8 +135,8 @@ public:
     l2_ += symmetric_l2_squared(d, A1_, A2_);
     dir_ += symmetric_dirichlet_term(d, A1_, A2_);
     if (!d.degenerate) {
-      fwd_ += d.area1 * d.s12 / (2 * A2_);
-      inv_ += d.area2 * d.s21 / (2 * A1_);
+      fwd_ += d.area2 * d.s12 * A1_ / (2 * A2_ * A2_);
+      inv_ += d.area1 * d.s21 * A2_ / (2 * A1_ * A1_);
     }
   }
   /// sum_T L2(T)^2 (>= 2)

@@ -18,7 +18,7 @@
 #include <unordered_map>
 #include <utility>
 #include <vector>
-#ifdef CGAL_SMCP_DEBUG_OPTIMIZER
+#ifdef CGAL_SMCP_DEBUG_SPLIT
 #include <iostream>
 #endif
 
@@ -58,16 +58,23 @@ public:
     int golden_iterations = 14;  // evaluations per line search
     bool remove_unneeded_kinks = true; // remove kink / Steiner points when the polygon around
                                        // them can be triangulated validly on both meshes
+    bool try_current_layout = false;   // also try the other mesh's vertices where they are
+                                       // (besides their mean-value relaxation)
   };
   struct Statistics {
     std::size_t attempted = 0, accepted = 0, no_gain = 0, folded = 0, degenerate = 0,
                 failed_check = 0, unsupported = 0, convex_fallbacks = 0;
     double max_energy_mismatch = 0;
     // reasons of failed local checks (diagnostics)
+    mutable std::size_t split_fail[40] = {};
     mutable std::size_t rebuild_fail[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     mutable std::size_t check_outside = 0, check_orientation = 0, check_boundary = 0, check_area = 0; // |chart estimate - exact| / exact at the rebuilt point
   };
 
+private:
+  struct Patch;
+
+public:
   explicit Vertex_optimizer(MM& mm, Options opt = Options()) : mm_(mm), opt_(opt) {}
   const Statistics& statistics() const { return stats_; }
 
@@ -82,23 +89,64 @@ public:
     double e_old = 0;
     for (int t : C.old_tris)
       e_old += mm_.l2_squared(t);
-    bool ok = false;
-    C.set_chart(false);
-    if (C.star_is_valid() && C.relax() && C.triangulate_pieces())
-      ok = true;
-    if (!ok) {
-      ++stats_.convex_fallbacks;
-      C.set_chart(true);
-      ok = C.star_is_valid() && C.relax() && C.triangulate_pieces();
+    // two layouts of the vertices of the other mesh inside the neighbourhood: their current
+    // positions (when these give a valid chart) and the mean-value relaxation of 3.4.1
+    Patch best;
+    double e_best = std::numeric_limits<double>::infinity();
+    int reason = 0; // why no candidate: 1 folded, 2 degenerate, 3 check
+    for (int mode = opt_.try_current_layout ? 0 : 1; mode < 2; ++mode) {
+      bool ok = false;
+      C.set_chart(false);
+      if (mode == 0)
+        ok = C.star_is_valid() && C.place_free_at_current() && C.triangulate_pieces();
+      else {
+        ok = C.star_is_valid() && C.relax() && C.triangulate_pieces();
+        if (!ok) {
+          ++stats_.convex_fallbacks;
+          C.set_chart(true);
+          ok = C.star_is_valid() && C.relax() && C.triangulate_pieces();
+        }
+      }
+      if (!ok) {
+        reason = std::max(reason, 1);
+        continue;
+      }
+      Patch P;
+      double e_new = 0;
+      const int r = candidate(C, e_old, P, e_new);
+      if (r != 0) {
+        reason = std::max(reason, r);
+        continue;
+      }
+      if (e_new < e_best) {
+        e_best = e_new;
+        best = std::move(P);
+      }
     }
-    if (!ok) {
-      ++stats_.folded;
+    if (!std::isfinite(e_best)) {
+      if (reason == 1)
+        ++stats_.folded;
+      else if (reason == 2)
+        ++stats_.degenerate;
+      else
+        ++stats_.failed_check;
       return false;
     }
+    if (!(e_best < e_old * (1 - 1e-12))) {
+      ++stats_.no_gain;
+      return false;
+    }
+    commit(C, best);
+    ++stats_.accepted;
+    return true;
+  }
+
+private:
+  // line search and exact rebuild on the current layout of chart C; 0 on success
+  int candidate(const Chart& C, double e_old, Patch& P, double& e_new) {
     prepare(C);
     Pt p = search(C);
     double e_est = energy(C, p);
-    Patch P;
     // a degenerate or sliver-producing optimum: retry closer to the start point
     bool built = rebuild(C, p, P);
     for (double f : {0.999, 0.99, 0.9, 0.5}) {
@@ -110,39 +158,64 @@ public:
       if (built)
         e_est = energy(C, q);
     }
-    if (!built) {
-      ++stats_.degenerate;
-      return false;
-    }
-    double e_new = 0;
-    if (!check_and_evaluate(C, P, e_new)) {
-      ++stats_.failed_check;
-      return false;
-    }
-    // kinks only where needed: try to remove every kink / Steiner point of the patch
+    if (!built)
+      return 2;
+    if (!check_and_evaluate(C, P, e_new))
+      return 3;
+    if (std::isfinite(e_est) && e_new > 0)
+      stats_.max_energy_mismatch =
+          std::max(stats_.max_energy_mismatch, std::abs(e_est - e_new) / e_new);
+    // kinks only where needed: remove every kink / Steiner point whose star can be
+    // re-triangulated validly without it, unless that loses the improvement
     if (opt_.remove_unneeded_kinks) {
       Patch Q = P;
       double e_q = 0;
       if (remove_kinks(C, Q) && check_and_evaluate(C, Q, e_q) &&
-          (e_q <= e_new || !(e_new < e_old * (1 - 1e-12))) ) {
+          (e_q < e_old * (1 - 1e-12) || e_q <= e_new)) {
         P = std::move(Q);
         e_new = e_q;
-        e_est = std::numeric_limits<double>::quiet_NaN();
       }
     }
-    if (std::isfinite(e_est) && e_new > 0) // (not after kink removal: the map changed)
-      stats_.max_energy_mismatch =
-          std::max(stats_.max_energy_mismatch, std::abs(e_est - e_new) / e_new);
-    if (!(e_new < e_old * (1 - 1e-12))) {
-      ++stats_.no_gain;
-      return false;
+    return 0;
+  }
+
+public:
+  /// Updates the map after the vertex split of M[s] that created `v` next to `t` (the mesh has
+  /// already been refined in place: the faces around t and v replace the star of t, whose
+  /// corners the meta-mesh still has in its cache). The old star of t and the new star of the
+  /// edge (t, v) are both laid out in one convex chart (the old 1-ring unfolded on a circle,
+  /// t and v placed by Tutte's barycentric embedding, which is valid for a convex boundary);
+  /// the old meta triangles (each affine to M[1-s]) are overlaid with the new faces (each affine
+  /// to M[s]) with exact predicates, then the vertices that are no longer needed (kinks,
+  /// points of old edges) are removed. The boundary of the region is unchanged, so the map
+  /// stays a bijection; every new meta triangle is checked strictly positive on both meshes.
+  /// (`t_is_fixed`: t is a landmark whose image must not move)
+  bool split_vertex(int s, vertex_descriptor t, vertex_descriptor v, bool t_is_fixed = false) {
+    // first keep the image of t (only v is placed), then, unless t is fixed, place both
+    // 0: geometric chart (1-ring unfolding), v where it lies in space; 1-4: convex chart, v at
+    // the mean of its neighbours (perturbed); 5-8: convex chart, Tutte placement of t and v
+    for (int attempt = 0; attempt < 18; ++attempt) {
+      const int a = attempt % 9;
+      split_strict_ = attempt < 9;
+      const bool ok = split_vertex(s, t, v, a == 0 ? 0 : (a - 1) % 4, t_is_fixed || a < 5, a == 0);
+      split_strict_ = true;
+      if (ok)
+        return true;
     }
-    commit(C, P);
-    ++stats_.accepted;
-    return true;
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+    std::cerr << "split failed:";
+    for (int q = 0; q < 40; ++q)
+      if (stats_.split_fail[q])
+        std::cerr << " " << q << ":" << stats_.split_fail[q];
+    std::cerr << std::endl;
+#endif
+    return false;
   }
 
 private:
+  bool split_vertex(int s, vertex_descriptor t, vertex_descriptor v, int attempt, bool keep_t,
+                    bool geometric);
+
   // ------------------------------------------------------------------ energy in the chart
   struct Form {
     double a, b, c; // symmetric 2x2
@@ -201,6 +274,21 @@ private:
   }
 
   static double clip_area(const Pt* tri, const Pt& t0, const Pt& t1, const Pt& t2) {
+    // fast paths: tri entirely outside one edge of t, or entirely inside t
+    {
+      const Pt* E[3][2] = {{&t0, &t1}, {&t1, &t2}, {&t2, &t0}};
+      bool inside = true;
+      for (int e = 0; e < 3; ++e) {
+        const double d0 = cross2(*E[e][0], *E[e][1], tri[0]), d1 = cross2(*E[e][0], *E[e][1], tri[1]),
+                     d2 = cross2(*E[e][0], *E[e][1], tri[2]);
+        if (d0 <= 0 && d1 <= 0 && d2 <= 0)
+          return 0;
+        if (d0 < 0 || d1 < 0 || d2 < 0)
+          inside = false;
+      }
+      if (inside)
+        return cross2(tri[0], tri[1], tri[2]) / 2;
+    }
     Pt buf[2][12];
     int n = 3;
     for (int j = 0; j < 3; ++j)
@@ -308,6 +396,7 @@ private:
   struct Patch {
     std::vector<typename MM::Vertex> added;  // added[0] = v^
     std::vector<std::pair<int, Location>> moved; // meta vertex (free vertex of B) -> A-location
+    std::vector<std::pair<int, int>> unset;      // (meta vertex, s): no longer a vertex of M[s]
     std::vector<std::array<int, 3>> tris;
     std::vector<std::array<face_descriptor, 2>> hosts; // host[0] on M1, host[1] on M2
   };
@@ -430,24 +519,6 @@ private:
         }
       }
     }
-#ifdef CGAL_SMCP_DEBUG_OPTIMIZER
-    for (const auto& c1 : crossings)
-      for (const auto& c2 : crossings)
-        if (c1.first < c2.first && c1.first[0] == c2.first[0] &&
-            std::abs(c1.second.c.x - c2.second.c.x) + std::abs(c1.second.c.y - c2.second.c.y) < 1e-12) {
-          std::cerr << "duplicate crossing on spoke " << c1.first[0] << ": edges (" << c1.first[1]
-                    << "," << c1.first[2] << ") and (" << c2.first[1] << "," << c2.first[2] << ")\n";
-          for (int n : {c1.first[1], c1.first[2], c2.first[1], c2.first[2]}) {
-            const auto& nd = C.nodes[n];
-            std::cerr << "  node " << n << " meta " << nd.meta << " bnd " << nd.boundary << " free "
-                      << nd.is_free << " c " << nd.c.x << "," << nd.c.y << " fi " << nd.fi << " ab "
-                      << nd.ab[0] << "," << nd.ab[1] << "," << nd.ab[2] << "\n";
-          }
-          for (const auto& T : C.taus)
-            std::cerr << "  tau " << T.n[0] << " " << T.n[1] << " " << T.n[2] << " piece " << T.piece
-                      << " bnd " << int(T.on_bnd[0]) << int(T.on_bnd[1]) << int(T.on_bnd[2]) << "\n";
-        }
-#endif
     // free vertices of B: new A-locations
     P.moved.clear();
     for (int u : C.free_nodes) {
@@ -592,40 +663,63 @@ private:
   // holds a kink are re-triangulated separately, so that edge stays an edge). Returns true if
   // any vertex was removed.
   bool remove_kinks(const Chart& C, Patch& P) const {
+    std::vector<int> cand;
+    for (std::size_t a = 1; a < P.added.size(); ++a)
+      cand.push_back(-1 - int(a));
+    return remove_vertices(C.s, cand, P);
+  }
+
+  // mesh vertex indices of a patch reference
+  std::array<int, 2> mesh_vertices(const Patch& P, int ref) const {
+    if (ref < 0)
+      return {P.added[-1 - ref].mesh_vertex[0], P.added[-1 - ref].mesh_vertex[1]};
+    std::array<int, 2> r = {mm_.vertex(ref).mesh_vertex[0], mm_.vertex(ref).mesh_vertex[1]};
+    for (const auto& u : P.unset)
+      if (u.first == ref)
+        r[u.second] = -1;
+    return r;
+  }
+
+  // Removes the given vertices of the patch that are neither a mesh vertex nor the crossing of
+  // an edge of each mesh (kinks, Steiner points, points of one mesh's edge inside a face of the
+  // other) whenever their star can be re-triangulated without them validly on both meshes; the
+  // triangles are grouped by host-face pair (at most two groups: the vertex lies on at most one
+  // edge), each group's link is re-triangulated by ear clipping (exact on both meshes).
+  bool remove_vertices(int s, const std::vector<int>& candidates, Patch& P) const {
+    const int o = 1 - s;
     std::unordered_map<int, int> moved_index;
     for (std::size_t j = 0; j < P.moved.size(); ++j)
       moved_index[P.moved[j].first] = int(j);
     bool removed_any = false;
-    for (std::size_t a = 1; a < P.added.size(); ++a) {
-      const auto& nv = P.added[a];
-      if (MM::support_size(nv.loc[C.o].second) != 3)
-        continue; // a crossing (on an edge of B): a real vertex of the mutual tessellation
-      const int ref = -1 - int(a);
+    for (int ref : candidates) {
+      const auto mv = mesh_vertices(P, ref);
+      if (mv[0] >= 0 || mv[1] >= 0)
+        continue;
+      const int sa = MM::support_size(location(P, moved_index, ref, s, s).second);
+      const int sb = MM::support_size(location(P, moved_index, ref, o, s).second);
+      if (sa < 2 || sb < 2 || (sa == 2 && sb == 2))
+        continue;
       std::vector<std::size_t> star;
       for (std::size_t t = 0; t < P.tris.size(); ++t)
         if (P.tris[t][0] == ref || P.tris[t][1] == ref || P.tris[t][2] == ref)
           star.push_back(t);
       if (star.size() < 3)
         continue;
-      const face_descriptor g = P.hosts[star[0]][C.o];
-      std::vector<face_descriptor> ahosts;
+      std::vector<std::array<face_descriptor, 2>> groups;
       bool ok = true;
-      for (std::size_t t : star) {
-        if (P.hosts[t][C.o] != g)
-          ok = false;
-        if (std::find(ahosts.begin(), ahosts.end(), P.hosts[t][C.s]) == ahosts.end())
-          ahosts.push_back(P.hosts[t][C.s]);
-      }
-      if (!ok || ahosts.size() > 2)
+      for (std::size_t t : star)
+        if (std::find(groups.begin(), groups.end(), P.hosts[t]) == groups.end())
+          groups.push_back(P.hosts[t]);
+      if (groups.size() > 2)
         continue;
       std::vector<std::array<int, 3>> new_tris;
       std::vector<std::array<face_descriptor, 2>> new_hosts;
-      for (face_descriptor fa : ahosts) {
-        // link path of the triangles of this side
+      for (const auto& grp : groups) {
+        // link path of the triangles of this group
         std::unordered_map<int, int> nxt;
         std::unordered_set<int> targets;
         for (std::size_t t : star) {
-          if (P.hosts[t][C.s] != fa)
+          if (P.hosts[t] != grp)
             continue;
           auto tr = P.tris[t];
           while (tr[0] != ref)
@@ -649,7 +743,7 @@ private:
             break;
         }
         const bool closed = x == start;
-        if ((closed && ahosts.size() != 1) || (!closed && poly.size() != nxt.size() + 1)) {
+        if ((closed && groups.size() != 1) || (!closed && poly.size() != nxt.size() + 1)) {
           ok = false;
           break;
         }
@@ -657,13 +751,11 @@ private:
           ok = false;
           break;
         }
-        face_descriptor host[2];
-        host[C.s] = fa;
-        host[C.o] = g;
+        const face_descriptor host[2] = {grp[0], grp[1]};
         std::vector<std::array<Bary, 2>> b(poly.size());
         for (std::size_t j = 0; j < poly.size() && ok; ++j)
           for (int side = 0; side < 2 && ok; ++side)
-            ok = mm_.to_face(side, location(P, moved_index, poly[j], side, C.s), host[side],
+            ok = mm_.to_face(side, location(P, moved_index, poly[j], side, s), host[side],
                              b[j][side]);
         if (!ok)
           break;
@@ -755,7 +847,7 @@ private:
     const double A1 = mm_.mesh_area(0), A2 = mm_.mesh_area(1);
     double area_new[2] = {0, 0}, area_old[2] = {0, 0};
     e_new = 0;
-    std::multiset<std::pair<int, int>> new_edges, old_edges;
+    std::vector<std::pair<int, int>> new_edges, old_edges;
     for (std::size_t t = 0; t < P.tris.size(); ++t) {
       std::array<Bary, 3> b[2];
       face_descriptor h[2] = {P.hosts[t][0], P.hosts[t][1]};
@@ -768,22 +860,6 @@ private:
           }
         }
         if (!MM::positive(b[side][0], b[side][1], b[side][2])) {
-#ifdef CGAL_SMCP_DEBUG_OPTIMIZER
-          if (stats_.check_orientation < 10) {
-            std::cerr << "orientation failure s=" << C.s << " side=" << side << " det="
-                      << MM::det(b[side][0], b[side][1], b[side][2]) << " refs";
-            for (int j = 0; j < 3; ++j) {
-              const int r = P.tris[t][j];
-              std::cerr << " " << r;
-              if (r >= 0) {
-                auto it = C.local.find(r);
-                std::cerr << "(n" << (it == C.local.end() ? -1 : it->second) << (it != C.local.end() && C.nodes[it->second].boundary ? "b" : "") << (it != C.local.end() && C.nodes[it->second].is_free ? "f" : "") << ")";
-              }
-              std::cerr << "[" << b[side][j][0] << "," << b[side][j][1] << "," << b[side][j][2] << "]";
-            }
-            std::cerr << std::endl;
-          }
-#endif
           ++stats_.check_orientation;
           return false;
         }
@@ -797,7 +873,7 @@ private:
       area_new[0] += d.area1;
       area_new[1] += d.area2;
       for (int j = 0; j < 3; ++j)
-        new_edges.insert({P.tris[t][j], P.tris[t][(j + 1) % 3]});
+        new_edges.push_back({P.tris[t][j], P.tris[t][(j + 1) % 3]});
     }
     for (int t : C.old_tris) {
       const Triangle_distortion d = mm_.distortion(t);
@@ -805,15 +881,18 @@ private:
       area_old[1] += d.area2;
       const auto& v = mm_.triangle(t).v;
       for (int j = 0; j < 3; ++j)
-        old_edges.insert({v[j], v[(j + 1) % 3]});
+        old_edges.push_back({v[j], v[(j + 1) % 3]});
     }
-    auto unmatched = [](const std::multiset<std::pair<int, int>>& es) {
-      std::multiset<std::pair<int, int>> u;
-      for (const auto& e : es)
-        if (es.count({e.second, e.first}) == 0)
-          u.insert(e);
-        else if (es.count(e) != 1)
-          u.insert({-1000000, -1000000}); // duplicated edge: never matches
+    // the directed edges without a twin (the boundary chain); a duplicated edge never matches
+    auto unmatched = [](std::vector<std::pair<int, int>> es) {
+      std::sort(es.begin(), es.end());
+      std::vector<std::pair<int, int>> u;
+      for (std::size_t j = 0; j < es.size(); ++j) {
+        if ((j > 0 && es[j - 1] == es[j]) || (j + 1 < es.size() && es[j + 1] == es[j]))
+          u.push_back({-1000000, -1000000});
+        else if (!std::binary_search(es.begin(), es.end(), std::make_pair(es[j].second, es[j].first)))
+          u.push_back(es[j]);
+      }
       return u;
     };
     if (unmatched(new_edges) != unmatched(old_edges)) {
@@ -860,11 +939,14 @@ private:
 
   MM& mm_;
   Options opt_;
+  bool split_strict_ = true;
   Statistics stats_;
 };
 
 } // namespace internal
 } // namespace Surface_mesh_cross_parameterization
 } // namespace CGAL
+
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Vertex_optimizer_split.h>
 
 #endif // CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_VERTEX_OPTIMIZER_H

@@ -1,0 +1,695 @@
+// Copyright (c) 2026 The Advancing_front_meshing project.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_meshing team
+
+#ifndef CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_VERTEX_OPTIMIZER_SPLIT_H
+#define CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_VERTEX_OPTIMIZER_SPLIT_H
+
+// The update of the meta-mesh after a vertex split of one mesh (the refinement step of the
+// coarse-to-fine optimization, Section 3.4): see Vertex_optimizer::split_vertex(). Included by
+// Vertex_optimizer.h.
+
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Vertex_optimizer.h>
+
+namespace CGAL {
+namespace Surface_mesh_cross_parameterization {
+namespace internal {
+
+// barycentric coordinates of the point of triangle (a, b, c) closest to p
+template <class Point_3>
+std::array<double, 3> closest_barycentric(const Point_3& a, const Point_3& b, const Point_3& c,
+                                          const Point_3& p) {
+  auto sub = [](const Point_3& x, const Point_3& y) {
+    return std::array<double, 3>{x.x() - y.x(), x.y() - y.y(), x.z() - y.z()};
+  };
+  auto dot = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  };
+  const auto ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+  const double d00 = dot(ab, ab), d01 = dot(ab, ac), d11 = dot(ac, ac), d20 = dot(ap, ab),
+               d21 = dot(ap, ac), den = d00 * d11 - d01 * d01;
+  if (den > 0) {
+    const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+    if (v >= 0 && w >= 0 && v + w <= 1)
+      return {1 - v - w, v, w};
+  }
+  // on the boundary: the best of the three edges
+  std::array<double, 3> best = {1, 0, 0};
+  double bd = std::numeric_limits<double>::infinity();
+  const Point_3* P[3] = {&a, &b, &c};
+  for (int e = 0; e < 3; ++e) {
+    const Point_3 &x = *P[e], &y = *P[(e + 1) % 3];
+    const auto xy = sub(y, x), xp = sub(p, x);
+    const double L = dot(xy, xy);
+    const double t = L > 0 ? std::max(0., std::min(1., dot(xp, xy) / L)) : 0.;
+    const std::array<double, 3> q = {x.x() + t * xy[0] - p.x(), x.y() + t * xy[1] - p.y(),
+                                     x.z() + t * xy[2] - p.z()};
+    const double d = dot(q, q);
+    if (d < bd) {
+      bd = d;
+      best = {0, 0, 0};
+      best[e] = 1 - t;
+      best[(e + 1) % 3] = t;
+    }
+  }
+  return best;
+}
+
+template <class Mesh>
+bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_descriptor v,
+                                        int attempt, bool keep_t, bool geometric) {
+  const int o = 1 - s;
+  auto split_fail = [&](int r) {
+    ++stats_.split_fail[std::min(r, 39)];
+    return false;
+  };
+  const Mesh& A = mm_.mesh(s);
+  mm_.grow(s);
+  // the new star of the edge (t, v), and the old star of t among its faces (cache)
+  std::vector<face_descriptor> new_faces, old_faces;
+  for (vertex_descriptor x : {t, v})
+    for (face_descriptor f : faces_around_target(halfedge(x, A), A))
+      if (f != boost::graph_traits<Mesh>::null_face() &&
+          std::find(new_faces.begin(), new_faces.end(), f) == new_faces.end())
+        new_faces.push_back(f);
+  std::unordered_map<vertex_descriptor, std::pair<vertex_descriptor, face_descriptor>> link;
+  for (face_descriptor f : new_faces) {
+    const auto& c = mm_.cached_corners(s, f);
+    for (int j = 0; j < 3; ++j)
+      if (c[j] == t) {
+        old_faces.push_back(f);
+        link[c[(j + 1) % 3]] = {c[(j + 2) % 3], f};
+      }
+  }
+  const int k = int(old_faces.size());
+  if (k < 3)
+    return split_fail(1);
+  std::vector<vertex_descriptor> w;
+  std::vector<face_descriptor> of;
+  {
+    vertex_descriptor x = link.begin()->first;
+    for (int i = 0; i < k; ++i) {
+      auto it = link.find(x);
+      if (it == link.end())
+        return split_fail(2);
+      w.push_back(x);
+      of.push_back(it->second.second);
+      x = it->second.first;
+    }
+    if (x != w[0])
+      return split_fail(3);
+  }
+  // convex chart: old angles at t, proportional, on the unit circle
+  std::vector<double> th(k);
+  double sum = 0, mx = 0;
+  for (int i = 0; i < k; ++i) {
+    th[i] = MM::angle(mm_.point(s, t), mm_.point(s, w[i]), mm_.point(s, w[(i + 1) % k]));
+    sum += th[i];
+  }
+  for (double& x : th) {
+    x *= 2 * CGAL_PI / sum;
+    mx = std::max(mx, x);
+  }
+  if (mx > 0.9 * CGAL_PI) {
+    if (geometric)
+      return split_fail(30);
+    for (double& x : th)
+      x = 2 * CGAL_PI / k;
+  }
+  // geometric chart: the 1-ring unfolding (radii |t w_i|); otherwise the convex circle chart
+  std::unordered_map<vertex_descriptor, Pt> chart;
+  chart[t] = Pt{0, 0};
+  double phi = 0;
+  for (int i = 0; i < k; ++i) {
+    const double rad =
+        geometric ? std::sqrt(CGAL::to_double(CGAL::squared_distance(mm_.point(s, t), mm_.point(s, w[i]))))
+                  : 1.;
+    chart[w[i]] = Pt{rad * std::cos(phi), rad * std::sin(phi)};
+    phi += th[i];
+  }
+  // the old content
+  std::vector<int> old_tris;
+  for (face_descriptor f : old_faces)
+    for (int tr : mm_.triangles_in_host(s, f))
+      old_tris.push_back(tr);
+  struct Node {
+    int meta;
+    Pt c;
+    bool boundary;
+    vertex_descriptor sup[2]; // support on the link (boundary nodes)
+    double coef[2];
+    int nsup = 0;
+    double tcoef = 0;
+    bool on_spoke = false; // on an old edge (t, sup[0]) that is also an edge of the new star
+  };
+  std::vector<Node> nodes;
+  std::unordered_map<int, int> local;
+  for (int tr : old_tris)
+    for (int m : mm_.triangle(tr).v) {
+      if (local.count(m))
+        continue;
+      const Location& l = mm_.vertex(m).loc[s];
+      const auto& c = mm_.cached_corners(s, l.first);
+      Node nd;
+      nd.meta = m;
+      double x = 0, y = 0, wsum = 0;
+      bool on_t = false;
+      for (int j = 0; j < 3; ++j) {
+        if (l.second[j] == 0)
+          continue;
+        auto it = chart.find(c[j]);
+        if (it == chart.end())
+          return split_fail(4);
+        x += l.second[j] * it->second.x;
+        y += l.second[j] * it->second.y;
+        wsum += l.second[j];
+        if (c[j] == t) {
+          on_t = true;
+          nd.tcoef = l.second[j];
+        } else if (nd.nsup < 2) {
+          nd.sup[nd.nsup] = c[j];
+          nd.coef[nd.nsup++] = l.second[j];
+        }
+      }
+      nd.c = Pt{x / wsum, y / wsum};
+      nd.boundary = !on_t;
+      local[m] = int(nodes.size());
+      nodes.push_back(nd);
+    }
+  // the new faces in the chart: t and v by Tutte's embedding (uniform weights)
+  {
+    double st[2] = {0, 0}, sv[2] = {0, 0};
+    int dt = 0, dv = 0;
+    for (vertex_descriptor x : vertices_around_target(halfedge(t, A), A)) {
+      ++dt;
+      if (x != v) {
+        auto it = chart.find(x);
+        if (it == chart.end())
+          return split_fail(5);
+        st[0] += it->second.x;
+        st[1] += it->second.y;
+      }
+    }
+    for (vertex_descriptor x : vertices_around_target(halfedge(v, A), A)) {
+      ++dv;
+      if (x != t) {
+        auto it = chart.find(x);
+        if (it == chart.end())
+          return split_fail(6);
+        sv[0] += it->second.x;
+        sv[1] += it->second.y;
+      }
+    }
+    if (keep_t && geometric) {
+      // t stays; v at the chart point of the old star closest to it in space
+      chart[t] = Pt{0, 0};
+      const Point_3& pv = mm_.point(s, v);
+      double best = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < k; ++i) {
+        const Point_3 &a = mm_.point(s, t), &b = mm_.point(s, w[i]), &c = mm_.point(s, w[(i + 1) % k]);
+        const std::array<double, 3> l = closest_barycentric(a, b, c, pv);
+        const Point_3 q(l[0] * a.x() + l[1] * b.x() + l[2] * c.x(),
+                        l[0] * a.y() + l[1] * b.y() + l[2] * c.y(),
+                        l[0] * a.z() + l[1] * b.z() + l[2] * c.z());
+        const double d = CGAL::to_double(CGAL::squared_distance(q, pv));
+        if (d < best) {
+          best = d;
+          const Pt &W0 = chart[w[i]], &W1 = chart[w[(i + 1) % k]];
+          chart[v] = Pt{l[1] * W0.x + l[2] * W1.x, l[1] * W0.y + l[2] * W1.y};
+        }
+      }
+    } else if (keep_t) { // t stays at the origin (its old image); v at the mean of its neighbours
+      chart[t] = Pt{0, 0};
+      chart[v] = Pt{sv[0] / dv, sv[1] / dv};
+    } else { // dt T - V = st, -T + dv V = sv
+      const double D = double(dt) * dv - 1;
+      chart[t] = Pt{(dv * st[0] + sv[0]) / D, (dv * st[1] + sv[1]) / D};
+      chart[v] = Pt{(st[0] + dt * sv[0]) / D, (st[1] + dt * sv[1]) / D};
+    }
+    if (attempt > 0) { // a deterministic perturbation (degenerate position of t or v)
+      const double e = 0.02 * attempt;
+      if (!keep_t) {
+        chart[t].x += e * std::cos(1.3 * attempt);
+        chart[t].y += e * std::sin(1.3 * attempt);
+      }
+      chart[v].x += e * std::cos(2.1 * attempt + 1);
+      chart[v].y += e * std::sin(2.1 * attempt + 1);
+    }
+  }
+  struct Alpha {
+    face_descriptor f;
+    std::array<vertex_descriptor, 3> c;
+    Pt p[3];
+  };
+  std::vector<Alpha> alphas;
+  for (face_descriptor f : new_faces) {
+    Alpha a;
+    a.f = f;
+    a.c = mm_.corners(s, f);
+    for (int j = 0; j < 3; ++j) {
+      auto it = chart.find(a.c[j]);
+      if (it == chart.end())
+        return split_fail(7);
+      a.p[j] = it->second;
+    }
+    if (orient2(a.p[0], a.p[1], a.p[2]) != CGAL::POSITIVE)
+      return split_fail(8);
+    alphas.push_back(a);
+  }
+  auto alpha_location = [&](const Alpha& a, const Pt& x, const CGAL::Orientation (&ori)[3]) {
+    // ori[j]: orientation of x w.r.t. edge (p[j+1], p[j+2]) (the edge opposite to corner j)
+    const double D = cross2(a.p[0], a.p[1], a.p[2]);
+    Bary b = {ori[0] == CGAL::ZERO ? 0. : cross2(x, a.p[1], a.p[2]) / D,
+              ori[1] == CGAL::ZERO ? 0. : cross2(a.p[0], x, a.p[2]) / D,
+              ori[2] == CGAL::ZERO ? 0. : cross2(a.p[0], a.p[1], x) / D};
+    return Location(a.f, b);
+  };
+  // taus: the old meta triangles
+  typedef typename Chart::Tau Tau;
+  std::vector<Tau> taus;
+  std::vector<face_descriptor> tau_g;
+  std::set<std::pair<int, int>> old_dir;
+  for (int tr : old_tris) {
+    const auto& T = mm_.triangle(tr);
+    for (int j = 0; j < 3; ++j)
+      old_dir.insert({T.v[j], T.v[(j + 1) % 3]});
+  }
+  for (int tr : old_tris) {
+    const auto& T = mm_.triangle(tr);
+    Tau ta;
+    ta.piece = 0;
+    for (int j = 0; j < 3; ++j) {
+      ta.n[j] = local[T.v[j]];
+      ta.on_bnd[j] = old_dir.count({T.v[(j + 1) % 3], T.v[j]}) ? 0 : 1;
+      mm_.to_face(o, mm_.vertex(T.v[j]).loc[o], T.host[o], ta.bb[j]);
+      const double sm = ta.bb[j][0] + ta.bb[j][1] + ta.bb[j][2];
+      for (double& x : ta.bb[j])
+        x /= sm;
+    }
+    taus.push_back(ta);
+    tau_g.push_back(T.host[o]);
+  }
+  Patch P;
+  // new A-locations of the old nodes
+  std::vector<std::vector<int>> node_alphas(nodes.size());
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    const Node& nd = nodes[n];
+    if (nd.boundary) {
+      for (std::size_t a = 0; a < alphas.size(); ++a) {
+        bool in = true;
+        for (int q = 0; q < nd.nsup; ++q)
+          in = in && std::find(alphas[a].c.begin(), alphas[a].c.end(), nd.sup[q]) != alphas[a].c.end();
+        if (in)
+          node_alphas[n].push_back(int(a));
+      }
+      if (node_alphas[n].empty())
+        return split_fail(9);
+      const Alpha& a = alphas[node_alphas[n][0]];
+      Bary b = {0, 0, 0};
+      for (int q = 0; q < nd.nsup; ++q)
+        for (int j = 0; j < 3; ++j)
+          if (a.c[j] == nd.sup[q])
+            b[j] = nd.coef[q];
+      P.moved.push_back({nd.meta, Location(a.f, b)});
+      continue;
+    }
+    if (keep_t && nd.nsup == 1 && nd.tcoef != 0 && mm_.vertex(nd.meta).mesh_vertex[s] != int(t)) {
+      // on an old edge (t, w) that is still an edge: it stays on it (exactly)
+      for (std::size_t a = 0; a < alphas.size(); ++a)
+        if (std::find(alphas[a].c.begin(), alphas[a].c.end(), t) != alphas[a].c.end() &&
+            std::find(alphas[a].c.begin(), alphas[a].c.end(), nd.sup[0]) != alphas[a].c.end())
+          node_alphas[n].push_back(int(a));
+      if (!node_alphas[n].empty()) {
+        const Alpha& a = alphas[node_alphas[n][0]];
+        Bary b = {0, 0, 0};
+        for (int j = 0; j < 3; ++j) {
+          if (a.c[j] == t)
+            b[j] = nd.tcoef;
+          if (a.c[j] == nd.sup[0])
+            b[j] = nd.coef[0];
+        }
+        P.moved.push_back({nd.meta, Location(a.f, b)});
+        nodes[n].on_spoke = true;
+        continue;
+      }
+    }
+    if (keep_t && mm_.vertex(nd.meta).mesh_vertex[s] == int(t)) {
+      // the old image of t is kept: the node is the vertex t of the new star
+      for (std::size_t a = 0; a < alphas.size(); ++a)
+        if (std::find(alphas[a].c.begin(), alphas[a].c.end(), t) != alphas[a].c.end())
+          node_alphas[n].push_back(int(a));
+      P.moved.push_back({nd.meta, mm_.vertex_location(s, t)});
+      continue;
+    }
+    bool located = false;
+    for (std::size_t a = 0; a < alphas.size(); ++a) {
+      const Alpha& al = alphas[a];
+      CGAL::Orientation ori[3];
+      bool in = true;
+      for (int j = 0; j < 3 && in; ++j) {
+        ori[j] = orient2(al.p[(j + 1) % 3], al.p[(j + 2) % 3], nd.c);
+        in = ori[j] != CGAL::NEGATIVE;
+      }
+      if (!in)
+        continue;
+      if ((ori[0] == CGAL::ZERO) + (ori[1] == CGAL::ZERO) + (ori[2] == CGAL::ZERO) >= 2)
+        return split_fail(10); // on a vertex of the new star
+      node_alphas[n].push_back(int(a));
+      if (!located)
+        P.moved.push_back({nd.meta, alpha_location(al, nd.c, ori)});
+      located = true;
+    }
+    if (!located)
+      return split_fail(11);
+    if (mm_.vertex(nd.meta).mesh_vertex[s] == int(t))
+      P.unset.push_back({nd.meta, s});
+  }
+  // t and v: new meta vertices, located on M[1-s] by the tau holding them
+  std::unordered_map<vertex_descriptor, int> vref;
+  std::unordered_map<vertex_descriptor, int> vtau;
+  std::vector<vertex_descriptor> placed;
+  if (!keep_t)
+    placed.push_back(t);
+  placed.push_back(v);
+  const std::size_t n_placed = placed.size();
+  for (vertex_descriptor x : placed) {
+    const Pt& X = chart[x];
+    int found = -1;
+    for (std::size_t q = 0; q < taus.size() && found < 0; ++q) {
+      const auto& T = taus[q];
+      bool in = true;
+      for (int j = 0; j < 3 && in; ++j)
+        in = orient2(nodes[T.n[j]].c, nodes[T.n[(j + 1) % 3]].c, X) == CGAL::POSITIVE;
+      if (in)
+        found = int(q);
+    }
+    if (found < 0)
+      return split_fail(12);
+    const auto& T = taus[found];
+    const Pt &c0 = nodes[T.n[0]].c, &c1 = nodes[T.n[1]].c, &c2 = nodes[T.n[2]].c;
+    const double D = cross2(c0, c1, c2);
+    typename MM::Vertex nv;
+    nv.loc[s] = mm_.vertex_location(s, x);
+    nv.loc[o] = Location(tau_g[found], combine(T.bb, cross2(X, c1, c2) / D,
+                                               cross2(c0, X, c2) / D, cross2(c0, c1, X) / D));
+    nv.mesh_vertex[s] = int(x);
+    P.added.push_back(nv);
+    vref[x] = -int(P.added.size());
+    vtau[x] = found;
+  }
+  // crossings of the new interior edges (those at t or v) with the edges of the taus
+  struct Cross {
+    int ref;
+    Pt c;
+  };
+  std::map<std::array<long, 4>, Cross> crossings;
+  std::set<std::pair<vertex_descriptor, vertex_descriptor>> aedges;
+  for (const Alpha& al : alphas)
+    for (int j = 0; j < 3; ++j) {
+      vertex_descriptor x = al.c[j], y = al.c[(j + 1) % 3];
+      if (x != t && x != v && y != t && y != v)
+        continue;
+      if (!aedges.insert({std::min(x, y), std::max(x, y)}).second)
+        continue;
+      if (y < x)
+        std::swap(x, y);
+      const Pt &px = chart[x], &py = chart[y];
+      std::set<std::pair<int, int>> done;
+      for (std::size_t q = 0; q < taus.size(); ++q) {
+        const auto& T = taus[q];
+        for (int e = 0; e < 3; ++e) {
+          if (T.on_bnd[e])
+            continue;
+          const int a = T.n[e], b = T.n[(e + 1) % 3];
+          if (!done.insert({std::min(a, b), std::max(a, b)}).second)
+            continue;
+          const Pt &pa = nodes[a].c, &pb = nodes[b].c;
+          // a node on the kept edge (t, w) = (x, y) is exactly on it
+          auto on_this_edge = [&](int nn) {
+            return nodes[nn].on_spoke && ((x == t && nodes[nn].sup[0] == y) ||
+                                          (y == t && nodes[nn].sup[0] == x));
+          };
+          const auto oa = on_this_edge(a) ? CGAL::ZERO : orient2(px, py, pa);
+          const auto ob = on_this_edge(b) ? CGAL::ZERO : orient2(px, py, pb);
+          if (oa == CGAL::ZERO || ob == CGAL::ZERO || oa == ob)
+            continue;
+          const auto ox = orient2(pa, pb, px), oy = orient2(pa, pb, py);
+          if (ox == CGAL::ZERO || oy == CGAL::ZERO) {
+            if (!((x == t || x == v) ? ox != CGAL::ZERO : true) || !((y == t || y == v) ? oy != CGAL::ZERO : true))
+              return split_fail(13); // t or v on an old meta edge
+            continue; // the edge ends on a boundary node
+          }
+          if (ox == oy)
+            continue;
+          const double da = cross2(px, py, pa), db = cross2(px, py, pb);
+          // a proper crossing (exact): the rounded parameters are clamped inside (0, 1); the
+          // triangles built on them are checked exactly below
+          const double tt = std::min(1 - 1e-15, std::max(1e-15, da / (da - db)));
+          const Pt X{pa.x + tt * (pb.x - pa.x), pa.y + tt * (pb.y - pa.y)};
+          const double ex = py.x - px.x, ey = py.y - px.y;
+          const double lam = std::min(1 - 1e-15, std::max(1e-15,
+              ((X.x - px.x) * ex + (X.y - px.y) * ey) / (ex * ex + ey * ey)));
+          if (!std::isfinite(tt) || !std::isfinite(lam))
+            return split_fail(14);
+          typename MM::Vertex nv;
+          Bary ba = {0, 0, 0};
+          for (int jj = 0; jj < 3; ++jj) {
+            if (al.c[jj] == x)
+              ba[jj] = 1 - lam;
+            if (al.c[jj] == y)
+              ba[jj] = lam;
+          }
+          nv.loc[s] = Location(al.f, ba);
+          Bary bb;
+          for (int jj = 0; jj < 3; ++jj)
+            bb[jj] = (1 - tt) * T.bb[e][jj] + tt * T.bb[(e + 1) % 3][jj];
+          nv.loc[o] = Location(tau_g[q], bb);
+          P.added.push_back(nv);
+          crossings[{long(x), long(y), std::min(a, b), std::max(a, b)}] =
+              Cross{-int(P.added.size()), X};
+        }
+      }
+    }
+  // cells
+  std::unordered_map<int, int> moved_index;
+  for (std::size_t j = 0; j < P.moved.size(); ++j)
+    moved_index[P.moved[j].first] = int(j);
+  struct Item {
+    int ref;
+    Pt c;
+    double ang;
+    Bary b[2];
+  };
+  for (std::size_t q = 0; q < taus.size(); ++q) {
+    const auto& T = taus[q];
+    for (std::size_t ai = 0; ai < alphas.size(); ++ai) {
+      const Alpha& al = alphas[ai];
+      face_descriptor host[2];
+      host[s] = al.f;
+      host[o] = tau_g[q];
+      std::vector<Item> items;
+      auto push = [&](int ref, const Pt& c) {
+        Item it;
+        it.ref = ref;
+        it.c = c;
+        it.ang = 0;
+        for (int side = 0; side < 2; ++side)
+          if (!mm_.to_face(side, location(P, moved_index, ref, side, s), host[side], it.b[side]))
+            return split_fail(15);
+        items.push_back(it);
+        return true;
+      };
+      for (int j = 0; j < 3; ++j) {
+        const auto& na = node_alphas[T.n[j]];
+        if (std::find(na.begin(), na.end(), int(ai)) != na.end() &&
+            !push(nodes[T.n[j]].meta, nodes[T.n[j]].c))
+          return split_fail(16);
+      }
+      for (vertex_descriptor x : placed)
+        if (vtau[x] == int(q) && std::find(al.c.begin(), al.c.end(), x) != al.c.end() &&
+            !push(vref[x], chart[x]))
+          return split_fail(17);
+      for (int j = 0; j < 3; ++j) {
+        vertex_descriptor x = al.c[j], y = al.c[(j + 1) % 3];
+        if (y < x)
+          std::swap(x, y);
+        for (int e = 0; e < 3; ++e) {
+          const int a = T.n[e], b = T.n[(e + 1) % 3];
+          auto it = crossings.find({long(x), long(y), std::min(a, b), std::max(a, b)});
+          if (it != crossings.end() && !push(it->second.ref, it->second.c))
+            return split_fail(18);
+        }
+      }
+      if (items.size() < 3)
+        continue;
+      Pt m{0, 0};
+      for (const Item& x : items) {
+        m.x += x.c.x / items.size();
+        m.y += x.c.y / items.size();
+      }
+      for (Item& x : items)
+        x.ang = std::atan2(x.c.y - m.y, x.c.x - m.x);
+      std::sort(items.begin(), items.end(),
+                [](const Item& a, const Item& b) { return a.ang < b.ang; });
+      const std::size_t n = items.size();
+      auto positive = [&](const Item& a, const Item& b, const Item& c) {
+        return MM::positive(a.b[0], b.b[0], c.b[0]) && MM::positive(a.b[1], b.b[1], c.b[1]);
+      };
+      bool done = false;
+      for (std::size_t a = 0; a < n && !done; ++a) {
+        bool ok = true;
+        for (std::size_t r = 1; r + 1 < n && ok; ++r)
+          ok = positive(items[a], items[(a + r) % n], items[(a + r + 1) % n]);
+        if (!ok)
+          continue;
+        for (std::size_t r = 1; r + 1 < n; ++r) {
+          P.tris.push_back({items[a].ref, items[(a + r) % n].ref, items[(a + r + 1) % n].ref});
+          P.hosts.push_back({host[0], host[1]});
+        }
+        done = true;
+      }
+      if (done)
+        continue;
+      bool any_positive = false;
+      for (std::size_t a = 0; a + 2 < n && !any_positive; ++a)
+        for (std::size_t b = a + 1; b + 1 < n && !any_positive; ++b)
+          for (std::size_t c = b + 1; c < n && !any_positive; ++c)
+            any_positive = MM::positive(items[a].b[s], items[b].b[s], items[c].b[s]);
+      if (!any_positive)
+        continue;
+      // Steiner point at the center
+      const Pt &c0 = nodes[T.n[0]].c, &c1 = nodes[T.n[1]].c, &c2 = nodes[T.n[2]].c;
+      const double E = cross2(c0, c1, c2);
+      const double D = cross2(al.p[0], al.p[1], al.p[2]);
+      typename MM::Vertex nv;
+      nv.loc[s] = Location(al.f, Bary{cross2(m, al.p[1], al.p[2]) / D, cross2(al.p[0], m, al.p[2]) / D,
+                                      cross2(al.p[0], al.p[1], m) / D});
+      nv.loc[o] = Location(tau_g[q], combine(T.bb, cross2(m, c1, c2) / E, cross2(c0, m, c2) / E,
+                                             cross2(c0, c1, m) / E));
+      P.added.push_back(nv);
+      Item st;
+      st.ref = -int(P.added.size());
+      for (int side = 0; side < 2; ++side)
+        mm_.to_face(side, nv.loc[side], host[side], st.b[side]);
+      for (std::size_t r = 0; r < n; ++r) {
+        if (!positive(st, items[r], items[(r + 1) % n]))
+          return split_fail(19);
+        P.tris.push_back({st.ref, items[r].ref, items[(r + 1) % n].ref});
+        P.hosts.push_back({host[0], host[1]});
+      }
+    }
+  }
+  // remove what is not needed any more: interior old nodes and new non-crossing vertices
+  {
+    std::vector<int> cand;
+    for (const Node& nd : nodes)
+      if (!nd.boundary)
+        cand.push_back(nd.meta);
+    for (std::size_t a = n_placed; a < P.added.size(); ++a)
+      cand.push_back(-1 - int(a));
+    for (int pass = 0; pass < 2; ++pass)
+      if (!remove_vertices(s, cand, P))
+        break;
+  }
+  // checks: orientation on both meshes, boundary chain, areas
+  {
+    std::multiset<std::pair<int, int>> ne, oe;
+    double area_new[2] = {0, 0}, area_old_o = 0, area_faces = 0;
+    for (std::size_t q = 0; q < P.tris.size(); ++q) {
+      std::array<Bary, 3> b[2];
+      face_descriptor h[2] = {P.hosts[q][0], P.hosts[q][1]};
+      for (int side = 0; side < 2; ++side) {
+        for (int j = 0; j < 3; ++j)
+          if (!mm_.to_face(side, location(P, moved_index, P.tris[q][j], side, s), h[side], b[side][j]))
+            return split_fail(20);
+        if (!MM::positive(b[side][0], b[side][1], b[side][2]))
+          return split_fail(21);
+      }
+      // (last resort: a triangle that is exactly positive but numerically flat is accepted; its
+      // infinite distortion makes the next optimization of its neighbourhood replace it)
+      const Triangle_distortion d = mm_.distortion(b, h);
+      if (d.degenerate && split_strict_)
+        return split_fail(22);
+      area_new[0] += d.area1;
+      area_new[1] += d.area2;
+      for (int j = 0; j < 3; ++j)
+        ne.insert({P.tris[q][j], P.tris[q][(j + 1) % 3]});
+    }
+    for (int tr : old_tris) {
+      const auto& vv = mm_.triangle(tr).v;
+      for (int j = 0; j < 3; ++j)
+        oe.insert({vv[j], vv[(j + 1) % 3]});
+    }
+    for (int tr : old_tris) {
+      // area on M[o] from the (unchanged) locations on M[o]
+      const auto& T = mm_.triangle(tr);
+      std::array<Bary, 3> bo;
+      for (int j = 0; j < 3; ++j)
+        mm_.to_face(o, mm_.vertex(T.v[j]).loc[o], T.host[o], bo[j]);
+      auto cc = mm_.corners(o, T.host[o]);
+      const Point_3 q0 = mm_.position(o, Location(T.host[o], bo[0])),
+                    q1 = mm_.position(o, Location(T.host[o], bo[1])),
+                    q2 = mm_.position(o, Location(T.host[o], bo[2]));
+      (void)cc;
+      area_old_o += std::sqrt(CGAL::to_double(CGAL::squared_area(q0, q1, q2)));
+    }
+    for (face_descriptor f : new_faces)
+      area_faces += mm_.face_area(s, f);
+    auto unmatched = [](const std::multiset<std::pair<int, int>>& es) {
+      std::multiset<std::pair<int, int>> u;
+      for (const auto& e : es)
+        if (es.count({e.second, e.first}) == 0)
+          u.insert(e);
+        else if (es.count(e) != 1)
+          u.insert({-1000000, -1000000});
+      return u;
+    };
+    if (unmatched(ne) != unmatched(oe))
+      return split_fail(23);
+    if (!(std::abs(area_new[s] - area_faces) <= 1e-9 * area_faces) ||
+        !(std::abs(area_new[o] - area_old_o) <= 1e-9 * area_old_o))
+      return split_fail(24);
+  }
+  // commit
+  std::set<int> referenced;
+  for (const auto& tr : P.tris)
+    for (int r : tr)
+      if (r >= 0)
+        referenced.insert(r);
+  for (const Node& nd : nodes)
+    if (nd.boundary && !referenced.count(nd.meta))
+      return split_fail(25); // cannot happen: boundary nodes are never removed
+  for (int tr : old_tris)
+    mm_.remove_triangle(tr);
+  for (const auto& u : P.unset)
+    mm_.set_mesh_vertex(u.first, u.second, -1);
+  for (const Node& nd : nodes)
+    if (!referenced.count(nd.meta))
+      mm_.remove_vertex(nd.meta);
+  for (const auto& mvd : P.moved)
+    if (referenced.count(mvd.first))
+      mm_.vertex(mvd.first).loc[s] = mvd.second;
+  std::vector<char> used(P.added.size(), 0);
+  for (const auto& tr : P.tris)
+    for (int r : tr)
+      if (r < 0)
+        used[-1 - r] = 1;
+  std::vector<int> id(P.added.size(), -1);
+  for (std::size_t j = 0; j < P.added.size(); ++j)
+    if (used[j] || j < n_placed)
+      id[j] = mm_.add_vertex(P.added[j]);
+  for (std::size_t q = 0; q < P.tris.size(); ++q) {
+    std::array<int, 3> vv;
+    for (int j = 0; j < 3; ++j)
+      vv[j] = P.tris[q][j] >= 0 ? P.tris[q][j] : id[-1 - P.tris[q][j]];
+    mm_.add_triangle(vv, P.hosts[q][0], P.hosts[q][1]);
+  }
+  mm_.update_faces(s, old_faces, new_faces);
+  return true;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_cross_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_VERTEX_OPTIMIZER_SPLIT_H
