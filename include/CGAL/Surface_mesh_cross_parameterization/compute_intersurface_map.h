@@ -197,7 +197,7 @@ struct Mapping_parameters {
   std::size_t final_sweeps = 3;   // sweeps over the fully refined map (stops early if idle)
   double global_factor = 1.5;     // global sweep whenever the vertex count grew by this factor
   double batch_factor = 1.5;      // one mesh is refined until its count grows by this factor
-  bool optimize_neighbours = false; // after a split, also the neighbours of the new vertex
+  bool optimize_neighbours = true; // after a split, also the neighbours of the new vertex
 };
 
 template <class TriangleMesh, class GeomTraits>
