@@ -35,67 +35,7 @@ namespace SMCP = CGAL::Surface_mesh_cross_parameterization;
 namespace PMP = CGAL::Polygon_mesh_processing;
 typedef SMCP::Intersurface_map<Mesh> Map;
 
-static int failures = 0;
-#define CHECK(cond, what)                                                                          \
-  do {                                                                                             \
-    if (!(cond)) {                                                                                 \
-      ++failures;                                                                                  \
-      std::cerr << "FAILED: " << what << "  [" #cond "] at line " << __LINE__ << std::endl;        \
-    }                                                                                              \
-  } while (0)
-
-struct Lcg {
-  std::uint64_t s;
-  double next() {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    return double(s >> 11) / double(1ULL << 53);
-  }
-};
-
-Mesh icosphere(int subdivisions) {
-  const double t = (1. + std::sqrt(5.)) / 2.;
-  std::vector<Point> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                          {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                          {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                       {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  auto normalize = [](const Point& q) {
-    const double n = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
-    return Point(q.x() / n, q.y() / n, q.z() / n);
-  };
-  for (auto& q : p)
-    q = normalize(q);
-  for (int s = 0; s < subdivisions; ++s) {
-    std::map<std::pair<int, int>, int> mid;
-    auto midpoint = [&](int a, int b) {
-      const auto key = std::make_pair((std::min)(a, b), (std::max)(a, b));
-      auto it = mid.find(key);
-      if (it != mid.end())
-        return it->second;
-      p.push_back(normalize(CGAL::midpoint(p[a], p[b])));
-      mid[key] = int(p.size()) - 1;
-      return int(p.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> g;
-    for (const auto& t3 : f) {
-      const int a = midpoint(t3[0], t3[1]), b = midpoint(t3[1], t3[2]), c = midpoint(t3[2], t3[0]);
-      g.push_back({{t3[0], a, c}});
-      g.push_back({{t3[1], b, a}});
-      g.push_back({{t3[2], c, b}});
-      g.push_back({{a, b, c}});
-    }
-    f.swap(g);
-  }
-  Mesh m;
-  std::vector<Vertex> v;
-  for (const auto& q : p)
-    v.push_back(m.add_vertex(q));
-  for (const auto& t3 : f)
-    m.add_face(v[t3[0]], v[t3[1]], v[t3[2]]);
-  return m;
-}
+#include "smcp_test_support.h"
 
 Mesh transformed(const Mesh& in, double sx, double sy, double sz, double bump = 0) {
   Mesh m = in;
