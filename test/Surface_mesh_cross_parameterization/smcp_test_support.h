@@ -145,4 +145,75 @@ std::vector<std::pair<Vertex, Vertex>> extreme_landmarks(const Mesh& m1, const M
   return lm;
 }
 
+// removes the faces whose centroid direction is within `angle_deg` of one of `dirs` (caps)
+Mesh with_holes(const Mesh& in, const std::vector<std::array<double, 3>>& dirs, double angle_deg) {
+  Mesh m = in;
+  const double c = std::cos(angle_deg * CGAL_PI / 180.);
+  std::vector<Mesh::Face_index> doomed;
+  for (auto f : m.faces()) {
+    double x = 0, y = 0, z = 0;
+    for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      x += m.point(v).x();
+      y += m.point(v).y();
+      z += m.point(v).z();
+    }
+    const double n = std::sqrt(x * x + y * y + z * z);
+    for (const auto& d : dirs) {
+      const double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if ((x * d[0] + y * d[1] + z * d[2]) / (n * dn) > c) {
+        doomed.push_back(f);
+        break;
+      }
+    }
+  }
+  for (auto f : doomed)
+    CGAL::Euler::remove_face(m.halfedge(f), m);
+  m.collect_garbage();
+  return m;
+}
+
+// the vertex of m whose direction, after dividing the coordinates by s, is nearest to d
+Vertex direction_vertex(const Mesh& m, const std::array<double, 3>& d,
+                        const std::array<double, 3>& s, bool on_border = false) {
+  Vertex best;
+  double best_v = -1e300;
+  const double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  for (Vertex v : m.vertices()) {
+    if (on_border && !m.is_border(v))
+      continue;
+    const double x = m.point(v).x() / s[0], y = m.point(v).y() / s[1], z = m.point(v).z() / s[2];
+    const double val = (x * d[0] + y * d[1] + z * d[2]) / (dn * std::sqrt(x * x + y * y + z * z));
+    if (val > best_v) {
+      best_v = val;
+      best = v;
+    }
+  }
+  return best;
+}
+
+std::vector<std::pair<Vertex, Vertex>>
+direction_landmarks(const Mesh& a, const Mesh& b, const std::vector<std::array<double, 3>>& dirs,
+                    const std::array<double, 3>& sb, bool on_border = false) {
+  std::vector<std::pair<Vertex, Vertex>> lm;
+  for (const auto& d : dirs)
+    lm.emplace_back(direction_vertex(a, d, {{1, 1, 1}}, on_border),
+                    direction_vertex(b, d, sb, on_border));
+  return lm;
+}
+
+// a smooth non-affine deformation (keeps the connectivity)
+Mesh bent(const Mesh& in) {
+  Mesh m = in;
+  const CGAL::Bbox_3 bb = PMP::bbox(m);
+  const double sx = bb.xmax() - bb.xmin(), sy = bb.ymax() - bb.ymin(), sz = bb.zmax() - bb.zmin();
+  const double s = (std::max)(sx, (std::max)(sy, sz));
+  for (Vertex v : m.vertices()) {
+    const Point& q = m.point(v);
+    const double u = (q.x() - bb.xmin()) / s, w = (q.y() - bb.ymin()) / s;
+    m.point(v) = Point(1.3 * q.x() + 0.1 * s * std::sin(3 * w), 0.8 * q.y() + 0.05 * s * u * u,
+                       1.1 * q.z() + 0.15 * s * std::sin(2 * u + w));
+  }
+  return m;
+}
+
 #endif // SMCP_TEST_SUPPORT_H
