@@ -22,6 +22,7 @@
 /// Named parameters are in `CGAL::Surface_mesh_cross_parameterization::parameters`; errors
 /// are reported by `Cross_parameterization_error`.
 
+#include <CGAL/Surface_mesh_cross_parameterization/Certificate_report.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Consistent_partition.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Cross_parameterization_error.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Intersurface_map.h>

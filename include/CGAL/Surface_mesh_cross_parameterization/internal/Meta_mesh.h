@@ -5,6 +5,7 @@
 #ifndef CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_META_MESH_H
 #define CGAL_SURFACE_MESH_CROSS_PARAMETERIZATION_INTERNAL_META_MESH_H
 
+#include <CGAL/Surface_mesh_cross_parameterization/Certificate_report.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Cross_parameterization_error.h>
 #include <CGAL/Surface_mesh_cross_parameterization/internal/Stretch_metric.h>
 
@@ -26,43 +27,6 @@
 
 namespace CGAL {
 namespace Surface_mesh_cross_parameterization {
-
-/// \ingroup PkgSurfaceMeshCrossParameterizationRef
-/// What a vertex of the meta-mesh is.
-enum class Meta_vertex_kind {
-  MESH_1_VERTEX,  ///< a vertex of M1 (lying inside a face or on an edge of M2)
-  MESH_2_VERTEX,  ///< a vertex of M2 (lying inside a face or on an edge of M1)
-  COINCIDENT,     ///< a vertex of both meshes (e.g. a landmark, or any vertex of a trivial map)
-  CROSSING,       ///< the crossing of an edge of M1 with an edge of M2
-  KINK,           ///< a break point of the image of an edge of one mesh inside a face of the other
-  STEINER         ///< an auxiliary point inside a face of each mesh (triangulation of a piece)
-};
-
-/// \ingroup PkgSurfaceMeshCrossParameterizationRef
-/// The result of the bijectivity certificate of an intersurface map (counts of checked and
-/// failed items). `is_valid()` holds iff the piecewise-linear map is a bijection: every meta
-/// triangle strictly positive in its host face on both meshes, the meta-mesh closed and
-/// manifold, one turn around every meta vertex on both meshes, and the covered areas equal to
-/// the areas of the host faces (hence of the meshes).
-struct Certificate_report {
-  std::size_t meta_vertices = 0, meta_triangles = 0, meta_edges = 0;
-  std::size_t flipped_triangles[2] = {0, 0};     ///< not strictly positive in the host face
-  std::size_t outside_host[2] = {0, 0};          ///< a vertex not in the closure of the host face
-  std::size_t non_manifold_edges = 0;            ///< edge not shared by exactly two triangles
-  std::size_t bad_vertex_links = 0;              ///< vertex link not a single cycle
-  std::size_t bad_angle_sums[2] = {0, 0};        ///< angle sum != cone angle (not one turn)
-  std::size_t missing_mesh_vertices[2] = {0, 0}; ///< mesh vertices not exactly one meta vertex
-  std::size_t bad_host_faces[2] = {0, 0};        ///< covered area of a host face != its area
-  double area_relative_error[2] = {0, 0};        ///< |sum of meta areas - mesh area| / mesh area
-  bool is_valid() const {
-    return meta_triangles > 0 && flipped_triangles[0] == 0 && flipped_triangles[1] == 0 &&
-           outside_host[0] == 0 && outside_host[1] == 0 && non_manifold_edges == 0 &&
-           bad_vertex_links == 0 && bad_angle_sums[0] == 0 && bad_angle_sums[1] == 0 &&
-           missing_mesh_vertices[0] == 0 && missing_mesh_vertices[1] == 0 &&
-           bad_host_faces[0] == 0 && bad_host_faces[1] == 0 && area_relative_error[0] < 1e-9 &&
-           area_relative_error[1] < 1e-9;
-  }
-};
 
 namespace internal {
 
