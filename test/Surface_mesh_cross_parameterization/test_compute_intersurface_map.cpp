@@ -89,8 +89,11 @@ void run_pair(const std::string& name, const Mesh& m1, const Mesh& m2,
 
   // certificate, metrics
   CHECK(map.certify().is_valid(), name << ": certificate");
-  CHECK(st.splits[0] + m2.number_of_vertices() + st.splits[1] + m1.number_of_vertices() > 0,
-        name << ": statistics");
+  // every non-landmark vertex of each refined copy came back by exactly one split
+  for (std::size_t i = 0; i < 2; ++i)
+    CHECK(st.splits[i] + map.landmarks().size() == map.refined_mesh(i).number_of_vertices() &&
+              st.splits[i] == st.simplification[i].collapses,
+          name << ": splits of mesh " << i + 1);
   CHECK(st.stretch_efficiency > 0 && st.stretch_efficiency <= 1 + 1e-12,
         name << ": efficiency in (0, 1]");
   CHECK(st.dirichlet_energy >= 4 - 1e-9, name << ": Dirichlet energy >= 4");

@@ -286,13 +286,10 @@ struct Intersurface_map_builder {
     // the trivial map between the base meshes (identical connectivity by construction)
     map.initialize_identical_connectivity();
     st.base_stretch_efficiency = map.stretch_efficiency();
-    auto fix_landmarks = [&] {
+    if (p.keep_landmarks) // otherwise they move freely after the base map (Section 3.4.2)
       for (int s = 0; s < 2; ++s)
         for (std::size_t k = 0; k < L; ++k)
-          map.set_fixed(s, vertex_descriptor(static_cast<typename vertex_descriptor::size_type>(k)),
-                        p.keep_landmarks);
-    };
-    fix_landmarks();
+          map.set_fixed(s, vertex_descriptor(static_cast<typename vertex_descriptor::size_type>(k)));
 
     const auto t_refine = Clock::now();
     call_map_start(visitor, Mapping_phase::REFINEMENT, 0);

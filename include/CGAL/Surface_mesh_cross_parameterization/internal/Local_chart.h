@@ -37,6 +37,21 @@ inline CGAL::Orientation orient2(const Pt& a, const Pt& b, const Pt& c) {
                                      EK::Point_2(c.x, c.y));
 }
 
+/// sorts the items (with chart point `c` and a scratch angle `ang`) of a convex cell by angle
+/// around their centroid, and returns the centroid
+template <class Item>
+Pt sort_around_centroid(std::vector<Item>& items) {
+  Pt m{0, 0};
+  for (const Item& x : items) {
+    m.x += x.c.x / items.size();
+    m.y += x.c.y / items.size();
+  }
+  for (Item& x : items)
+    x.ang = std::atan2(x.c.y - m.y, x.c.x - m.x);
+  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.ang < b.ang; });
+  return m;
+}
+
 // The local 2D chart of Section 3.4.1 for a vertex v of the moving mesh A = M[s]; B = M[1-s]
 // is the other mesh. The 1-ring of v is unfolded (radii = lengths of the images on B of the
 // edges (v, w_i), angles from the law of cosines on the image path lengths, scaled to 2 pi);

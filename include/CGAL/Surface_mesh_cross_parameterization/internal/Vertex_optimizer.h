@@ -582,15 +582,7 @@ private:
           }
         if (items.size() < 3)
           continue;
-        Pt m{0, 0};
-        for (const Item& x : items) {
-          m.x += x.c.x / items.size();
-          m.y += x.c.y / items.size();
-        }
-        for (Item& x : items)
-          x.ang = std::atan2(x.c.y - m.y, x.c.x - m.x);
-        std::sort(items.begin(), items.end(),
-                  [](const Item& a, const Item& b) { return a.ang < b.ang; });
+        const Pt m = sort_around_centroid(items);
         const std::size_t n = items.size();
         // positive on both meshes (exact), and no edge shorter than 1e-7 times the chart size
         // at a vertex placed by this operation (keeps the meta-mesh free of slivers whose

@@ -522,15 +522,7 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       }
       if (items.size() < 3)
         continue;
-      Pt m{0, 0};
-      for (const Item& x : items) {
-        m.x += x.c.x / items.size();
-        m.y += x.c.y / items.size();
-      }
-      for (Item& x : items)
-        x.ang = std::atan2(x.c.y - m.y, x.c.x - m.x);
-      std::sort(items.begin(), items.end(),
-                [](const Item& a, const Item& b) { return a.ang < b.ang; });
+      const Pt m = sort_around_centroid(items);
       const std::size_t n = items.size();
       auto positive = [&](const Item& a, const Item& b, const Item& c) {
         return MM::positive(a.b[0], b.b[0], c.b[0]) && MM::positive(a.b[1], b.b[1], c.b[1]);
