@@ -18,7 +18,7 @@ if(NOT TARGET CGAL::Surface_mesh_cross_parameterization)
   target_link_libraries(Surface_mesh_cross_parameterization INTERFACE CGAL::CGAL)
 endif()
 
-# cross_parameterize MESH1 MESH2 OUTPUT_PREFIX [options]; tested by
-# test/Surface_mesh_cross_parameterization/test_cross_parameterize_tool.cmake.
-add_executable(cross_parameterize cross_parameterize.cpp)
-target_link_libraries(cross_parameterize PRIVATE CGAL::Surface_mesh_cross_parameterization)
+# map_meshes M1 M2 --out PREFIX [options]; tested by
+# test/Surface_mesh_cross_parameterization/test_map_meshes_tool.cmake.
+add_executable(map_meshes map_meshes.cpp)
+target_link_libraries(map_meshes PRIVATE CGAL::Surface_mesh_cross_parameterization)

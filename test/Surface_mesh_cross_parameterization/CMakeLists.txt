@@ -32,14 +32,14 @@ set_tests_properties(test_compute_intersurface_map PROPERTIES
   TIMEOUT ${SMCP_TEST_TIMEOUT})
 
 # the command-line tool
-if(TARGET cross_parameterize)
-  add_test(NAME test_cross_parameterize_tool
+if(TARGET map_meshes)
+  add_test(NAME test_map_meshes_tool
            COMMAND ${CMAKE_COMMAND}
-             -DTOOL=$<TARGET_FILE:cross_parameterize>
+             -DTOOL=$<TARGET_FILE:map_meshes>
              -DDATA_DIR=${SMCP_MESH_DIR}
-             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross_parameterize_tool
-             -P ${CMAKE_CURRENT_SOURCE_DIR}/test_cross_parameterize_tool.cmake)
-  set_tests_properties(test_cross_parameterize_tool PROPERTIES
+             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/map_meshes_tool
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/test_map_meshes_tool.cmake)
+  set_tests_properties(test_map_meshes_tool PROPERTIES
     LABELS "Surface_mesh_cross_parameterization;tool"
     TIMEOUT ${SMCP_TEST_TIMEOUT})
 endif()

@@ -2,20 +2,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_meshing team
 //
-// cross_parameterize MESH1 MESH2 OUTPUT_PREFIX [options]: builds a bijective inter-surface map
-// between two closed genus-0 triangle meshes with CGAL::Surface_mesh_cross_parameterization::
-// compute_intersurface_map() and writes the meta-mesh embedded on both meshes and, on request,
-// the frames of the morph between them.
+// map_meshes M1 M2 --out PREFIX [options]: builds a continuous, bijective, piecewise-linear
+// inter-surface map between two triangle meshes of the same topology with
+// CGAL::Surface_mesh_cross_parameterization::compute_intersurface_map() and writes the meta-mesh
+// embedded on both meshes (PREFIX_meta_on_1.off, PREFIX_meta_on_2.off: same vertex order, same
+// faces) and the halfway morph PREFIX_morph_050.off.
 //
-// Landmarks: --landmarks FILE (lines "i j": vertex i of MESH1 corresponds to vertex j of MESH2,
+// Landmarks: --landmarks FILE (lines "i j": vertex i of M1 corresponds to vertex j of M2,
 // 0-based, '#' starts a comment) and/or --extremes N (the extreme vertices of both meshes
 // along N fixed directions, for meshes in a common pose); missing ones are added automatically.
-// Progress goes to standard error, one line of key=value statistics to standard output. Any
-// error gives one line "cross_parameterize: error: ..." and a non-zero exit code; outputs are
-// written to temporary files renamed only when everything succeeded.
+// All input checks (readable, manifold, triangle, connected, same genus and number of boundary
+// loops, landmark indices in range and not repeated) run before any long work. Progress goes to
+// standard error, one line of key=value statistics to standard output. Any error gives one line
+// "map_meshes: error: ..." and a non-zero exit code; outputs are written to temporary files
+// renamed only when everything succeeded.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -27,6 +30,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -51,25 +55,36 @@ struct Tool_error {
 };
 
 void usage(std::ostream& os) {
-  os << "usage: cross_parameterize MESH1 MESH2 OUTPUT_PREFIX [options]\n\n"
-        "Builds a continuous bijective piecewise-linear map between two closed genus-0 triangle\n"
-        "meshes (consistent partitioning, constrained simplification, coarse-to-fine symmetric\n"
-        "stretch optimization) and writes OUTPUT_PREFIX_on1.off and OUTPUT_PREFIX_on2.off, the\n"
-        "meta-mesh embedded on each mesh (same connectivity: vertex k of one maps to vertex k of\n"
-        "the other). Ends with one line of statistics:\n"
-        "  landmarks= automatic_landmarks= meta_vertices= meta_triangles= stretch_efficiency=\n"
-        "  dirichlet_energy= base_stretch_efficiency= splits= accepted_moves= certificate=\n"
+  os << "usage: map_meshes M1 M2 --out PREFIX [options]\n\n"
+        "Builds a continuous bijective piecewise-linear map between two triangle meshes of the\n"
+        "same topology (consistent partitioning, constrained simplification, coarse-to-fine\n"
+        "symmetric stretch optimization) and writes PREFIX_meta_on_1.off and\n"
+        "PREFIX_meta_on_2.off, the meta-mesh embedded on each mesh (same vertex order, same\n"
+        "faces: vertex k of one maps to vertex k of the other), and PREFIX_morph_050.off, the\n"
+        "halfway morph. Ends with one line of statistics:\n"
+        "  meta_vertices= meta_faces= time_s= stretch_efficiency= dirichlet= added_landmarks=\n"
+        "  landmarks= base_stretch_efficiency= splits= accepted_moves= certificate=\n"
         "  time_partition_s= time_simplification_s= time_refinement_s=\n"
-        "  time_final_optimization_s= time_certification_s= time_total_s=\n\n"
+        "  time_final_optimization_s= time_certification_s=\n\n"
         "options:\n"
-        "  --landmarks FILE  corresponding vertices, one pair \"i j\" per line (0-based)\n"
+        "  --out PREFIX      output prefix (required)\n"
+        "  --landmarks FILE  corresponding vertices, one pair \"i j\" per line (0-based vertex\n"
+        "                    indices of M1 and M2; '#' starts a comment)\n"
         "  --extremes N      add the extreme vertices along N (<= 14) fixed directions\n"
-        "                    (meshes in a common pose); default 6 if no --landmarks\n"
+        "                    (meshes in a common pose); default 6 without --landmarks\n"
         "  --keep-landmarks  keep the landmarks fixed during the whole optimization\n"
+        "                    (default: they only initialize the map)\n"
         "  --iterations N    final optimization sweeps (default 3)\n"
-        "  --frames K        also write K morph frames OUTPUT_PREFIX_morph_<k>.off (K >= 2)\n"
+        "  --frames K        write K morph frames PREFIX_morph_<100t>.off at t = k/(K-1)\n"
+        "                    (2 <= K <= 101) instead of the halfway one only\n"
         "  -h, --help        this text\n";
 }
+
+// the topology the map needs: one connected manifold triangle mesh; genus and boundary loops
+struct Topology {
+  int genus = 0;
+  int boundary_loops = 0;
+};
 
 Mesh read_mesh(const std::string& path) {
   Mesh m;
@@ -78,11 +93,47 @@ Mesh read_mesh(const std::string& path) {
     if (!probe)
       throw Tool_error{"cannot open '" + path + "'", 1};
   }
-  if (!PMP::IO::read_polygon_mesh(path, m) || m.is_empty())
-    throw Tool_error{"cannot read a polygon mesh from '" + path + "'", 1};
+  // the strict reader: a polygon soup is not repaired (repair would renumber the vertices the
+  // landmark file refers to), so non-manifold or inconsistently oriented input is refused here
+  if (!CGAL::IO::read_polygon_mesh(path, m) || m.is_empty())
+    throw Tool_error{"cannot read '" + path +
+                         "' as a manifold, consistently oriented polygon mesh",
+                     1};
   if (!CGAL::is_triangle_mesh(m))
     throw Tool_error{"'" + path + "' is not a triangle mesh", 1};
+  if (!CGAL::is_valid_polygon_mesh(m))
+    throw Tool_error{"'" + path + "' is not a valid manifold mesh", 1};
+  for (Vertex v : m.vertices()) {
+    const auto& p = m.point(v);
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      throw Tool_error{"'" + path + "' has non-finite coordinates", 1};
+  }
   return m;
+}
+
+Topology topology(Mesh& m, const std::string& path) {
+  auto fcc = m.add_property_map<Mesh::Face_index, std::size_t>("f:map_meshes_cc").first;
+  const std::size_t components = PMP::connected_components(m, fcc);
+  m.remove_property_map(fcc);
+  if (components != 1)
+    throw Tool_error{"'" + path + "' has " + std::to_string(components) +
+                         " connected components (a map needs one)",
+                     1};
+  for (Vertex v : m.vertices())
+    if (m.is_isolated(v))
+      throw Tool_error{"'" + path + "' has isolated vertices", 1};
+  Topology t;
+  std::set<Mesh::Halfedge_index> seen;
+  for (Mesh::Halfedge_index h : m.halfedges())
+    if (m.is_border(h) && !seen.count(h)) {
+      ++t.boundary_loops;
+      for (Mesh::Halfedge_index g : CGAL::halfedges_around_face(h, m))
+        seen.insert(g);
+    }
+  const long chi = long(m.number_of_vertices()) - long(m.number_of_edges()) +
+                   long(m.number_of_faces());
+  t.genus = int((2 - chi - t.boundary_loops) / 2);
+  return t;
 }
 
 // the vertex of m extreme in direction d once m's bounding box is mapped to [-1, 1]^3
@@ -134,17 +185,17 @@ struct Progress {
   void start_phase(SMCP::Mapping_phase p) {
     static const char* names[] = {"partitioning", "simplifying", "refining and optimizing",
                                   "final optimization", "certifying"};
-    std::cerr << "cross_parameterize: " << names[int(p)] << "..." << std::endl;
+    std::cerr << "map_meshes: " << names[int(p)] << "..." << std::endl;
   }
   void end_phase(SMCP::Mapping_phase, double s) {
-    std::cerr << "cross_parameterize:   done in " << std::fixed << std::setprecision(2) << s
+    std::cerr << "map_meshes:   done in " << std::fixed << std::setprecision(2) << s
               << " s" << std::defaultfloat << std::endl;
   }
   void refinement_progress(std::size_t done, std::size_t total) {
     const auto now = std::chrono::steady_clock::now();
     if (done == total || std::chrono::duration<double>(now - last).count() > 1.0) {
       last = now;
-      std::cerr << "cross_parameterize:   " << done << " / " << total << " vertex splits"
+      std::cerr << "map_meshes:   " << done << " / " << total << " vertex splits"
                 << std::endl;
     }
   }
@@ -152,7 +203,7 @@ struct Progress {
 
 int run(int argc, char** argv) {
   std::vector<std::string> pos;
-  std::string landmark_file;
+  std::string landmark_file, prefix;
   int extremes = -1, iterations = 3, frames = 0;
   bool keep = false;
   for (int i = 1; i < argc; ++i) {
@@ -175,6 +226,10 @@ int run(int argc, char** argv) {
     if (a == "-h" || a == "--help") {
       usage(std::cout);
       return 0;
+    } else if (a == "--out") {
+      prefix = value(a);
+      if (prefix.empty())
+        throw Tool_error{"--out needs a non-empty prefix", 2};
     } else if (a == "--landmarks")
       landmark_file = value(a);
     else if (a == "--extremes")
@@ -183,19 +238,27 @@ int run(int argc, char** argv) {
       keep = true;
     else if (a == "--iterations")
       iterations = integer(a, 0, 1000);
-    else if (a == "--frames") {
-      frames = integer(a, 0, 10000);
-      if (frames == 1)
-        throw Tool_error{"--frames must be 0 or at least 2", 2};
-    } else if (!a.empty() && a[0] == '-')
+    else if (a == "--frames")
+      frames = integer(a, 2, 101);
+    else if (!a.empty() && a[0] == '-')
       throw Tool_error{"unknown option '" + a + "' (see --help)", 2};
     else
       pos.push_back(a);
   }
-  if (pos.size() != 3)
-    throw Tool_error{"expected MESH1 MESH2 OUTPUT_PREFIX (see --help)", 2};
+  if (pos.size() != 2)
+    throw Tool_error{"expected two meshes M1 M2 (see --help)", 2};
+  if (prefix.empty())
+    throw Tool_error{"--out PREFIX is required (see --help)", 2};
 
-  const Mesh m1 = read_mesh(pos[0]), m2 = read_mesh(pos[1]);
+  // every check before the long work
+  Mesh m1 = read_mesh(pos[0]), m2 = read_mesh(pos[1]);
+  const Topology t1 = topology(m1, pos[0]), t2 = topology(m2, pos[1]);
+  if (t1.genus != t2.genus || t1.boundary_loops != t2.boundary_loops)
+    throw Tool_error{"the meshes have different topology (genus " + std::to_string(t1.genus) +
+                         " with " + std::to_string(t1.boundary_loops) +
+                         " boundary loops vs genus " + std::to_string(t2.genus) + " with " +
+                         std::to_string(t2.boundary_loops) + ")",
+                     1};
   std::vector<std::pair<Vertex, Vertex>> landmarks;
   std::set<Vertex> used1, used2;
   if (!landmark_file.empty()) {
@@ -212,21 +275,25 @@ int run(int argc, char** argv) {
       std::istringstream ls(line);
       long i, j;
       std::string rest;
+      const std::string where = landmark_file + ":" + std::to_string(line_no) + ": ";
       if (!(ls >> i)) {
         if (line.find_first_not_of(" \t\r") == std::string::npos)
           continue;
-        throw Tool_error{landmark_file + ":" + std::to_string(line_no) + ": expected \"i j\"", 1};
+        throw Tool_error{where + "expected \"i j\"", 1};
       }
       if (!(ls >> j) || (ls >> rest))
-        throw Tool_error{landmark_file + ":" + std::to_string(line_no) + ": expected \"i j\"", 1};
+        throw Tool_error{where + "expected \"i j\"", 1};
       if (i < 0 || j < 0 || std::size_t(i) >= m1.number_of_vertices() ||
           std::size_t(j) >= m2.number_of_vertices())
-        throw Tool_error{landmark_file + ":" + std::to_string(line_no) +
-                             ": vertex index out of range",
+        throw Tool_error{where + "vertex index out of range", 1};
+      const Vertex a{Mesh::size_type(i)}, b{Mesh::size_type(j)};
+      if (used1.count(a) || used2.count(b))
+        throw Tool_error{where + "vertex " + std::to_string(used1.count(a) ? i : j) + " of M" +
+                             (used1.count(a) ? "1" : "2") + " is already a landmark",
                          1};
-      landmarks.emplace_back(Vertex(Mesh::size_type(i)), Vertex(Mesh::size_type(j)));
-      used1.insert(landmarks.back().first);
-      used2.insert(landmarks.back().second);
+      landmarks.emplace_back(a, b);
+      used1.insert(a);
+      used2.insert(b);
     }
   }
   if (extremes < 0)
@@ -249,39 +316,47 @@ int run(int argc, char** argv) {
                                                  CGAL::parameters::number_of_iterations(
                                                      iterations))));
   const SMCP::Mapping_statistics& st = map.statistics();
+  const bool certified = map.certify().is_valid();
+  if (!certified)
+    throw Tool_error{"the bijectivity certificate of the map failed", 1};
 
   Outputs out;
   Mesh on1, on2;
   map.export_meta_mesh(on1, on2);
-  out.write(on1, pos[2] + "_on1.off");
-  out.write(on2, pos[2] + "_on2.off");
-  if (frames >= 2) {
-    SMCP::Morph<Mesh> morph(map);
-    for (int k = 0; k < frames; ++k) {
-      Mesh f;
-      morph.frame(double(k) / double(frames - 1), f);
-      out.write(f, pos[2] + "_morph_" + std::to_string(k) + ".off");
-    }
+  out.write(on1, prefix + "_meta_on_1.off");
+  out.write(on2, prefix + "_meta_on_2.off");
+  SMCP::Morph<Mesh> morph(map);
+  std::vector<int> percents;
+  if (frames >= 2)
+    for (int k = 0; k < frames; ++k)
+      percents.push_back(int(std::lround(100.0 * k / (frames - 1))));
+  else
+    percents.push_back(50);
+  for (int pc : percents) {
+    Mesh f;
+    morph.frame(pc / 100.0, f);
+    std::ostringstream name;
+    name << prefix << "_morph_" << std::setw(3) << std::setfill('0') << pc << ".off";
+    out.write(f, name.str());
   }
   out.commit();
-  std::cerr << "cross_parameterize: wrote " << pos[2] << "_on1.off, " << pos[2] << "_on2.off"
-            << (frames >= 2 ? " and " + std::to_string(frames) + " morph frames" : "")
-            << std::endl;
+  std::cerr << "map_meshes: wrote " << prefix << "_meta_on_1.off, " << prefix
+            << "_meta_on_2.off and " << percents.size() << " morph frame(s)" << std::endl;
 
-  std::cout << std::setprecision(6) << "landmarks=" << map.landmarks().size()
-            << " automatic_landmarks=" << map.automatic_landmarks().size()
-            << " meta_vertices=" << st.meta_vertices << " meta_triangles=" << st.meta_triangles
+  std::cout << std::setprecision(6) << "meta_vertices=" << st.meta_vertices
+            << " meta_faces=" << st.meta_triangles << " time_s=" << st.time_total
             << " stretch_efficiency=" << st.stretch_efficiency
-            << " dirichlet_energy=" << st.dirichlet_energy
+            << " dirichlet=" << st.dirichlet_energy
+            << " added_landmarks=" << map.automatic_landmarks().size()
+            << " landmarks=" << map.landmarks().size()
             << " base_stretch_efficiency=" << st.base_stretch_efficiency
             << " splits=" << st.splits[0] + st.splits[1] << " accepted_moves=" << st.accepted_moves
-            << " certificate=" << (map.certify().is_valid() ? "ok" : "FAILED")
+            << " certificate=" << (certified ? "ok" : "FAILED")
             << " time_partition_s=" << st.time_partition
             << " time_simplification_s=" << st.time_simplification
             << " time_refinement_s=" << st.time_refinement
             << " time_final_optimization_s=" << st.time_final_optimization
-            << " time_certification_s=" << st.time_certification
-            << " time_total_s=" << st.time_total << std::endl;
+            << " time_certification_s=" << st.time_certification << std::endl;
   return 0;
 }
 
@@ -291,16 +366,16 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const Tool_error& e) {
-    std::cerr << "cross_parameterize: error: " << e.message << std::endl;
+    std::cerr << "map_meshes: error: " << e.message << std::endl;
     return e.code;
   } catch (const SMCP::Cross_parameterization_error& e) {
-    std::cerr << "cross_parameterize: error: " << e.what() << std::endl;
+    std::cerr << "map_meshes: error: " << e.what() << std::endl;
     return 1;
   } catch (const std::bad_alloc&) {
-    std::cerr << "cross_parameterize: error: out of memory" << std::endl;
+    std::cerr << "map_meshes: error: out of memory" << std::endl;
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "cross_parameterize: error: " << e.what() << std::endl;
+    std::cerr << "map_meshes: error: " << e.what() << std::endl;
     return 1;
   }
 }
