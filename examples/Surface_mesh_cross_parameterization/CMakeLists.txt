@@ -22,3 +22,8 @@ endif()
 # test/Surface_mesh_cross_parameterization/test_map_meshes_tool.cmake.
 add_executable(map_meshes map_meshes.cpp)
 target_link_libraries(map_meshes PRIVATE CGAL::Surface_mesh_cross_parameterization)
+
+# geometry_image MESH --out PREFIX [options] (octahedral parameterization); tested by
+# test/Surface_mesh_cross_parameterization/test_geometry_image_tool.cmake.
+add_executable(geometry_image geometry_image.cpp)
+target_link_libraries(geometry_image PRIVATE CGAL::Surface_mesh_cross_parameterization)

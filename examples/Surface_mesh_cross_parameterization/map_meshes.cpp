@@ -17,42 +17,11 @@
 // "map_meshes: error: ..." and a non-zero exit code; outputs are written to temporary files
 // renamed only when everything succeeded.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/connected_components.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
-#include <CGAL/boost/graph/helpers.h>
+#include "smcp_tool_support.h"
 
-#include <CGAL/Surface_mesh_cross_parameterization/compute_intersurface_map.h>
-#include <CGAL/Surface_mesh_cross_parameterization/morph.h>
-#include <CGAL/surface_mesh_cross_parameterization.h>
-
-#include <array>
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <set>
-#include <sstream>
-#include <string>
-#include <vector>
-
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-typedef Mesh::Vertex_index Vertex;
-namespace SMCP = CGAL::Surface_mesh_cross_parameterization;
-namespace PMP = CGAL::Polygon_mesh_processing;
+using namespace smcp_tool;
 
 namespace {
-
-struct Tool_error {
-  std::string message;
-  int code;
-};
 
 void usage(std::ostream& os) {
   os << "usage: map_meshes M1 M2 --out PREFIX [options]\n\n"
@@ -81,126 +50,6 @@ void usage(std::ostream& os) {
 }
 
 // the topology the map needs: one connected manifold triangle mesh; genus and boundary loops
-struct Topology {
-  int genus = 0;
-  int boundary_loops = 0;
-};
-
-Mesh read_mesh(const std::string& path) {
-  Mesh m;
-  {
-    std::ifstream probe(path);
-    if (!probe)
-      throw Tool_error{"cannot open '" + path + "'", 1};
-  }
-  // the strict reader: a polygon soup is not repaired (repair would renumber the vertices the
-  // landmark file refers to), so non-manifold or inconsistently oriented input is refused here
-  if (!CGAL::IO::read_polygon_mesh(path, m) || m.is_empty())
-    throw Tool_error{"cannot read '" + path +
-                         "' as a manifold, consistently oriented polygon mesh",
-                     1};
-  if (!CGAL::is_triangle_mesh(m))
-    throw Tool_error{"'" + path + "' is not a triangle mesh", 1};
-  if (!CGAL::is_valid_polygon_mesh(m))
-    throw Tool_error{"'" + path + "' is not a valid manifold mesh", 1};
-  for (Vertex v : m.vertices()) {
-    const auto& p = m.point(v);
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-      throw Tool_error{"'" + path + "' has non-finite coordinates", 1};
-  }
-  return m;
-}
-
-Topology topology(Mesh& m, const std::string& path) {
-  auto fcc = m.add_property_map<Mesh::Face_index, std::size_t>("f:map_meshes_cc").first;
-  const std::size_t components = PMP::connected_components(m, fcc);
-  m.remove_property_map(fcc);
-  if (components != 1)
-    throw Tool_error{"'" + path + "' has " + std::to_string(components) +
-                         " connected components (a map needs one)",
-                     1};
-  for (Vertex v : m.vertices())
-    if (m.is_isolated(v))
-      throw Tool_error{"'" + path + "' has isolated vertices", 1};
-  Topology t;
-  std::set<Mesh::Halfedge_index> seen;
-  for (Mesh::Halfedge_index h : m.halfedges())
-    if (m.is_border(h) && !seen.count(h)) {
-      ++t.boundary_loops;
-      for (Mesh::Halfedge_index g : CGAL::halfedges_around_face(h, m))
-        seen.insert(g);
-    }
-  const long chi = long(m.number_of_vertices()) - long(m.number_of_edges()) +
-                   long(m.number_of_faces());
-  t.genus = int((2 - chi - t.boundary_loops) / 2);
-  return t;
-}
-
-// the vertex of m extreme in direction d once m's bounding box is mapped to [-1, 1]^3
-Vertex extreme_vertex(const Mesh& m, const std::array<double, 3>& d, const std::set<Vertex>& used) {
-  const CGAL::Bbox_3 b = PMP::bbox(m);
-  auto unit = [](double x, double lo, double hi) { return hi > lo ? 2 * (x - lo) / (hi - lo) - 1 : 0.; };
-  Vertex best;
-  double best_s = -1e300;
-  for (Vertex v : m.vertices()) {
-    if (used.count(v))
-      continue;
-    const auto& p = m.point(v);
-    const double s = unit(p.x(), b.xmin(), b.xmax()) * d[0] + unit(p.y(), b.ymin(), b.ymax()) * d[1] +
-                     unit(p.z(), b.zmin(), b.zmax()) * d[2];
-    if (s > best_s) {
-      best_s = s;
-      best = v;
-    }
-  }
-  return best;
-}
-
-// all outputs are written to temporaries, renamed together on success
-struct Outputs {
-  std::vector<std::pair<std::string, std::string>> files; // (temporary, final)
-  ~Outputs() {
-    if (!committed)
-      for (auto& f : files)
-        std::remove(f.first.c_str());
-  }
-  void write(const Mesh& m, const std::string& path) {
-    const std::string tmp = path + ".tmp";
-    files.emplace_back(tmp, path);
-    std::ofstream os(tmp);
-    if (!os || !CGAL::IO::write_OFF(os, m, CGAL::parameters::stream_precision(17)) || !os.good())
-      throw Tool_error{"cannot write '" + path + "'", 1};
-  }
-  void commit() {
-    for (auto& f : files)
-      if (std::rename(f.first.c_str(), f.second.c_str()) != 0)
-        throw Tool_error{"cannot rename the temporary output to '" + f.second + "'", 1};
-    committed = true;
-  }
-  bool committed = false;
-};
-
-struct Progress {
-  std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
-  void start_phase(SMCP::Mapping_phase p) {
-    static const char* names[] = {"partitioning", "simplifying", "refining and optimizing",
-                                  "final optimization", "certifying"};
-    std::cerr << "map_meshes: " << names[int(p)] << "..." << std::endl;
-  }
-  void end_phase(SMCP::Mapping_phase, double s) {
-    std::cerr << "map_meshes:   done in " << std::fixed << std::setprecision(2) << s
-              << " s" << std::defaultfloat << std::endl;
-  }
-  void refinement_progress(std::size_t done, std::size_t total) {
-    const auto now = std::chrono::steady_clock::now();
-    if (done == total || std::chrono::duration<double>(now - last).count() > 1.0) {
-      last = now;
-      std::cerr << "map_meshes:   " << done << " / " << total << " vertex splits"
-                << std::endl;
-    }
-  }
-};
-
 int run(int argc, char** argv) {
   std::vector<std::string> pos;
   std::string landmark_file, prefix;
@@ -308,7 +157,7 @@ int run(int argc, char** argv) {
     landmarks.emplace_back(a, b);
   }
 
-  Progress progress;
+  Progress progress("map_meshes");
   const auto map = SMCP::compute_intersurface_map(
       m1, m2, landmarks,
       SMCP::parameters::keep_landmarks(keep, SMCP::parameters::visitor(
@@ -359,23 +208,8 @@ int run(int argc, char** argv) {
             << " time_certification_s=" << st.time_certification << std::endl;
   return 0;
 }
-
 } // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const Tool_error& e) {
-    std::cerr << "map_meshes: error: " << e.message << std::endl;
-    return e.code;
-  } catch (const SMCP::Cross_parameterization_error& e) {
-    std::cerr << "map_meshes: error: " << e.what() << std::endl;
-    return 1;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "map_meshes: error: out of memory" << std::endl;
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "map_meshes: error: " << e.what() << std::endl;
-    return 1;
-  }
+  return main_wrapper("map_meshes", [&] { return run(argc, argv); });
 }

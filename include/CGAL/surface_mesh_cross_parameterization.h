@@ -26,6 +26,7 @@
 #include <CGAL/Surface_mesh_cross_parameterization/Consistent_partition.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Cross_parameterization_error.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Intersurface_map.h>
+#include <CGAL/Surface_mesh_cross_parameterization/Octahedral_parameterization.h>
 #include <CGAL/Surface_mesh_cross_parameterization/Progressive_mesh.h>
 #include <CGAL/Surface_mesh_cross_parameterization/compute_intersurface_map.h>
 #include <CGAL/Surface_mesh_cross_parameterization/morph.h>

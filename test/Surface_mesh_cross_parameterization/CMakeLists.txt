@@ -50,3 +50,22 @@ add_test(NAME test_intersurface_map COMMAND test_intersurface_map ${SMCP_MESH_DI
 set_tests_properties(test_intersurface_map PROPERTIES
   LABELS "Surface_mesh_cross_parameterization;unit"
   TIMEOUT ${SMCP_TEST_TIMEOUT})
+
+# lead: the octahedral parameterization and its geometry image (Section 3.5.3)
+add_executable(test_octahedral_parameterization test_octahedral_parameterization.cpp)
+target_link_libraries(test_octahedral_parameterization PRIVATE CGAL::Surface_mesh_cross_parameterization)
+add_test(NAME test_octahedral_parameterization COMMAND test_octahedral_parameterization ${SMCP_MESH_DIR})
+set_tests_properties(test_octahedral_parameterization PROPERTIES
+  LABELS "Surface_mesh_cross_parameterization;unit"
+  TIMEOUT ${SMCP_TEST_TIMEOUT})
+if(TARGET geometry_image)
+  add_test(NAME test_geometry_image_tool
+           COMMAND ${CMAKE_COMMAND}
+             -DTOOL=$<TARGET_FILE:geometry_image>
+             -DDATA_DIR=${SMCP_MESH_DIR}
+             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/geometry_image_tool
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/test_geometry_image_tool.cmake)
+  set_tests_properties(test_geometry_image_tool PROPERTIES
+    LABELS "Surface_mesh_cross_parameterization;tool"
+    TIMEOUT ${SMCP_TEST_TIMEOUT})
+endif()
