@@ -97,6 +97,16 @@ if(AFM_BUILD_BENCHMARKS)
   endif()
 endif()
 
+option(SMCP_BUILD_BENCHMARKS "Build the programs in benchmark/Surface_mesh_cross_parameterization" OFF)
+if(SMCP_BUILD_BENCHMARKS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/Surface_mesh_cross_parameterization/CMakeLists.txt)
+    add_subdirectory(benchmark/Surface_mesh_cross_parameterization)
+  else()
+    message(WARNING "SMCP_BUILD_BENCHMARKS is ON but benchmark/Surface_mesh_cross_parameterization "
+                    "has no CMakeLists.txt")
+  endif()
+endif()
+
 # ---------------------------------------------------------------------------------------------
 # Documentation: `cmake --build <dir> --target doc` (Debian doxygen; warnings are errors)
 # ---------------------------------------------------------------------------------------------
