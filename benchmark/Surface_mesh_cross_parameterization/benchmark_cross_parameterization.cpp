@@ -958,6 +958,10 @@ int main(int argc, char** argv) {
     }
     if (data.empty())
       throw std::runtime_error("missing DATA_DIR (see --help)");
+    for (const char* f : {"cow.off", "triceratops.off", "bear.off", "bear_bis.off"})
+      if (!std::ifstream(data + "/" + f))
+        throw std::runtime_error("cannot open '" + data + "/" + f +
+                                 "' (DATA_DIR must hold CGAL's demo meshes)");
     for (const auto& n : o.pairs) {
       bool known = false;
       for (const auto& s : pair_specs())
