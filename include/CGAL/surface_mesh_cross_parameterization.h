@@ -16,8 +16,9 @@
 /// the trivial base map by vertex splits with local and global optimization of a symmetric
 /// stretch metric (`Intersurface_map`). The result, a `Cross_parameterization`, maps points of
 /// one input mesh to the other and exports the meta-mesh; `Morph` and
-/// `transfer_vertex_attribute()` are built on it. Closed genus-0 meshes are mapped end to end;
-/// the partitioning and the simplification also handle boundaries.
+/// `transfer_vertex_attribute()` are built on it, and so is `Octahedral_parameterization`.
+/// Closed meshes of any genus are mapped end to end; the partitioning and the simplification
+/// also handle boundaries and user path constraints.
 ///
 /// Named parameters are in `CGAL::Surface_mesh_cross_parameterization::parameters`; errors
 /// are reported by `Cross_parameterization_error`.

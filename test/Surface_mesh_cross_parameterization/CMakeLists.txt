@@ -69,3 +69,12 @@ if(TARGET geometry_image)
     LABELS "Surface_mesh_cross_parameterization;tool"
     TIMEOUT ${SMCP_TEST_TIMEOUT})
 endif()
+
+# helper H: meshes of positive genus (partition, simplification, map) on generated tori and
+# CGAL's knot1/knot (genus 1) and eight/joint (genus 2)
+add_executable(test_genus test_genus.cpp)
+target_link_libraries(test_genus PRIVATE CGAL::Surface_mesh_cross_parameterization)
+add_test(NAME test_genus COMMAND test_genus ${SMCP_MESH_DIR})
+set_tests_properties(test_genus PROPERTIES
+  LABELS "Surface_mesh_cross_parameterization;unit"
+  TIMEOUT ${SMCP_TEST_TIMEOUT})

@@ -3,7 +3,8 @@
 // Author(s): The Advancing_front_meshing team
 //
 // Tests of compute_consistent_partition(): the partition certificate on generated and real
-// genus-0 pairs, the exact predicates on near-degenerate inputs, the errors, the parameters.
+// genus-0 pairs (positive genus: test_genus), the exact predicates on near-degenerate inputs,
+// the errors, the parameters.
 // Usage: test_consistent_partition <directory of CGAL's demo meshes>
 
 #include <CGAL/surface_mesh_cross_parameterization.h>
@@ -446,8 +447,13 @@ void test_errors(const Mesh& sphere) {
   const Mesh t = torus(12, 8);
   expect_error("genus 0 vs genus 1", SMCP::Error_code::TOPOLOGY_MISMATCH,
                [&] { SMCP::compute_consistent_partition(sphere, t, lm); });
-  expect_error("genus 1 vs genus 1", SMCP::Error_code::UNSUPPORTED_TOPOLOGY,
-               [&] { SMCP::compute_consistent_partition(t, t, lm); });
+  { // genus 1 is supported (test_genus checks it in depth): 3L-6+6g paths, 2L-4+4g patches
+    const Partition P = SMCP::compute_consistent_partition(t, t, lm);
+    const long L = long(P.landmarks().size());
+    CHECK(P.statistics().genus == 1 && P.statistics().nonseparating_cycles == 2 &&
+              long(P.paths().size()) == 3 * L && long(P.patches().size()) == 2 * L,
+          "genus 1 vs genus 1: counts");
+  }
   Mesh two = sphere;
   {
     Mesh other = scaled(sphere, 0.1, 0.1, 0.1);
@@ -680,9 +686,17 @@ void test_boundaries(const std::string& data) {
         CGAL::Euler::remove_face(t.halfedge(f), t);
       t.collect_garbage();
     }
-    expect_error("genus 1 with a boundary", SMCP::Error_code::UNSUPPORTED_TOPOLOGY, [&] {
-      SMCP::compute_consistent_partition(t, t, index_landmarks({0, 1, 2, 3}));
-    });
+    { // genus 1 with a boundary: 3L-6+6g+3b-B paths, 2L-4+4g+2b-B patches (b = 1)
+      const Partition P = SMCP::compute_consistent_partition(t, t, index_landmarks({0, 1, 2, 3}));
+      const long L = long(P.landmarks().size());
+      long B = 0;
+      for (const auto& l : P.landmarks())
+        B += P.mesh(0).is_border(l.vertices[0]);
+      CHECK(P.statistics().genus == 1 && P.statistics().boundary_loops == 1 && B >= 3 &&
+                long(P.paths().size()) == 3 * L + 3 - B &&
+                long(P.patches().size()) == 2 * L + 2 - B,
+            "genus 1 with a boundary: counts");
+    }
   }
   // the pair with one boundary each: automatic landmarks only (one patch), and 6
   // interior landmarks at the extremities (bounding boxes mapped to [-1,1]^3)
@@ -760,6 +774,83 @@ void test_boundaries(const std::string& data) {
   }
 }
 
+// -------------------------------------------------------------------------------------------
+// path constraints (Section 3.3.4)
+// -------------------------------------------------------------------------------------------
+// a shortest edge path (BFS) from a to b
+std::vector<Vertex> bfs_path(const Mesh& m, Vertex a, Vertex b) {
+  std::map<Vertex, Vertex> parent{{a, a}};
+  std::vector<Vertex> queue{a};
+  for (std::size_t i = 0; i < queue.size() && !parent.count(b); ++i)
+    for (Vertex w : CGAL::vertices_around_target(m.halfedge(queue[i]), m))
+      if (parent.emplace(w, queue[i]).second)
+        queue.push_back(w);
+  std::vector<Vertex> path{b};
+  while (path.back() != a)
+    path.push_back(parent[path.back()]);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+void test_path_constraints(const Mesh& a, const Mesh& b) {
+  typedef std::vector<std::pair<std::vector<Vertex>, std::vector<Vertex>>> Constraints;
+  const auto lm = index_landmarks({0, 1, 2, 3, 4, 5});
+  // (same connectivity: the same vertex sequences on both meshes) an open path between
+  // landmarks 0 and 3, and the closed 1-ring of vertex 6 (no landmark: 3 automatic ones)
+  const std::vector<Vertex> open = bfs_path(a, Vertex(0), Vertex(3));
+  std::vector<Vertex> ring;
+  for (Vertex w : CGAL::vertices_around_target(a.halfedge(Vertex(6)), a))
+    ring.push_back(w);
+  ring.push_back(ring.front());
+  const Constraints cs = {{open, open}, {ring, ring}};
+  Partition P = run_pair("icosphere, 2 path constraints", a, b, lm,
+                         SMCP::parameters::path_constraints(cs));
+  std::array<std::size_t, 2> pieces{{0, 0}};
+  for (const auto& path : P.paths()) {
+    if (path.constraint == Partition::npos)
+      continue;
+    CHECK(path.constraint < 2, "path constraints: index");
+    ++pieces[path.constraint];
+    // the path runs along the constraint's vertices on both meshes
+    const std::vector<Vertex>& c = path.constraint == 0 ? open : ring;
+    for (std::size_t i = 0; i < 2; ++i)
+      for (auto h : path.halfedges[i]) {
+        const Vertex s = P.input_vertex(i, P.mesh(i).source(h)),
+                     t = P.input_vertex(i, P.mesh(i).target(h));
+        bool found = false;
+        for (std::size_t j = 0; j + 1 < c.size(); ++j)
+          found = found || (c[j] == s && c[j + 1] == t) || (c[j] == t && c[j + 1] == s);
+        CHECK(found, "path constraints: a constrained path leaves its constraint");
+      }
+  }
+  CHECK(pieces[0] == 1 && pieces[1] == 3,
+        "path constraints: pieces " << pieces[0] << " and " << pieces[1] << ", expected 1 and 3");
+  CHECK(P.statistics().automatic_landmarks >= 3, "path constraints: automatic landmarks");
+  const auto pm = SMCP::simplify_to_base_meshes(P);
+  CHECK(SMCP::have_identical_base_connectivity(pm[0], pm[1]),
+        "path constraints: base meshes have identical connectivity");
+  // errors
+  std::vector<Vertex> gap = open;
+  gap.erase(gap.begin() + 1);
+  expect_error("path constraint with a gap", SMCP::Error_code::INVALID_PARAMETER, [&] {
+    SMCP::compute_consistent_partition(a, b, lm,
+                                       SMCP::parameters::path_constraints(Constraints{{gap, gap}}));
+  });
+  std::vector<Vertex> half_ring(ring.begin(), ring.end() - 1);
+  expect_error("path constraint closed on one mesh only", SMCP::Error_code::INVALID_PARAMETER,
+               [&] {
+                 SMCP::compute_consistent_partition(
+                     a, b, lm, SMCP::parameters::path_constraints(Constraints{{ring, half_ring}}));
+               });
+  // a second constraint starting at an inner vertex of the first
+  const std::vector<Vertex> touching = bfs_path(a, open[1], Vertex(7));
+  expect_error("path constraints touching", SMCP::Error_code::INVALID_PARAMETER, [&] {
+    SMCP::compute_consistent_partition(
+        a, b, lm,
+        SMCP::parameters::path_constraints(Constraints{{open, open}, {touching, touching}}));
+  });
+}
+
 int main(int argc, char** argv) {
   const std::string data = argc > 1 ? argv[1] : "data/meshes";
   std::cout.precision(4);
@@ -784,6 +875,7 @@ int main(int argc, char** argv) {
       more.push_back(i); // first-level midpoints
     run_pair("icosphere(3), 22 landmarks", ico3, noisy, index_landmarks(more));
   }
+  test_path_constraints(ico3, noisy);
 
   std::cout << "(b) sphere vs ellipsoid" << std::endl;
   {

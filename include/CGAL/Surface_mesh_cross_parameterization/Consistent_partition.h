@@ -28,7 +28,10 @@ enum class Phase {
   LANDMARK_DISTANCES, ///< geodesic distances between landmarks (nearest candidates, extremities)
   SPANNING_TREE,      ///< tracing the paths of a spanning tree of the landmarks
   COMPLETION,         ///< tracing the remaining paths until every patch is a triangle
-  PATCHES             ///< extracting and certifying the patches
+  PATCHES,            ///< extracting and certifying the patches
+  /// meshes of genus g > 0 only, between `SPANNING_TREE` and `COMPLETION`: tracing the 2g
+  /// non-separating cycles that cut the surface into a disk (Section 3.3.2)
+  NONSEPARATING_CYCLES
 };
 
 /// \ingroup PkgSurfaceMeshCrossParameterizationRef
@@ -37,10 +40,22 @@ struct Partition_statistics {
   std::size_t landmarks = 0;           ///< landmark pairs of the partition (given + automatic)
   std::size_t automatic_landmarks = 0; ///< landmark pairs added automatically
   std::size_t boundary_loops = 0;      ///< boundary loops b of each mesh
-  /// paths (3L-6 for L landmarks on a closed genus-0 mesh; 3L-6+3b-B with b boundary loops
-  /// carrying B landmarks in all, B of them boundary paths)
+  std::size_t genus = 0;               ///< genus g of each mesh
+  /// paths (3L-6+6g for L landmarks on a closed mesh of genus g; 3L-6+6g+3b-B with b boundary
+  /// loops carrying B landmarks in all, B of them boundary paths)
   std::size_t paths = 0;
-  std::size_t patches = 0; ///< triangular patches (2L-4; 2L-4+2b-B with boundaries)
+  /// triangular patches (2L-4+4g; 2L-4+4g+2b-B with boundaries)
+  std::size_t patches = 0;
+  /// genus g > 0: the non-separating cycles closed before any separating one (2g, less the
+  /// non-separating cycles formed by the path constraints)
+  std::size_t nonseparating_cycles = 0;
+  /// genus g > 0: of these, the cycles built through a new automatic landmark on a
+  /// non-separating loop of the surface cut open by the network (Section 3.3.2), when no
+  /// traced candidate was non-separating on both meshes
+  std::size_t constructed_cycles = 0;
+  /// automatic landmarks added inside a non-triangular region that no path could split (two of
+  /// its corners are the same landmark or are already joined: the base mesh has no double edge)
+  std::size_t region_landmarks = 0;
   std::array<std::size_t, 2> steiner_vertices{{0, 0}}; ///< Steiner vertices added to each mesh
   std::size_t candidates_traced = 0;      ///< candidate pairs traced (initial traces and re-traces)
   std::size_t candidates_revalidated = 0; ///< stale candidates found still valid when popped
@@ -51,8 +66,10 @@ struct Partition_statistics {
   std::size_t successful_reroutes = 0;    ///< re-routings that removed the penalty
   std::size_t penalized_insertions = 0;   ///< paths inserted while still penalized
   std::size_t searches = 0;               ///< Dijkstra searches on both meshes
+  std::size_t separation_tests = 0;       ///< flood tests of candidate cycles (genus g > 0)
   double time_setup = 0;                  ///< seconds: input checks, copies, landmark distances
   double time_spanning_tree = 0;          ///< seconds: spanning tree phase(s)
+  double time_nonseparating_cycles = 0;   ///< seconds: non-separating cycles (genus g > 0)
   double time_completion = 0;             ///< seconds: completion phase(s)
   double time_patches = 0;                ///< seconds: patch extraction and certification
   double time_total = 0;                  ///< wall-clock seconds of the whole run
@@ -66,13 +83,15 @@ struct Default_visitor {
   void start_phase(Phase) {}
   /// a phase ends after `seconds`
   void end_phase(Phase, double /*seconds*/) {}
-  /// a path was inserted: `paths` so far out of `expected` (3L-6 for the current L)
+  /// a path was inserted: `paths` so far out of `expected` (3L-6+6g for the current L)
   void path_inserted(std::size_t /*paths*/, std::size_t /*expected*/) {}
 };
 
 namespace internal {
 template <class TriangleMesh, class GeomTraits>
 class Consistent_partitioner;
+template <class TriangleMesh>
+using Input_vertex_of = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
 }
 
 /// \ingroup PkgSurfaceMeshCrossParameterizationRef
@@ -147,6 +166,9 @@ public:
     /// `source` to `target` (the same on both meshes); `patches[1]` is `npos` for a boundary
     /// path (the mesh is on its left)
     std::array<std::size_t, 2> patches{{npos, npos}};
+    /// the index of the path constraint (named parameter `path_constraints`) this path is a
+    /// piece of, `npos` if none
+    std::size_t constraint = npos;
   };
 
   /// a pair of corresponding triangular patches
@@ -243,9 +265,9 @@ namespace CGAL {
 namespace Surface_mesh_cross_parameterization {
 
 /// \ingroup PkgSurfaceMeshCrossParameterizationRef
-/// \brief partitions two genus-0 triangle meshes, closed or with the same number of boundary
-/// loops, into corresponding triangular patches whose corners are corresponding landmarks
-/// (Section 3.3 of the reference).
+/// \brief partitions two triangle meshes of the same genus, closed or with the same number of
+/// boundary loops, into corresponding triangular patches whose corners are corresponding
+/// landmarks (Section 3.3 of the reference).
 ///
 /// Corresponding paths are traced between landmark pairs by Dijkstra searches on the mesh
 /// vertices and edge midpoints (Steiner vertices are inserted only for the midpoints a path
@@ -257,9 +279,17 @@ namespace Surface_mesh_cross_parameterization {
 /// so that scaling a mesh does not change the result); the queue is seeded with each
 /// landmark's nearest landmarks (by edge-graph geodesic distance, summed likewise) and every
 /// candidate is re-validated, or traced again, when it reaches the top. A spanning tree of
-/// the landmarks is built first, then paths are added until every patch is a triangle; a path
-/// closing a cycle is accepted only if it splits corresponding regions of both networks in the
-/// same way (the separating-cycle test). The swirl heuristics of Section 3.3.3 are applied:
+/// the landmarks is built first. On meshes of genus g > 0 (Section 3.3.2), 2g non-separating
+/// cycles follow: a path closing a cycle is accepted only if its two sides stay connected on
+/// both meshes (a flood over the faces, split by the path, of each mesh cut by the network), so
+/// that the surface cut along the network becomes a single disk; when no traced path qualifies,
+/// the cycle is built on each mesh through a pair of automatic landmarks X: X lies on a
+/// non-separating loop of the cut surface (a fundamental cycle of a shortest-path tree, tested
+/// by the same flood), and the paths A-X and X-B reach X from the two sides of that loop without
+/// crossing it elsewhere, so that A-X-B crosses it once and cannot separate. Then (and at genus
+/// 0 right after the tree) paths are added until every patch is a triangle; a path closing a
+/// cycle is accepted only if it splits corresponding regions of both networks in the same way
+/// (the separating-cycle test, exact once every region is a disk). The swirl heuristics of Section 3.3.3 are applied:
 /// landmarks at the extremities (the top quarter by mean distance to their 8 nearest
 /// landmarks) are connected first, and a candidate that leaves one of the nearby landmarks on
 /// different sides on the two meshes is delayed, then re-routed around it (the side is where the
@@ -282,13 +312,18 @@ namespace Surface_mesh_cross_parameterization {
 /// interior paths are clipped to the boundary by construction, and the centers, their faces and
 /// their patches are removed at the end.
 ///
-/// With L landmarks, the result has 3L-6 paths and 2L-4 patches; with b boundary loops
-/// carrying B landmarks in all, it has 3L-6+3b-B paths (B of them boundary paths) and
-/// 2L-4+2b-B patches (L - paths + patches = 2 - b). If fewer than
-/// `minimum_number_of_landmarks` pairs are given, pairs are added automatically: by
-/// farthest-point sampling (edge-graph geodesic, on each mesh) up to 3 landmarks, then one at a
-/// time at the center (the vertex farthest from the boundary) of the largest patch,
-/// corresponding by construction.
+/// With L landmarks on meshes of genus g, the result has 3L-6+6g paths and 2L-4+4g patches; with
+/// b boundary loops carrying B landmarks in all, it has 3L-6+6g+3b-B paths (B of them boundary
+/// paths) and 2L-4+4g+2b-B patches (L - paths + patches = 2 - 2g - b). No two paths join the
+/// same two landmarks and no path is a loop, so the patch layout is a simplicial surface (the
+/// base meshes of `simplify_to_base_mesh()` have no double edge); this needs at least 7
+/// landmarks at genus 1 and 10 at genus 2. If fewer than `minimum_number_of_landmarks` pairs are
+/// given, pairs are added automatically: by farthest-point sampling (edge-graph geodesic, on
+/// each mesh) up to 3 landmarks, then one at a time at the center (the vertex farthest from the
+/// boundary) of the largest patch, corresponding by construction. Pairs are also added, whatever
+/// the minimum, for the constructed non-separating cycles above and at the center of a region
+/// that no path can split (its corner pairs are all joined already or are the same landmark; a
+/// Steiner vertex at the midpoint of its longest interior edge if it has no interior vertex).
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` (e.g.
 ///   `CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
@@ -296,7 +331,7 @@ namespace Surface_mesh_cross_parameterization {
 ///   (a vertex of `tm1`, the corresponding vertex of `tm2`)
 /// \tparam NamedParameters a sequence of named parameters
 ///
-/// \param tm1, tm2 connected, manifold triangle meshes of genus 0, closed or with the same
+/// \param tm1, tm2 connected, manifold triangle meshes of the same genus, closed or with the same
 ///   number of boundary loops, consistently oriented (e.g. both outward); they are not modified
 /// \param landmarks the corresponding vertex pairs
 /// \param np optional named parameters among:
@@ -332,8 +367,8 @@ namespace Surface_mesh_cross_parameterization {
 ///     \cgalParamDefault{4}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{automatic_landmarks}
-///     \cgalParamDescription{if `false`, too few landmarks (or fewer than 3 on a boundary loop)
-///       raise an error instead}
+///     \cgalParamDescription{if `false`, too few landmarks (or fewer than 3 on a boundary loop,
+///       or a positive genus that needs more) raise an error instead}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
@@ -348,6 +383,22 @@ namespace Surface_mesh_cross_parameterization {
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{path_constraints}
+///     \cgalParamDescription{corresponding paths that become paths of the network (Section
+///       3.3.4 of the reference), inserted before any other path and kept by the
+///       simplification: each element is a pair of vertex sequences, of `tm1` and of `tm2`,
+///       consecutive vertices joined by an edge, not along a boundary and with no inner vertex on
+///       one; a sequence whose last vertex is its first is a closed cycle. A constraint is split
+///       into paths at the landmarks it passes through (in the same order on both meshes);
+///       automatic landmarks are added at its two ends if they are not landmarks, on a cycle
+///       until it has three paths, and at the middle of a path that would join two landmarks
+///       already joined. Constraints may share landmarks only; the regions they cut must
+///       correspond (same boundary walks, Euler characteristics and landmarks inside).
+///       `Path::constraint` tells which constraint a path comes from.}
+///     \cgalParamType{a range of `std::pair<R1, R2>`, `R1` and `R2` ranges of vertex
+///       descriptors of `TriangleMesh`}
+///     \cgalParamDefault{no constraint}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{visitor}
 ///     \cgalParamDescription{progress callbacks, see `Default_visitor` (this package's tag or
 ///       CGAL's `visitor`; a `std::reference_wrapper` is accepted)}
@@ -358,11 +409,12 @@ namespace Surface_mesh_cross_parameterization {
 ///
 /// \returns the partition, with refined copies of both meshes
 /// \throws Cross_parameterization_error on invalid meshes (`INVALID_MESH`), different genus or
-///   numbers of boundary loops (`TOPOLOGY_MISMATCH`), positive genus (`UNSUPPORTED_TOPOLOGY`),
+///   numbers of boundary loops (`TOPOLOGY_MISMATCH`),
 ///   invalid or repeated landmarks, too few with `automatic_landmarks(false)`, a landmark on a
 ///   boundary of one mesh only or boundary landmarks in different orders along corresponding
 ///   loops (`INVALID_LANDMARKS`), parameters
-///   out of range (`INVALID_PARAMETER`), or if the partition cannot be completed or fails its
+///   out of range or invalid path constraints (`INVALID_PARAMETER`), or if the partition cannot be
+///   completed or fails its
 ///   certificate (`PARTITION_FAILED`). All checks of the input are made before any long work.
 template <class TriangleMesh, class LandmarkRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -400,9 +452,20 @@ compute_consistent_partition(const TriangleMesh& tm1, const TriangleMesh& tm2,
   auto& visitor_object = internal::unwrap(user_visitor);
   internal::Visitor_ref<std::remove_reference_t<decltype(visitor_object)>> visitor{visitor_object};
 
+  typedef internal::Consistent_partitioner<TriangleMesh, GT> Partitioner;
+  typename Partitioner::Constraints constraints;
+  const typename Partitioner::Constraints no_constraints;
+  // (a copy: choose_parameter() may return a reference into a temporary)
+  const auto given_constraints =
+      choose_parameter(get_parameter(np, internal_np::path_constraints_v), no_constraints);
+  for (const auto& c : given_constraints)
+    constraints.emplace_back(
+        std::vector<internal::Input_vertex_of<TriangleMesh>>(c.first.begin(), c.first.end()),
+        std::vector<internal::Input_vertex_of<TriangleMesh>>(c.second.begin(), c.second.end()));
+
   Consistent_partition<TriangleMesh, GT> result;
-  internal::Consistent_partitioner<TriangleMesh, GT> partitioner(result, p);
-  partitioner.run(tm1, tm2, vpm1, vpm2, landmarks, visitor);
+  Partitioner partitioner(result, p);
+  partitioner.run(tm1, tm2, vpm1, vpm2, landmarks, constraints, visitor);
   return result;
 }
 

@@ -17,7 +17,7 @@ enum class Error_code {
   INVALID_MESH,         ///< a mesh is empty, not a triangle mesh, not closed, not manifold,
                         ///< not connected, or has non-finite coordinates
   TOPOLOGY_MISMATCH,    ///< the two meshes have different genus
-  UNSUPPORTED_TOPOLOGY, ///< the meshes have the same genus, but this version handles genus 0 only
+  UNSUPPORTED_TOPOLOGY, ///< the meshes have the same topology, but a case this version does not handle
   INVALID_LANDMARKS,    ///< a landmark is not a vertex of its mesh, is repeated, or there are too
                         ///< few landmarks and `automatic_landmarks(false)` was given
   INVALID_PARAMETER,    ///< a named parameter is out of its documented range

@@ -550,8 +550,8 @@ simplify_to_base_mesh_impl(const Consistent_partition<TriangleMesh, GeomTraits>&
 ///
 /// \tparam TriangleMesh, GeomTraits the types of the partition
 /// \tparam NamedParameters a sequence of named parameters
-/// \param partition the consistent partition (genus 0, at least 4 landmarks, or 3 with
-///   boundaries)
+/// \param partition the consistent partition (any genus; at least 4 landmarks, or 3 with
+///   boundaries; the base mesh of genus g has V - E + F = 2 - 2g - b)
 /// \param i the mesh of the partition to simplify: 0 or 1
 /// \param np optional named parameters among:
 /// \cgalNamedParamsBegin

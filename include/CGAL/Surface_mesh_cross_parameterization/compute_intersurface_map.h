@@ -353,8 +353,9 @@ struct Intersurface_map_builder {
 } // namespace internal
 
 /// \ingroup PkgSurfaceMeshCrossParameterizationRef
-/// \brief Builds a continuous, bijective, piecewise-linear map between two closed genus-0
-/// triangle meshes with corresponding landmarks (Chapter 3 of the reference).
+/// \brief Builds a continuous, bijective, piecewise-linear map between two closed triangle
+/// meshes of the same genus (any genus) with corresponding landmarks (Chapter 3 of the
+/// reference).
 ///
 /// The meshes are partitioned consistently (`compute_consistent_partition()`), each refined
 /// copy is simplified into a progressive mesh whose base mesh is the patch layout
@@ -366,7 +367,7 @@ struct Intersurface_map_builder {
 /// is strictly positive in its host face on both meshes (exact predicates), the meta-mesh is
 /// closed and manifold, winds once around every vertex and covers both meshes.
 ///
-/// \param tm1, tm2 closed, connected, genus-0 triangle meshes
+/// \param tm1, tm2 closed, connected triangle meshes of the same genus
 /// \param landmarks a range of pairs (vertex of `tm1`, vertex of `tm2`)
 /// \param np optional named parameters: those of `compute_consistent_partition()`, and
 /// \cgalNamedParamsBegin

@@ -24,7 +24,8 @@
   X(steiner_penalty_t, steiner_penalty_v, steiner_penalty)                                         \
   X(avoid_swirls_t, avoid_swirls_v, avoid_swirls)                                                  \
   X(visitor_t, visitor_v, visitor)                                                                 \
-  X(keep_landmarks_t, keep_landmarks_v, keep_landmarks)
+  X(keep_landmarks_t, keep_landmarks_v, keep_landmarks)                                           \
+  X(path_constraints_t, path_constraints_v, path_constraints)
 
 namespace CGAL {
 namespace Surface_mesh_cross_parameterization {

@@ -8,14 +8,18 @@
 #include <CGAL/Surface_mesh_cross_parameterization/Consistent_partition.h>
 #include <CGAL/Surface_mesh_cross_parameterization/internal/Input_mesh.h>
 #include <CGAL/Surface_mesh_cross_parameterization/internal/Landmark_geodesics.h>
+#include <CGAL/Surface_mesh_cross_parameterization/internal/Nonseparating_cycles.h>
 #include <CGAL/Surface_mesh_cross_parameterization/internal/Patch_layout.h>
 #include <CGAL/Surface_mesh_cross_parameterization/internal/Path_tracer.h>
 #include <CGAL/Surface_mesh_cross_parameterization/internal/Refined_mesh.h>
+
+#include <CGAL/use.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <queue>
@@ -96,11 +100,28 @@ struct Partition_parameters {
   }
 };
 
-// The consistent partitioning of Section 3.3 for genus-0 meshes (closed, or with boundaries:
-// set_up_boundaries() and remove_boundary_centers(), Section 3.3.4), one method per phase:
-// set_up (checks and copies), farthest_point_landmarks and add_distance_row (landmark
-// distances), spanning_tree, completion, add_patch_center_landmark (automatic landmarks)
-// and extract_patches (with the certificate).
+// The consistent partitioning of Section 3.3 for meshes of any genus g (closed, or with
+// boundaries: set_up_boundaries() and remove_boundary_centers(), Section 3.3.4), one method per
+// phase: set_up (checks and copies), farthest_point_landmarks and add_distance_row (landmark
+// distances), spanning_tree, nonseparating_cycles (g > 0, Section 3.3.2), completion,
+// add_patch_center_landmark and add_region_landmark (automatic landmarks) and extract_patches
+// (with the certificate).
+//
+// Genus g > 0 (Section 3.3.2). After the spanning tree, the surface cut open along the network
+// is one region of genus g (plus the hole triangles of the boundaries). Paths closing a cycle
+// are then accepted only if they are non-separating on both meshes (the flood test of
+// Nonseparating_cycles), until 2g of them cut the region into a disk; only then are separating
+// cycles allowed, and from there on every region is a disk, so the genus-0 test of the
+// completion (same corner sequences on both meshes) is exact again. If no traced candidate is
+// non-separating on both meshes, one is built on each mesh independently: a non-separating
+// loop of the region, a new pair of automatic landmarks X at its vertex nearest (on each mesh)
+// to a chosen landmark A, and the paths A-X and X-B that reach X from the two sides of the loop
+// and never cross it elsewhere; A-X-B crosses the loop once, so it is non-separating (on a
+// planar region with several boundary walks, A and B are on two of them and no loop is needed).
+// The base mesh must not have double edges (Progressive_mesh), so a region whose remaining
+// corner pairs are all joined already, or the same landmark, gets an automatic landmark at its
+// center (add_region_landmark), as in the text ("additional feature points are automatically
+// introduced to support the new path").
 template <class TriangleMesh, class GT>
 class Consistent_partitioner {
 public:
@@ -112,17 +133,23 @@ public:
   typedef typename RM::Vertex Vertex;
   typedef typename RM::Halfedge Halfedge;
   typedef typename RM::Face Face;
+  typedef typename RM::Edge Edge;
   typedef typename GT::Point_3 Point_3;
   typedef Input_mesh<TriangleMesh, Point_3> Input;
 
   Consistent_partitioner(Result& r, const Partition_parameters& p) : res_(r), prm_(p) {}
 
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor Input_vertex;
+  // user path constraints: corresponding vertex sequences of tm1 and tm2
+  typedef std::vector<std::pair<std::vector<Input_vertex>, std::vector<Input_vertex>>>
+      Constraints;
+
   template <class VPM1, class VPM2, class LandmarkRange, class Visitor>
   void run(const TriangleMesh& tm1, const TriangleMesh& tm2, VPM1 vpm1, VPM2 vpm2,
-           const LandmarkRange& landmarks, Visitor& visitor) {
+           const LandmarkRange& landmarks, const Constraints& constraints, Visitor& visitor) {
     const auto t0 = std::chrono::steady_clock::now();
     visitor.start_phase(Phase::INPUT_CHECK);
-    set_up(tm1, tm2, vpm1, vpm2, landmarks);
+    set_up(tm1, tm2, vpm1, vpm2, landmarks, constraints);
     visitor.end_phase(Phase::INPUT_CHECK, seconds_since(t0));
 
     const auto t1 = std::chrono::steady_clock::now();
@@ -144,6 +171,17 @@ public:
       const double dts = seconds_since(ts);
       res_.statistics_.time_spanning_tree += dts;
       visitor.end_phase(Phase::SPANNING_TREE, dts);
+
+      if (first && genus_ > 0)
+        deficit_ = region_deficit();
+      if (handles_remaining()) {
+        const auto th = std::chrono::steady_clock::now();
+        visitor.start_phase(Phase::NONSEPARATING_CYCLES);
+        nonseparating_cycles(visitor);
+        const double dth = seconds_since(th);
+        res_.statistics_.time_nonseparating_cycles += dth;
+        visitor.end_phase(Phase::NONSEPARATING_CYCLES, dth);
+      }
 
       const auto tc = std::chrono::steady_clock::now();
       visitor.start_phase(Phase::COMPLETION);
@@ -170,6 +208,8 @@ public:
     }
     remove_boundary_centers();
     res_.statistics_.boundary_loops = boundary_loops_;
+    res_.statistics_.genus = std::size_t(genus_);
+    res_.statistics_.nonseparating_cycles = handles_done_;
     res_.statistics_.landmarks = res_.landmarks_.size();
     res_.statistics_.paths = res_.paths_.size();
     res_.statistics_.patches = res_.patches_.size();
@@ -187,6 +227,8 @@ private:
     std::size_t offender = npos;
     std::array<int, 2> offender_side{{0, 0}};
     int tier = 1;
+    // sectors imposed at a and b on both meshes (npos: free), kept when it is traced again
+    std::size_t sa = npos, sb = npos;
   };
   struct Key {
     int penalized;
@@ -215,13 +257,18 @@ private:
   std::vector<std::size_t> deferred_;
   std::vector<char> is_center_; // per landmark: a boundary center (removed at the end)
   std::size_t boundary_loops_ = 0;
+  int genus_ = 0;                 // of both meshes (closed up)
+  std::size_t handles_done_ = 0;  // non-separating cycles inserted (deficit_ in the end)
+  // non-separating cycles needed after the spanning tree: 2g, less the non-separating cycles
+  // of the path constraints (region_deficit())
+  std::size_t deficit_ = 0;
 
   // -----------------------------------------------------------------------------------------
   // set-up
   // -----------------------------------------------------------------------------------------
   template <class VPM1, class VPM2, class LandmarkRange>
   void set_up(const TriangleMesh& tm1, const TriangleMesh& tm2, VPM1 vpm1, VPM2 vpm2,
-              const LandmarkRange& landmarks) {
+              const LandmarkRange& landmarks, const Constraints& constraints) {
     Input in1(tm1, vpm1, "tm1"), in2(tm2, vpm2, "tm2");
     if (in1.genus != in2.genus)
       throw Cross_parameterization_error(Error_code::TOPOLOGY_MISMATCH,
@@ -233,10 +280,8 @@ private:
                                          "the meshes have different numbers of boundary loops (" +
                                              std::to_string(in1.boundary_loops) + " and " +
                                              std::to_string(in2.boundary_loops) + ")");
-    if (in1.genus != 0)
-      throw Cross_parameterization_error(Error_code::UNSUPPORTED_TOPOLOGY,
-                                         "the meshes have genus " + std::to_string(in1.genus) +
-                                             "; this version handles genus 0 only");
+    genus_ = in1.genus;
+    deficit_ = 2 * std::size_t(genus_);
     // landmarks
     std::vector<std::array<std::size_t, 2>> ids;
     std::set<std::size_t> used1, used2;
@@ -286,8 +331,12 @@ private:
     }
     for (const auto& id : ids)
       add_landmark(rm_[0]->refined_vertex[id[0]], rm_[1]->refined_vertex[id[1]], false);
+    if (!constraints.empty())
+      set_up_constraints({{&in1, &in2}}, {{&tm1, &tm2}}, constraints);
     if (in1.boundary_loops > 0)
       set_up_boundaries();
+    if (!constraints.empty())
+      insert_constraints();
   }
 
   void add_landmark(Vertex v0, Vertex v1, bool automatic, bool center = false) {
@@ -322,7 +371,12 @@ private:
           sources.push_back(l[k]);
         if (sources.empty()) // start from the vertex of smallest x (then y, z)
           sources.push_back(lowest_vertex(k));
-        v[k] = farthest_vertex(rm_[k]->mesh, sources, rm_[k]->v_landmark);
+        // (not on a path constraint either)
+        std::vector<std::size_t> taken(rm_[k]->mesh.number_of_vertices(), npos);
+        for (Vertex w : rm_[k]->mesh.vertices())
+          if (rm_[k]->v_landmark[w] != npos || rm_[k]->v_path[w] != npos)
+            taken[std::size_t(w)] = 0;
+        v[k] = farthest_vertex(rm_[k]->mesh, sources, taken);
       }
       add_landmark(v[0], v[1], true);
     }
@@ -618,11 +672,13 @@ private:
   }
 
   // inserts a path whose halfedges already exist (a boundary path or a spoke)
-  void insert_fixed(std::size_t a, std::size_t b, const std::array<std::vector<Halfedge>, 2>& hs) {
+  void insert_fixed(std::size_t a, std::size_t b, const std::array<std::vector<Halfedge>, 2>& hs,
+                    std::size_t constraint = npos) {
     const std::size_t p = res_.paths_.size();
     typename Result::Path path;
     path.source = a;
     path.target = b;
+    path.constraint = constraint;
     for (int k = 0; k < 2; ++k) {
       const auto& m = rm_[k]->mesh;
       double len = 0;
@@ -643,11 +699,285 @@ private:
     ++degree_[b];
     for (std::size_t e : {a, b})
       if (!same_cycle(tracer_[0]->rotation(lm_[e][0]), tracer_[1]->rotation(lm_[e][1])))
-        throw Cross_parameterization_error(Error_code::PARTITION_FAILED,
-                                           "consistent partition: the boundary paths around "
-                                           "landmark " +
-                                               std::to_string(e) +
-                                               " are not in the same order on both meshes");
+        throw Cross_parameterization_error(
+            constraint == npos ? Error_code::PARTITION_FAILED : Error_code::INVALID_PARAMETER,
+            constraint == npos ? "consistent partition: the boundary paths around landmark " +
+                                     std::to_string(e) + " are not in the same order on both meshes"
+                               : "path constraint " + std::to_string(constraint) +
+                                     ": the constrained paths around landmark " +
+                                     std::to_string(e) + " are not in the same order on both meshes");
+  }
+
+  // -----------------------------------------------------------------------------------------
+  // user path constraints (Section 3.3.4): corresponding vertex sequences, split at the
+  // landmarks they pass through into pieces joining two landmarks; the open ends become
+  // landmarks, a closed cycle gets landmarks until it has 3 pieces, and a piece joining two
+  // landmarks already joined is split at its middle, so that the base mesh has no double edge.
+  // The pieces are inserted before any other path (after the boundary paths), and the regions
+  // they cut must correspond on both meshes (same boundary walks, Euler characteristics and
+  // landmarks inside).
+  // -----------------------------------------------------------------------------------------
+  struct Constraint_piece {
+    std::size_t a, b, constraint;
+    std::array<std::vector<Vertex>, 2> vertices; // from landmark a to landmark b
+  };
+  std::vector<Constraint_piece> pieces_;
+
+  void set_up_constraints(const std::array<const Input*, 2>& in,
+                          const std::array<const TriangleMesh*, 2>& tm, const Constraints& cs) {
+    auto fail = [](const std::string& m) {
+      throw Cross_parameterization_error(Error_code::INVALID_PARAMETER, m);
+    };
+    std::array<std::vector<std::size_t>, 2> owner; // constraint of an inner vertex
+    for (int k = 0; k < 2; ++k)
+      owner[k].assign(rm_[k]->mesh.number_of_vertices(), npos);
+    std::set<std::pair<std::size_t, std::size_t>> joined;
+    for (std::size_t ci = 0; ci < cs.size(); ++ci) {
+      const std::string which = "path constraint " + std::to_string(ci);
+      std::array<std::vector<Vertex>, 2> seq;
+      for (int k = 0; k < 2; ++k) {
+        const auto& src = k == 0 ? cs[ci].first : cs[ci].second;
+        for (const Input_vertex& v : src) {
+          if (!in[k]->is_vertex(v, *tm[k]))
+            fail(which + ": not a vertex of a face of tm" + std::to_string(k + 1));
+          seq[k].push_back(rm_[k]->refined_vertex[get(in[k]->id_of_vertex, v)]);
+        }
+        if (seq[k].size() < 2)
+          fail(which + ": fewer than 2 vertices on tm" + std::to_string(k + 1));
+      }
+      const bool closed = seq[0].front() == seq[0].back();
+      if (closed != (seq[1].front() == seq[1].back()))
+        fail(which + ": closed on one mesh only");
+      for (int k = 0; k < 2; ++k) {
+        if (closed)
+          seq[k].pop_back();
+        const auto& m = rm_[k]->mesh;
+        const std::size_t n = seq[k].size();
+        if (closed && n < 3)
+          fail(which + ": a closed constraint needs at least 3 vertices");
+        std::set<Vertex> seen;
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!seen.insert(seq[k][i]).second)
+            fail(which + ": repeats a vertex of tm" + std::to_string(k + 1));
+          const bool end = !closed && (i == 0 || i + 1 == n);
+          if (!end && m.is_border(seq[k][i]))
+            fail(which + ": an inner vertex is on a boundary of tm" + std::to_string(k + 1));
+          if (i + 1 < n || closed) {
+            const auto he = CGAL::halfedge(seq[k][i], seq[k][(i + 1) % n], m);
+            if (!he.second)
+              fail(which + ": consecutive vertices not joined by an edge of tm" +
+                   std::to_string(k + 1));
+            if (m.is_border(he.first) || m.is_border(m.opposite(he.first)))
+              fail(which + ": runs along a boundary of tm" + std::to_string(k + 1));
+          }
+        }
+      }
+      // the landmarks along the constraint, in the same order on both meshes
+      auto landmarks_on = [&](int k) {
+        std::vector<std::pair<std::size_t, std::size_t>> on; // (position, landmark)
+        for (std::size_t i = 0; i < seq[k].size(); ++i)
+          if (rm_[k]->v_landmark[seq[k][i]] != npos)
+            on.emplace_back(i, rm_[k]->v_landmark[seq[k][i]]);
+        return on;
+      };
+      if (closed) {
+        // start both cycles at the same landmark (an automatic one at their first vertices if
+        // they have none)
+        std::array<std::vector<std::pair<std::size_t, std::size_t>>, 2> on{
+            {landmarks_on(0), landmarks_on(1)}};
+        if (on[0].size() != on[1].size())
+          fail(which + ": passes through different landmarks on the two meshes");
+        if (on[0].empty()) {
+          if (owner[0][std::size_t(seq[0][0])] != npos || owner[1][std::size_t(seq[1][0])] != npos)
+            fail(which + ": touches another path constraint");
+          add_landmark(seq[0][0], seq[1][0], true);
+        } else {
+          const std::size_t l = on[0][0].second;
+          for (int k = 0; k < 2; ++k) {
+            std::size_t pos = npos;
+            for (const auto& x : on[k])
+              if (x.second == l)
+                pos = x.first;
+            if (pos == npos)
+              fail(which + ": passes through different landmarks on the two meshes");
+            std::rotate(seq[k].begin(), seq[k].begin() + std::ptrdiff_t(pos), seq[k].end());
+          }
+        }
+        for (int k = 0; k < 2; ++k)
+          seq[k].push_back(seq[k].front()); // closed again: the last vertex is the first
+      } else {
+        for (int end = 0; end < 2; ++end) {
+          const Vertex v0 = end == 0 ? seq[0].front() : seq[0].back();
+          const Vertex v1 = end == 0 ? seq[1].front() : seq[1].back();
+          const std::size_t l0 = rm_[0]->v_landmark[v0], l1 = rm_[1]->v_landmark[v1];
+          if (l0 == npos && l1 == npos) {
+            if (owner[0][std::size_t(v0)] != npos || owner[1][std::size_t(v1)] != npos)
+              fail(which + ": touches another path constraint");
+            add_landmark(v0, v1, true);
+          } else if (l0 != l1) {
+            fail(which + ": its ends are not corresponding landmarks");
+          }
+        }
+      }
+      // (a cycle starts and ends at its first landmark, listed twice)
+      std::array<std::vector<std::pair<std::size_t, std::size_t>>, 2> on{
+          {landmarks_on(0), landmarks_on(1)}};
+      if (on[0].size() != on[1].size())
+        fail(which + ": passes through different landmarks on the two meshes");
+      for (std::size_t j = 0; j < on[0].size(); ++j)
+        if (on[0][j].second != on[1][j].second)
+          fail(which + ": passes through its landmarks in different orders on the two meshes");
+      // cuts (positions of landmarks), split where a piece would be a loop or a double edge
+      std::array<std::vector<std::size_t>, 2> cut;
+      for (int k = 0; k < 2; ++k)
+        for (const auto& x : on[k])
+          cut[k].push_back(x.first);
+      for (std::size_t j = 0; j + 1 < cut[0].size();) {
+        const std::size_t a = rm_[0]->v_landmark[seq[0][cut[0][j]]];
+        const std::size_t b = rm_[0]->v_landmark[seq[0][cut[0][j + 1]]];
+        const auto key = std::make_pair((std::min)(a, b), (std::max)(a, b));
+        if (a != b && !joined.count(key)) {
+          joined.insert(key);
+          ++j;
+          continue;
+        }
+        // split the piece at the inner vertex nearest to its middle (arc length) on each mesh
+        std::array<std::size_t, 2> mid;
+        for (int k = 0; k < 2; ++k) {
+          const std::size_t s0 = cut[k][j], s1 = cut[k][j + 1];
+          if (s1 < s0 + 2)
+            fail(which + ": a piece joining landmarks " + std::to_string(a) + " and " +
+                 std::to_string(b) + " has no inner vertex to split it (double edge)");
+          std::vector<double> arc(1, 0.);
+          for (std::size_t i = s0; i < s1; ++i)
+            arc.push_back(arc.back() + std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                           rm_[k]->point(seq[k][i]), rm_[k]->point(seq[k][i + 1])))));
+          mid[k] = s0 + 1;
+          for (std::size_t i = s0 + 1; i < s1; ++i)
+            if (std::abs(arc[i - s0] - 0.5 * arc.back()) <
+                std::abs(arc[mid[k] - s0] - 0.5 * arc.back()))
+              mid[k] = i;
+        }
+        if (owner[0][std::size_t(seq[0][mid[0]])] != npos ||
+            owner[1][std::size_t(seq[1][mid[1]])] != npos)
+          fail(which + ": touches another path constraint");
+        add_landmark(seq[0][mid[0]], seq[1][mid[1]], true);
+        for (int k = 0; k < 2; ++k)
+          cut[k].insert(cut[k].begin() + std::ptrdiff_t(j + 1), mid[k]);
+      }
+      // the pieces; their inner vertices belong to this constraint
+      for (std::size_t j = 0; j + 1 < cut[0].size(); ++j) {
+        Constraint_piece piece;
+        piece.a = rm_[0]->v_landmark[seq[0][cut[0][j]]];
+        piece.b = rm_[0]->v_landmark[seq[0][cut[0][j + 1]]];
+        piece.constraint = ci;
+        for (int k = 0; k < 2; ++k) {
+          piece.vertices[k].assign(seq[k].begin() + std::ptrdiff_t(cut[k][j]),
+                                   seq[k].begin() + std::ptrdiff_t(cut[k][j + 1] + 1));
+          for (std::size_t i = 1; i + 1 < piece.vertices[k].size(); ++i) {
+            std::size_t& o = owner[k][std::size_t(piece.vertices[k][i])];
+            if (o != npos)
+              fail(which + ": crosses or touches path constraint " + std::to_string(o));
+            o = ci;
+          }
+        }
+        pieces_.push_back(piece);
+      }
+    }
+    // an end landmark of a piece must not be an inner vertex of another
+    for (const auto& piece : pieces_)
+      for (int k = 0; k < 2; ++k)
+        for (Vertex v : {piece.vertices[k].front(), piece.vertices[k].back()})
+          if (owner[k][std::size_t(v)] != npos)
+            fail("path constraint " + std::to_string(piece.constraint) +
+                 ": ends on path constraint " + std::to_string(owner[k][std::size_t(v)]));
+  }
+
+  void insert_constraints() {
+    for (const auto& piece : pieces_) {
+      if (is_connected(piece.a, piece.b))
+        throw Cross_parameterization_error(
+            Error_code::INVALID_PARAMETER,
+            "path constraint " + std::to_string(piece.constraint) + ": joins landmarks " +
+                std::to_string(piece.a) + " and " + std::to_string(piece.b) +
+                ", already joined by a boundary path");
+      std::array<std::vector<Halfedge>, 2> hs;
+      for (int k = 0; k < 2; ++k)
+        for (std::size_t i = 0; i + 1 < piece.vertices[k].size(); ++i)
+          hs[k].push_back(
+              CGAL::halfedge(piece.vertices[k][i], piece.vertices[k][i + 1], rm_[k]->mesh).first);
+      insert_fixed(piece.a, piece.b, hs, piece.constraint);
+    }
+    check_regions("the path constraints");
+  }
+
+  // The regions of the network (faces joined across non-path edges) must correspond on both
+  // meshes: the same boundary walks, Euler characteristics and landmarks inside.
+  void check_regions(const std::string& what) {
+    std::array<std::vector<std::size_t>, 2> label;
+    std::array<std::size_t, 2> count;
+    for (int k = 0; k < 2; ++k)
+      count[k] = label_patches(*rm_[k], label[k]);
+    auto fail = [&]() {
+      throw Cross_parameterization_error(Error_code::INVALID_PARAMETER,
+                                         what + " cut the two meshes into different regions");
+    };
+    if (count[0] != count[1])
+      fail();
+    std::vector<std::size_t> match(count[0], npos);
+    // the walks: a corner's region on each mesh
+    for (const auto& w : regions(network(0)))
+      for (const Corner& c : w) {
+        const Face f0 = face_of_corner(0, c), f1 = face_of_corner(1, c);
+        if (f0 == RM::Mesh::null_face() || f1 == RM::Mesh::null_face())
+          fail();
+        const std::size_t r0 = label[0][std::size_t(f0)], r1 = label[1][std::size_t(f1)];
+        if (match[r0] == npos)
+          match[r0] = r1;
+        else if (match[r0] != r1)
+          fail();
+      }
+    // landmarks without path: inside one region, the same on both meshes
+    for (std::size_t l = 0; l < lm_.size(); ++l) {
+      if (degree_[l] != 0)
+        continue;
+      const std::size_t r0 = label[0][std::size_t(rm_[0]->mesh.face(rm_[0]->mesh.halfedge(lm_[l][0])))];
+      const std::size_t r1 = label[1][std::size_t(rm_[1]->mesh.face(rm_[1]->mesh.halfedge(lm_[l][1])))];
+      if (match[r0] == npos)
+        match[r0] = r1;
+      else if (match[r0] != r1)
+        fail();
+    }
+    std::vector<char> used(count[1], 0);
+    for (std::size_t r = 0; r < count[0]; ++r) {
+      if (match[r] == npos || used[match[r]]++)
+        fail();
+      if (Nonseparating_cycles<GT>(*rm_[0]).region_euler_characteristic(label[0], r) !=
+          Nonseparating_cycles<GT>(*rm_[1]).region_euler_characteristic(label[1], match[r]))
+        fail();
+    }
+  }
+
+  // sum over the regions of (1 - Euler characteristic): the non-separating cycles still needed
+  // to cut every region into a disk (2g after a spanning tree without path constraints)
+  std::size_t region_deficit() const {
+    std::vector<std::size_t> label;
+    const std::size_t count = label_patches(*rm_[0], label);
+    const auto& m = rm_[0]->mesh;
+    const Nonseparating_cycles<GT> ns(*rm_[0]);
+    std::vector<long long> chi(count, 0); // V - E + F of each open region, in one pass
+    for (Face f : m.faces())
+      ++chi[label[std::size_t(f)]];
+    for (Edge e : m.edges())
+      if (rm_[0]->e_path[e] == npos && !m.is_border(m.halfedge(e)))
+        --chi[label[std::size_t(m.face(m.halfedge(e)))]];
+    for (Vertex v : m.vertices())
+      if (ns.is_free(v) && !m.is_border(m.halfedge(v)))
+        ++chi[label[std::size_t(m.face(m.halfedge(v)))]];
+    long long deficit = 0;
+    for (long long c : chi)
+      deficit += 1 - c;
+    return deficit > 0 ? std::size_t(deficit) : 0;
   }
 
   // Removes the boundary centers, their hole faces, spokes and hole patches from the result,
@@ -783,7 +1113,12 @@ private:
   bool is_connected(std::size_t a, std::size_t b) const {
     return connected_.count(std::make_pair((std::min)(a, b), (std::max)(a, b))) != 0;
   }
-  std::size_t expected_paths() const { return lm_.size() >= 3 ? 3 * lm_.size() - 6 : 0; }
+  // 3L-6+6g: a triangulation of the closed-up surface (V - E + F = 2 - 2g, 3F = 2E)
+  std::size_t expected_paths() const {
+    return lm_.size() >= 3 ? 3 * lm_.size() - 6 + 6 * std::size_t(genus_) : 0;
+  }
+  // non-separating cycles still to close before a separating one is allowed
+  bool handles_remaining() const { return handles_done_ < deficit_; }
 
   double cost_of(const Candidate& c) const {
     return c.t[0].length / scale_[0] + c.t[1].length / scale_[1];
@@ -803,28 +1138,48 @@ private:
     return x.source_sector == y.source_sector && x.target_sector == y.target_sector;
   }
 
-  // traces the pair (a,b) on both meshes with corresponding sectors (Section 3.3.1)
-  bool trace_pair(std::size_t a, std::size_t b, Candidate& c) {
+  // traces the pair (a,b) on both meshes with corresponding sectors (Section 3.3.1); `sa`, `sb`
+  // impose sectors at a and b on both meshes (npos: free), `dep`, `arr` restrict the first and
+  // the last step on each mesh further (null: no restriction)
+  bool trace_pair(std::size_t a, std::size_t b, Candidate& c, std::size_t sa = npos,
+                  std::size_t sb = npos, const std::array<Node_set, 2>* dep = nullptr,
+                  const std::array<Node_set, 2>* arr = nullptr) {
     ++res_.statistics_.candidates_traced;
     c = Candidate();
     c.a = a;
     c.b = b;
-    Node_set any;
+    c.sa = sa;
+    c.sb = sb;
+    std::array<Node_set, 2> d, r;
+    for (int k = 0; k < 2; ++k) {
+      if (sa != npos)
+        d[k] = sector_set(k, a, sa);
+      if (sb != npos)
+        r[k] = sector_set(k, b, sb);
+      if (dep)
+        d[k] = Tracer::intersect(d[k], (*dep)[k]);
+      if (arr)
+        r[k] = Tracer::intersect(r[k], (*arr)[k]);
+    }
     Trace t0, t1;
-    if (!tracer_[0]->trace(lm_[a][0], lm_[b][0], any, any, t0) ||
-        !tracer_[1]->trace(lm_[a][1], lm_[b][1], any, any, t1))
+    if (!tracer_[0]->trace(lm_[a][0], lm_[b][0], d[0], r[0], t0) ||
+        !tracer_[1]->trace(lm_[a][1], lm_[b][1], d[1], r[1], t1))
       return false;
     if (same_sectors(t0, t1)) {
       c.t = {{t0, t1}};
     } else {
       ++res_.statistics_.sector_conflicts;
       Trace u0, u1;
-      const bool ok1 = tracer_[1]->trace(lm_[a][1], lm_[b][1], sector_set(1, a, t0.source_sector),
-                                         sector_set(1, b, t0.target_sector), u1) &&
-                       same_sectors(t0, u1);
-      const bool ok0 = tracer_[0]->trace(lm_[a][0], lm_[b][0], sector_set(0, a, t1.source_sector),
-                                         sector_set(0, b, t1.target_sector), u0) &&
-                       same_sectors(u0, t1);
+      const bool ok1 =
+          tracer_[1]->trace(lm_[a][1], lm_[b][1],
+                            Tracer::intersect(d[1], sector_set(1, a, t0.source_sector)),
+                            Tracer::intersect(r[1], sector_set(1, b, t0.target_sector)), u1) &&
+          same_sectors(t0, u1);
+      const bool ok0 =
+          tracer_[0]->trace(lm_[a][0], lm_[b][0],
+                            Tracer::intersect(d[0], sector_set(0, a, t1.source_sector)),
+                            Tracer::intersect(r[0], sector_set(0, b, t1.target_sector)), u0) &&
+          same_sectors(u0, t1);
       const double c1 = t0.length / scale_[0] + u1.length / scale_[1];
       const double c0 = u0.length / scale_[0] + t1.length / scale_[1];
       if (ok1 && (!ok0 || c1 <= c0))
@@ -834,9 +1189,22 @@ private:
       else
         return false;
     }
-    if (find(a) == find(b) && !cycle_is_consistent(c))
+    if (find(a) == find(b) && !closing_ok(c))
       return false;
     c.cost = cost_of(c);
+    return true;
+  }
+
+  // may the candidate close a cycle now? Before the 2g non-separating cycles: only if it is
+  // non-separating on both meshes; after them (every region a disk): the genus-0 test
+  bool closing_ok(const Candidate& c) {
+    if (!handles_remaining())
+      return cycle_is_consistent(c);
+    for (int k = 0; k < 2; ++k) {
+      ++res_.statistics_.separation_tests;
+      if (!Nonseparating_cycles<GT>(*rm_[k]).trace_is_nonseparating(c.t[k]))
+        return false;
+    }
     return true;
   }
 
@@ -975,6 +1343,9 @@ private:
         found = true;
       }
     }
+    if (found && !best.penalized && genus_ > 0 && find(best.a) == find(best.b) &&
+        !closing_ok(best))
+      found = false; // (genus 0: the sectors, unchanged, decide alone)
     if (found && !best.penalized) {
       ++res_.statistics_.successful_reroutes;
       best.rerouted = true;
@@ -988,11 +1359,12 @@ private:
     queue_.push(Key{c.penalized ? 1 : 0, c.tier, c.cost, id});
   }
 
-  void add_candidate(std::size_t a, std::size_t b, bool tree_phase) {
+  void add_candidate(std::size_t a, std::size_t b, bool tree_phase, std::size_t sa = npos,
+                     std::size_t sb = npos) {
     if (is_center_[a] || is_center_[b])
       return; // complete by construction (its regions are the hole triangles)
     Candidate c;
-    if (!trace_pair(a, b, c))
+    if (!trace_pair(a, b, c, sa, sb))
       return;
     pool_.push_back(c);
     push(pool_.size() - 1, tree_phase);
@@ -1031,7 +1403,7 @@ private:
       if (is_stale(c)) {
         const bool valid = tracer_[0]->still_valid(c.t[0]) && tracer_[1]->still_valid(c.t[1]) &&
                            same_sectors(c.t[0], c.t[1]) &&
-                           (find(c.a) != find(c.b) || cycle_is_consistent(c));
+                           (find(c.a) != find(c.b) || closing_ok(c));
         if (valid) {
           ++res_.statistics_.candidates_revalidated;
           // the network changed: the side test must be made again
@@ -1040,8 +1412,13 @@ private:
           c.offender = npos;
         } else {
           Candidate fresh;
-          if (!trace_pair(c.a, c.b, fresh))
-            continue; // no valid path now: dropped (the completion re-seeds from the regions)
+          if (!trace_pair(c.a, c.b, fresh, c.sa, c.sb)) {
+            // no valid path now: dropped (the completion re-seeds from the regions); a
+            // separating one is kept for the completion, where it may become valid
+            if (handles_remaining())
+              deferred_.push_back(key.id);
+            continue;
+          }
           c = fresh;
         }
         push(key.id, tree_phase);
@@ -1083,6 +1460,8 @@ private:
     }
     res_.paths_.push_back(path);
     connected_.insert(std::make_pair((std::min)(c.a, c.b), (std::max)(c.a, c.b)));
+    if (find(c.a) == find(c.b) && handles_remaining())
+      ++handles_done_; // a cycle accepted as non-separating on both meshes
     uf_[find(c.a)] = find(c.b);
     ++degree_[c.a];
     ++degree_[c.b];
@@ -1154,20 +1533,35 @@ private:
     for (std::size_t id : deferred_)
       push(id, false);
     deferred_.clear();
-    bool reseeded = false;
+    // when no candidate is left: 1. pairs of corners of the non-triangular regions, 2. the same
+    // with the sectors of the corners imposed (a path that stays in the region), 3. an automatic
+    // landmark inside the largest non-triangular region
+    int stuck = 0;
     while (res_.paths_.size() < expected_paths()) {
       const std::size_t id = pop_valid(
           false, [&](const Candidate& c) { return !is_connected(c.a, c.b); }, [&](std::size_t) {});
       if (id == npos) {
-        if (reseeded)
+        if (stuck == 0) {
+          stuck = 1;
+          seed_from_regions();
+          continue;
+        }
+        if (stuck == 1) {
+          stuck = 2;
+          seed_corner_pairs(false);
+          continue;
+        }
+        const std::string what = "consistent partition: no valid path left to split a "
+                                 "non-triangular region";
+        if (!prm_.automatic_landmarks)
           throw Cross_parameterization_error(Error_code::PARTITION_FAILED,
-                                             "consistent partition: no valid path left to "
-                                             "split a non-triangular region");
-        reseeded = true;
-        seed_from_regions();
+                                             what + " (automatic_landmarks is off)");
+        if (res_.statistics_.region_landmarks > 4 * lm_.size() + 16 || !add_region_landmark())
+          throw Cross_parameterization_error(Error_code::PARTITION_FAILED, what);
+        stuck = 0;
         continue;
       }
-      reseeded = false;
+      stuck = 0;
       insert(pool_[id], visitor);
     }
     if (!all_regions_triangular(network(0)))
@@ -1193,8 +1587,421 @@ private:
   }
 
   // -----------------------------------------------------------------------------------------
-  // automatic landmarks at patch centers
+  // genus g > 0: the 2g non-separating cycles (Section 3.3.2)
   // -----------------------------------------------------------------------------------------
+  template <class Visitor>
+  void nonseparating_cycles(Visitor& visitor) {
+    for (std::size_t id : deferred_)
+      push(id, false);
+    deferred_.clear();
+    // when no candidate is left: 1. pairs of corners of the region (two different boundary walks
+    // first: such a path is non-separating on both meshes), 2. a constructed cycle
+    int stuck = 0;
+    std::size_t constructions = 0;
+    while (handles_remaining()) {
+      const std::size_t id = pop_valid(
+          false, [&](const Candidate& c) { return !is_connected(c.a, c.b); }, [&](std::size_t) {});
+      if (id == npos) {
+        if (stuck == 0) {
+          stuck = 1;
+          seed_corner_pairs(true);
+          continue;
+        }
+        if (!prm_.automatic_landmarks)
+          throw Cross_parameterization_error(
+              Error_code::INVALID_LANDMARKS,
+              "the meshes have genus " + std::to_string(genus_) +
+                  ": no path between the landmarks closes a non-separating cycle on both "
+                  "meshes, an automatic landmark is needed (automatic_landmarks is off)");
+        if (++constructions > 4 * std::size_t(genus_) + 8)
+          throw Cross_parameterization_error(Error_code::PARTITION_FAILED,
+                                             "consistent partition: the non-separating cycles "
+                                             "could not be built");
+        construct_cycle(visitor);
+        stuck = 0;
+        continue;
+      }
+      stuck = 0;
+      insert(pool_[id], visitor);
+    }
+  }
+
+  // the walks (combinatorial regions) of network(0) that are not hole triangles
+  std::vector<std::vector<Corner>> open_walks() const {
+    std::vector<std::vector<Corner>> out;
+    for (auto& w : regions(network(0))) {
+      bool hole = false;
+      for (const Corner& c : w)
+        hole = hole || is_center_[c.landmark];
+      if (!hole)
+        out.push_back(w);
+    }
+    return out;
+  }
+
+  // the face of mesh k right after path `c.sector` counterclockwise around landmark c.landmark
+  Face face_of_corner(int k, const Corner& c) const {
+    const auto& m = rm_[k]->mesh;
+    for (Halfedge g : CGAL::halfedges_around_source(lm_[c.landmark][k], m))
+      if (rm_[k]->e_path[m.edge(g)] == c.sector)
+        return m.face(g);
+    return RM::Mesh::null_face();
+  }
+
+  // Candidates between corners of the open walks, with the corners' sectors imposed, nearest
+  // pairs first (`handles`: corners of two different walks before those of one walk, and
+  // adjacent corners too; otherwise only walks of more than 3 corners, non-adjacent corners)
+  void seed_corner_pairs(bool handles) {
+    const std::vector<std::vector<Corner>> walks = open_walks();
+    struct Pair {
+      int same_walk;
+      double d;
+      Corner x, y;
+    };
+    std::vector<Pair> pairs;
+    std::set<std::tuple<std::size_t, std::size_t, std::size_t, std::size_t>> seen;
+    std::vector<std::pair<Corner, std::size_t>> all;
+    for (std::size_t w = 0; w < walks.size(); ++w)
+      if (handles || walks[w].size() > 3)
+        for (std::size_t i = 0; i < walks[w].size(); ++i)
+          all.emplace_back(walks[w][i], w * 100000 + i);
+    for (std::size_t i = 0; i < all.size(); ++i)
+      for (std::size_t j = i + 1; j < all.size(); ++j) {
+        const Corner &x = all[i].first, &y = all[j].first;
+        const std::size_t wx = all[i].second / 100000, wy = all[j].second / 100000;
+        if (!handles) {
+          if (wx != wy)
+            continue;
+          const std::size_t n = walks[wx].size(), ix = all[i].second % 100000,
+                            iy = all[j].second % 100000;
+          if (iy == ix + 1 || (ix == 0 && iy == n - 1))
+            continue;
+        }
+        if (x.landmark == y.landmark || is_connected(x.landmark, y.landmark))
+          continue;
+        if (!seen.insert(std::make_tuple(x.landmark, x.sector, y.landmark, y.sector)).second)
+          continue;
+        pairs.push_back(Pair{wx == wy ? 1 : 0, dist_[x.landmark][y.landmark], x, y});
+      }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) {
+      return std::make_pair(p.same_walk, p.d) < std::make_pair(q.same_walk, q.d);
+    });
+    const std::size_t limit = 400;
+    for (std::size_t i = 0; i < pairs.size() && i < limit; ++i)
+      add_candidate(pairs[i].x.landmark, pairs[i].y.landmark, false, pairs[i].x.sector,
+                    pairs[i].y.sector);
+  }
+
+  std::vector<char> hole_vertices(int k) const {
+    std::vector<char> blocked(rm_[k]->mesh.number_of_vertices(), 0);
+    for (Vertex v : rm_[k]->mesh.vertices())
+      blocked[std::size_t(v)] = rm_[k]->is_hole_vertex(v) ? 1 : 0;
+    return blocked;
+  }
+
+  // inserts a Steiner vertex at the midpoint of every edge of `region` (not on a path) that
+  // joins two vertices of the network; returns their number
+  std::size_t subdivide_bridges(int k, const std::vector<std::size_t>& label, std::size_t region) {
+    const auto& m = rm_[k]->mesh;
+    const Nonseparating_cycles<GT> ns(*rm_[k]);
+    std::vector<Edge> bridges;
+    for (Edge e : m.edges()) {
+      const Halfedge h = m.halfedge(e);
+      if (rm_[k]->e_path[e] != npos || m.is_border(h) || m.is_border(m.opposite(h)) ||
+          label[std::size_t(m.face(h))] != region ||
+          label[std::size_t(m.face(m.opposite(h)))] != region || ns.is_free(m.source(h)) ||
+          ns.is_free(m.target(h)))
+        continue;
+      bridges.push_back(e);
+    }
+    for (Edge e : bridges)
+      rm_[k]->insert_midpoint(e);
+    return bridges.size();
+  }
+
+  // The nodes of the star of x = loop[0] on one side of the loop: strictly between the loop's
+  // next vertex and its previous one counterclockwise (`first`), or the other way round
+  Node_set loop_side(int k, const std::vector<Vertex>& loop, bool first) const {
+    const Tracer& T = *tracer_[k];
+    const Vertex x = loop[0];
+    const int sn = T.slot_of(RM::vnode(x), RM::vnode(loop[1]));
+    const int sp = T.slot_of(RM::vnode(x), RM::vnode(loop.back()));
+    return first ? T.slot_range_nodes(x, sn, sp) : T.slot_range_nodes(x, sp, sn);
+  }
+
+  // A non-separating cycle built on each mesh (see the class comment): a new pair of automatic
+  // landmarks X and the paths A-X and X-B.
+  template <class Visitor>
+  void construct_cycle(Visitor& visitor) {
+    auto fail = [](const std::string& m) {
+      throw Cross_parameterization_error(Error_code::PARTITION_FAILED,
+                                         "consistent partition: " + m);
+    };
+    ++res_.statistics_.constructed_cycles;
+    // the open region: a region that is not a disk (the only one without path constraints), of
+    // Euler characteristic chi with b boundary walks
+    std::array<std::vector<std::size_t>, 2> label;
+    std::array<std::size_t, 2> region{{npos, npos}};
+    for (int k = 0; k < 2; ++k)
+      label_patches(*rm_[k], label[k]);
+    std::vector<std::vector<Corner>> walks;
+    long long chi = 1;
+    {
+      const Nonseparating_cycles<GT> ns(*rm_[0]);
+      for (const auto& w : open_walks()) {
+        const Face f = face_of_corner(0, w[0]);
+        if (f == RM::Mesh::null_face())
+          fail("a corner of the open region has no face");
+        const std::size_t r = label[0][std::size_t(f)];
+        if (region[0] == npos) {
+          const long long c = ns.region_euler_characteristic(label[0], r);
+          if (c >= 1)
+            continue;
+          region[0] = r;
+          chi = c;
+        }
+        if (r == region[0])
+          walks.push_back(w);
+      }
+    }
+    if (walks.empty())
+      fail("no open region left for a non-separating cycle");
+    {
+      const Face f = face_of_corner(1, walks[0][0]);
+      if (f == RM::Mesh::null_face())
+        fail("a corner of the open region has no face");
+      region[1] = label[1][std::size_t(f)];
+      if (Nonseparating_cycles<GT>(*rm_[1]).region_euler_characteristic(label[1], region[1]) !=
+          chi)
+        fail("the open regions of the two meshes have different Euler characteristics");
+    }
+    const long long handles = (2 - chi - (long long)walks.size()) / 2;
+    std::array<std::vector<Vertex>, 2> loop;
+    std::array<std::vector<char>, 2> blocked{{hole_vertices(0), hole_vertices(1)}};
+    std::size_t a = npos, b = npos, sa = npos, sb = npos;
+    std::array<Vertex, 2> x;
+    if (handles >= 1) {
+      // a non-separating loop on each mesh; A the landmark nearest to both loops
+      std::array<std::vector<double>, 2> to_loop;
+      for (int k = 0; k < 2; ++k) {
+        // (a handle whose faces all have their vertices on the network has no loop of free
+        // vertices: Steiner vertices are then inserted at the midpoints of the region's edges
+        // that join two network vertices, and the search is made again)
+        for (int round = 0; round < 3 && loop[k].empty(); ++round) {
+          if (round > 0) {
+            if (subdivide_bridges(k, label[k], region[k]) == 0)
+              break;
+            label_patches(*rm_[k], label[k]);
+            region[k] = label[k][std::size_t(face_of_corner(k, walks[0][0]))];
+            blocked[k] = hole_vertices(k);
+          }
+          const Vertex root = patch_center(*rm_[k], label[k], region[k]);
+          if (root != RM::Mesh::null_vertex())
+            loop[k] =
+                Nonseparating_cycles<GT>(*rm_[k]).nonseparating_loop(label[k], region[k], root);
+        }
+        if (loop[k].empty())
+          fail("no non-separating loop found on mesh " + std::to_string(k + 1));
+        to_loop[k] = multi_source_distances(rm_[k]->mesh, loop[k], &blocked[k]);
+      }
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& w : walks)
+        for (const Corner& c : w) {
+          const double d = to_loop[0][std::size_t(lm_[c.landmark][0])] / scale_[0] +
+                           to_loop[1][std::size_t(lm_[c.landmark][1])] / scale_[1];
+          if (d < best) {
+            best = d;
+            a = c.landmark;
+          }
+        }
+      // X: the loop vertex nearest to A on each mesh (the loop rotated to start there)
+      std::array<std::vector<double>, 2> from_x;
+      for (int k = 0; k < 2; ++k) {
+        std::vector<double> da;
+        geodesic_distances(rm_[k]->mesh, lm_[a][k], da, &blocked[k]);
+        std::size_t best_i = 0;
+        for (std::size_t i = 1; i < loop[k].size(); ++i)
+          if (da[std::size_t(loop[k][i])] < da[std::size_t(loop[k][best_i])])
+            best_i = i;
+        std::rotate(loop[k].begin(), loop[k].begin() + std::ptrdiff_t(best_i), loop[k].end());
+        x[k] = loop[k][0];
+        geodesic_distances(rm_[k]->mesh, x[k], from_x[k], &blocked[k]);
+      }
+      // B: the landmark other than A nearest to both X
+      best = std::numeric_limits<double>::infinity();
+      for (const auto& w : walks)
+        for (const Corner& c : w) {
+          if (c.landmark == a)
+            continue;
+          const double d = from_x[0][std::size_t(lm_[c.landmark][0])] / scale_[0] +
+                           from_x[1][std::size_t(lm_[c.landmark][1])] / scale_[1];
+          if (d < best) {
+            best = d;
+            b = c.landmark;
+          }
+        }
+    } else {
+      // a planar region with several boundary walks: A and B on two of them (nearest pair),
+      // X the free vertex nearest to A
+      if (walks.size() < 2)
+        fail("the open region is a disk before its 2g non-separating cycles");
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < walks.size(); ++i)
+        for (std::size_t j = i + 1; j < walks.size(); ++j)
+          for (const Corner& p : walks[i])
+            for (const Corner& q : walks[j])
+              if (p.landmark != q.landmark && dist_[p.landmark][q.landmark] < best) {
+                best = dist_[p.landmark][q.landmark];
+                a = p.landmark;
+                sa = p.sector;
+                b = q.landmark;
+                sb = q.sector;
+              }
+      for (int k = 0; k < 2; ++k) {
+        std::vector<double> da;
+        geodesic_distances(rm_[k]->mesh, lm_[a][k], da, &blocked[k]);
+        const Nonseparating_cycles<GT> ns(*rm_[k]);
+        x[k] = RM::Mesh::null_vertex();
+        for (Vertex v : rm_[k]->mesh.vertices()) {
+          if (!ns.is_free(v) || label[k][std::size_t(rm_[k]->mesh.face(rm_[k]->mesh.halfedge(
+                                    v)))] != region[k])
+            continue;
+          if (x[k] == RM::Mesh::null_vertex() || da[std::size_t(v)] < da[std::size_t(x[k])])
+            x[k] = v;
+        }
+        if (x[k] == RM::Mesh::null_vertex())
+          fail("the open region of mesh " + std::to_string(k + 1) + " has no interior vertex");
+      }
+    }
+    if (a == npos || b == npos)
+      fail("no landmark on the open region");
+    const std::size_t xi = lm_.size();
+    add_landmark(x[0], x[1], true);
+    add_distance_row(xi);
+    update_neighbours();
+
+    // A -> X, arriving at X on the first side of the loop
+    auto set_obstacles = [&](bool on) {
+      for (int k = 0; k < 2; ++k) {
+        tracer_[k]->clear_obstacles();
+        if (on && handles >= 1)
+          tracer_[k]->add_obstacle(Nonseparating_cycles<GT>::cycle_trace(loop[k]), false);
+      }
+    };
+    std::array<Node_set, 2> side;
+    set_obstacles(true);
+    for (int k = 0; k < 2 && handles >= 1; ++k)
+      side[k] = loop_side(k, loop[k], true);
+    Candidate c1;
+    bool ok = trace_pair(a, xi, c1, sa, npos, nullptr, handles >= 1 ? &side : nullptr);
+    set_obstacles(false);
+    if (!ok)
+      fail("no path to the automatic landmark of a non-separating cycle");
+    insert(c1, visitor);
+    // X -> B, leaving X on the other side of the loop (closes the non-separating cycle)
+    set_obstacles(true);
+    for (int k = 0; k < 2 && handles >= 1; ++k)
+      side[k] = loop_side(k, loop[k], false);
+    Candidate c2;
+    const std::size_t before = handles_done_;
+    ok = trace_pair(xi, b, c2, npos, sb, handles >= 1 ? &side : nullptr, nullptr);
+    set_obstacles(false);
+    if (!ok)
+      return; // X stays joined to A only; the next candidates or constructions go on
+    insert(c2, visitor);
+    CGAL_assertion(handles_done_ == before + 1);
+    CGAL_USE(before);
+  }
+
+  // -----------------------------------------------------------------------------------------
+  // automatic landmarks at region and patch centers
+  // -----------------------------------------------------------------------------------------
+  // the longest edge of mesh k between two faces of `region`, not on a path (Edge() if none)
+  Edge longest_interior_edge(int k, const std::vector<std::size_t>& label,
+                             std::size_t region) const {
+    const auto& m = rm_[k]->mesh;
+    Edge best = Edge();
+    double best_l = -1;
+    for (Edge e : m.edges()) {
+      if (rm_[k]->e_path[e] != npos)
+        continue;
+      const Halfedge h = m.halfedge(e);
+      if (m.is_border(h) || m.is_border(m.opposite(h)) ||
+          label[std::size_t(m.face(h))] != region ||
+          label[std::size_t(m.face(m.opposite(h)))] != region)
+        continue;
+      const double l = edge_length(k, h);
+      if (l > best_l) {
+        best_l = l;
+        best = e;
+      }
+    }
+    return best;
+  }
+
+  // an automatic landmark at the center of the largest non-triangular region (on both meshes),
+  // with candidates to its corners; false if no such region has an interior vertex
+  bool add_region_landmark() {
+    const std::vector<std::vector<Corner>> walks = open_walks();
+    std::array<std::vector<std::size_t>, 2> label;
+    std::array<std::size_t, 2> count;
+    std::array<std::vector<double>, 2> area;
+    for (int k = 0; k < 2; ++k) {
+      count[k] = label_patches(*rm_[k], label[k]);
+      area[k] = patch_areas(*rm_[k], label[k], count[k]);
+    }
+    std::vector<std::pair<double, std::size_t>> order;
+    std::vector<std::array<std::size_t, 2>> region(walks.size());
+    for (std::size_t w = 0; w < walks.size(); ++w) {
+      if (walks[w].size() <= 3)
+        continue;
+      bool ok = true;
+      for (int k = 0; k < 2; ++k) {
+        const Face f = face_of_corner(k, walks[w][0]);
+        ok = ok && f != RM::Mesh::null_face();
+        if (ok)
+          region[w][k] = label[k][std::size_t(f)];
+      }
+      if (ok)
+        order.emplace_back(-(area[0][region[w][0]] / (scale_[0] * scale_[0]) +
+                             area[1][region[w][1]] / (scale_[1] * scale_[1])),
+                           w);
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& o : order) {
+      const std::size_t w = o.second;
+      std::array<Vertex, 2> c;
+      std::array<Edge, 2> split;
+      bool ok = true;
+      for (int k = 0; k < 2; ++k) {
+        c[k] = patch_center(*rm_[k], label[k], region[w][k]);
+        split[k] = Edge();
+        if (c[k] == RM::Mesh::null_vertex()) {
+          // no interior vertex: a Steiner vertex at the midpoint of its longest interior edge
+          split[k] = longest_interior_edge(k, label[k], region[w][k]);
+          ok = ok && split[k] != Edge();
+        }
+      }
+      if (!ok)
+        continue;
+      for (int k = 0; k < 2; ++k)
+        if (c[k] == RM::Mesh::null_vertex())
+          c[k] = rm_[k]->insert_midpoint(split[k]);
+      const Vertex c0 = c[0], c1 = c[1];
+      const std::size_t i = lm_.size();
+      add_landmark(c0, c1, true);
+      ++res_.statistics_.region_landmarks;
+      add_distance_row(i);
+      update_neighbours();
+      std::set<std::size_t> done;
+      for (const Corner& c : walks[w])
+        if (done.insert(c.landmark).second)
+          add_candidate(i, c.landmark, false, npos, c.sector);
+      return true;
+    }
+    return false;
+  }
+
   void add_patch_center_landmark() {
     std::array<std::vector<std::size_t>, 2> patch;
     std::array<std::size_t, 2> count;
@@ -1258,7 +2065,7 @@ private:
       count[k] = label_patches(*rm_[k], comp[k]);
       bnd[k] = patch_boundaries(*rm_[k], res_.paths_, k, comp[k], count[k]);
     }
-    const std::size_t expected = 2 * lm_.size() - 4;
+    const std::size_t expected = 2 * lm_.size() - 4 + 4 * std::size_t(genus_);
     if (count[0] != expected || count[1] != expected)
       fail("wrong number of patches");
     std::vector<std::size_t> match(count[0], npos);

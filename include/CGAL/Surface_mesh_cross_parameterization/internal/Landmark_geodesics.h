@@ -75,6 +75,42 @@ geodesic_distances(const CGAL::Surface_mesh<Point>& m,
   return out;
 }
 
+// Edge-graph geodesic distances from the nearest of `sources` to all vertices (Dijkstra);
+// edges at `blocked` vertices are not used.
+template <class Point>
+std::vector<double>
+multi_source_distances(const CGAL::Surface_mesh<Point>& m,
+                       const std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index>& sources,
+                       const std::vector<char>* blocked = nullptr) {
+  typedef typename CGAL::Surface_mesh<Point>::Vertex_index Vertex;
+  std::vector<double> d(m.number_of_vertices(), std::numeric_limits<double>::infinity());
+  typedef std::pair<double, std::size_t> Entry;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  for (Vertex s : sources) {
+    d[std::size_t(s)] = 0;
+    heap.emplace(0., std::size_t(s));
+  }
+  while (!heap.empty()) {
+    const Entry e = heap.top();
+    heap.pop();
+    if (e.first > d[e.second])
+      continue;
+    const Vertex u{typename CGAL::Surface_mesh<Point>::size_type(e.second)};
+    for (auto g : CGAL::halfedges_around_source(u, m)) {
+      const Vertex w = m.target(g);
+      if (blocked && ((*blocked)[std::size_t(u)] || (*blocked)[std::size_t(w)]))
+        continue;
+      const double nd =
+          e.first + std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(u), m.point(w))));
+      if (nd < d[std::size_t(w)]) {
+        d[std::size_t(w)] = nd;
+        heap.emplace(nd, std::size_t(w));
+      }
+    }
+  }
+  return d;
+}
+
 // The vertex that is not a landmark and maximizes the geodesic distance to the nearest of
 // `sources` (farthest-point sampling).
 template <class Point, class LandmarkMap>

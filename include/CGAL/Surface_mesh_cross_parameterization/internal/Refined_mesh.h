@@ -431,6 +431,42 @@ public:
     return result;
   }
 
+  // Inserts a Steiner vertex at the midpoint of the edge e (not on a path, not on a hole face)
+  // and joins it to the opposite vertices of its two faces; returns the new vertex (used for an
+  // automatic landmark in a region without interior vertex).
+  Vertex insert_midpoint(Edge e) {
+    ++version;
+    const Halfedge h = mesh.halfedge(e);
+    const Vertex p = mesh.source(h), q = mesh.target(h);
+    const Face f1 = mesh.face(h), f2 = mesh.face(mesh.opposite(h));
+    const Vertex r1 = mesh.target(mesh.next(h)), r2 = mesh.target(mesh.next(mesh.opposite(h)));
+    const std::size_t H = f_input[f1];
+    const Coords cp = coords_in(p, H), cq = coords_in(q, H);
+    const Coords c{{0.5 * (cp[0] + cq[0]), 0.5 * (cp[1] + cq[1]), 0.5 * (cp[2] + cq[2])}};
+    const Point_3 point = interpolate(H, c);
+    const Halfedge hnew = CGAL::Euler::split_edge(h, mesh);
+    const Vertex s = mesh.target(hnew);
+    mesh.point(s) = point;
+    v_loc_face[s] = H;
+    v_loc_coords[s] = c;
+    v_input[s] = npos;
+    v_landmark[s] = npos;
+    v_path[s] = npos;
+    e_stamp[e] = version;
+    e_stamp[mesh.edge(hnew)] = version;
+    e_path[mesh.edge(hnew)] = npos;
+    ++steiner_vertices;
+    f_stamp[f1] = version;
+    f_stamp[f2] = version;
+    const Face g1 = split_polygon(f1, s, r1), g2 = split_polygon(f2, s, r2);
+    for (Face f : {f1, f2, g1, g2})
+      if (!is_positive(f))
+        throw Cross_parameterization_error(Error_code::PARTITION_FAILED,
+                                           "consistent partition: a split face is inverted "
+                                           "(degenerate input face?)");
+    return s;
+  }
+
 private:
   predicates::Exact_predicates<GT> predicates_;
 
