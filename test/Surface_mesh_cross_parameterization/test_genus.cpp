@@ -65,6 +65,19 @@ Mesh genus_test_torus(int n, int k, double R, double r) {
   return m;
 }
 
+// the worst triangle quality (4 sqrt(3) area / sum of squared edges) of a mesh
+double genus_test_min_quality(const Mesh& m) {
+  double q = 1;
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const Point &a = m.point(m.source(h)), &b = m.point(m.target(h)), &c = m.point(m.target(m.next(h)));
+    const double e = CGAL::squared_distance(a, b) + CGAL::squared_distance(b, c) +
+                     CGAL::squared_distance(c, a);
+    q = (std::min)(q, e > 0 ? 4 * std::sqrt(3.) * std::sqrt(CGAL::squared_area(a, b, c)) / e : 0.);
+  }
+  return q;
+}
+
 // Euler characteristic of a mesh without garbage
 long genus_test_chi(const Mesh& m) {
   return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces());
@@ -216,6 +229,8 @@ Pair_result check_partition(const std::string& name, const Mesh& m1, const Mesh&
       CHECK(genus_test_chi(base) == 2 - 2 * g, name << ": base mesh " << i << " has genus " << g);
       CHECK(base.number_of_vertices() == L && base.number_of_faces() == P.patches().size(),
             name << ": base mesh " << i << " size");
+      // no patch with (nearly) collinear corners: a degenerate base triangle cannot be mapped
+      CHECK(genus_test_min_quality(base) >= 1e-6, name << ": base mesh " << i << " degenerate");
       CHECK(pm[i].splits().size() + L == P.mesh(i).number_of_vertices(),
             name << ": splits of mesh " << i);
       // replaying the splits gives the refined mesh back
@@ -422,6 +437,11 @@ int main(int argc, char** argv) {
           CHECK(SMCP::have_identical_base_connectivity(pm[0], pm[1]) &&
                     genus_test_chi(pm[0].base_mesh()) == 0,
                 name << ": base meshes");
+          // (landmark (0, 0) and the meridian's cuts at w = 0 and 1/2 are collinear: no patch
+          // may have them as corners)
+          CHECK(genus_test_min_quality(pm[0].base_mesh()) >= 1e-6 &&
+                    genus_test_min_quality(pm[1].base_mesh()) >= 1e-6,
+                name << ": degenerate base triangle");
         } catch (const std::exception& e) {
           CHECK(false, name << ": threw: " << e.what());
         }

@@ -1223,8 +1223,35 @@ private:
       return false;
     const std::vector<Corner>& w = walk[0];
     for (std::size_t j = 0; j < w.size(); ++j)
-      if (w[j].landmark == c.b && w[j].sector == c.t[0].target_sector)
-        return j >= 2 && w.size() - j >= 2;
+      if (w[j].landmark == c.b && w[j].sector == c.t[0].target_sector) {
+        if (j < 2 || w.size() - j < 2)
+          return false;
+        // a patch closed by this path must not have its three corners (nearly) collinear on
+        // either mesh: its base triangle would be degenerate and the map could not start from it
+        if (j == 2 && is_flat_triangle(c.a, w[1].landmark, c.b))
+          return false;
+        if (w.size() - j == 2 && is_flat_triangle(c.b, w[j + 1].landmark, c.a))
+          return false;
+        return true;
+      }
+    return false;
+  }
+
+  // are the landmarks x, y, z (nearly) collinear on one of the meshes (triangle quality
+  // 4 sqrt(3) area / sum of squared edges below 1e-6)? A geometric tolerance, not a
+  // topological decision: exactly collinear is caught, and so are rounding-level areas.
+  bool is_flat_triangle(std::size_t x, std::size_t y, std::size_t z) const {
+    if (is_center_[x] || is_center_[y] || is_center_[z])
+      return false;
+    for (int k = 0; k < 2; ++k) {
+      const Point_3 &p = rm_[k]->point(lm_[x][k]), &q = rm_[k]->point(lm_[y][k]),
+                    &r = rm_[k]->point(lm_[z][k]);
+      const double a = std::sqrt(CGAL::to_double(CGAL::squared_area(p, q, r)));
+      const double e = CGAL::to_double(CGAL::squared_distance(p, q) + CGAL::squared_distance(q, r) +
+                                       CGAL::squared_distance(r, p));
+      if (!(e > 0) || 4. * std::sqrt(3.) * a < 1e-6 * e)
+        return true;
+    }
     return false;
   }
 
