@@ -525,16 +525,16 @@ int main(int argc, char** argv) {
   Expect bordered; // mesh_with_border (30.1 / 30.4 degrees), bear (30.0 / 28.1)
   Expect noisy;    // bunny00: min angle 26.3 / 23.0; vertex ratio up to 3.87 eta
   noisy.vertex_ratio_tolerance = 4.1;
-  Expect holes = noisy; // elephant-with-holes, 106 jagged holes: min angle 14.9 / 11.7
-  holes.min_angle = 10;
+  Expect holes = noisy; // elephant-with-holes, 106 jagged holes: min angle 14.87 / 19.8 (a thin
+  holes.min_angle = 14.5; // fold at rho 0.5 whose flip and collapse the band's guards reject)
   holes.vertex_ratio_tolerance = 4.6; // measured 5.42 = 4.34 eta at rho 0.5
   holes.hausdorff_within_bound = false;
-  Expect sharp = noisy; // fandisk: sharp edges are not features yet (3.1 / 12.8 degrees)
-  sharp.min_angle = 2.5;
+  Expect sharp = noisy; // fandisk: sharp edges are not features yet (min angle 22.6 / 22.8)
+  sharp.min_angle = 15;
   sharp.vertex_ratio_tolerance = 4.4;
   sharp.hausdorff_within_bound = false;
-  Expect folds = sharp; // armadillo: caps at thin folds and tips (10.3 / 5.3 degrees)
-  folds.min_angle = 4.5;
+  Expect folds = sharp; // armadillo: caps at thin folds and tips (15.8 / 5.26 degrees: at rho 1
+  folds.min_angle = 5.0; // a claw tip is a real fold at the edge length, no repair is valid)
   folds.vertex_ratio_tolerance = 5.0;
   const Case cases[] = {
       {"eight", 0.5, coarse},
@@ -573,6 +573,38 @@ int main(int argc, char** argv) {
       CHECK(st.faces == num_faces(out), "Polyhedron_3: counts");
     }
   }
+  // Edge_flip_band's repair (set_vertex_removal): an interior vertex of valence 3 at the centroid
+  // of a flat triangle (a 3.8 degree angle in its umbrella that no flip or relocation improves)
+  // is removed and its three triangles become one (11.3 degrees); nothing is moved
+  {
+    Mesh m;
+    AFM::Polygon_mesh_output<Mesh> pmo(m);
+    typedef AFM::Edge_flip_band<AFM::Polygon_mesh_output<Mesh>, K> Band;
+    Band band(pmo, Band::Projection([](const std::array<double, 3>& p, std::array<double, 3>& q,
+                                       std::array<double, 3>& n) {
+                q = {p[0], p[1], 0.};
+                n = {0., 0., 1.};
+                return true;
+              }));
+    band.set_vertex_removal(true);
+    const Point pts[4] = {Point(0, 0, 0), Point(1, 0, 0), Point(0.5, 0.1, 0),
+                          Point(0.5, 0.1 / 3, 0)};
+    for (std::size_t i = 0; i < 4; ++i)
+      band.add_vertex(i, pts[i], Vector(0, 0, 1));
+    band.add_triangle(3, 0, 1);
+    band.add_triangle(3, 1, 2);
+    band.add_triangle(3, 2, 0);
+    for (std::size_t i = 0; i < 4; ++i)
+      band.finalize_vertex(i);
+    band.finish();
+    const double a = AFM::compute_quality(m).min_angle_deg;
+    CHECK(band.number_of_removals() == 1 && num_vertices(m) == 3 && num_faces(m) == 1 &&
+              CGAL::is_valid_polygon_mesh(m) && std::abs(a - 11.31) < 0.01,
+          "band valence-3 removal: " << band.number_of_removals() << " removals, "
+                                     << num_vertices(m) << " vertices, " << num_faces(m)
+                                     << " faces, min angle " << a);
+  }
+
   std::cout << (failures == 0 ? "all checks passed" : "some checks FAILED") << "\n";
   return failures == 0 ? 0 : 1;
 }

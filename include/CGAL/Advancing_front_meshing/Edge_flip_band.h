@@ -49,6 +49,13 @@ is replaced by `ab` if
   (positive dot product; Section 4.5), and deviates by less than `max_normal_angle` from the
   normals given to `add_vertex()` at its three vertices (this rejects folds, non-convex
   quadrilaterals, and flips across sharp creases).
+  With a projection (the constructor with `project`), a flip that repairs a poor pair (smallest
+  angle below 20 degrees) and fails only the vertex-normal test, as at sharp tips and thin folds
+  where the vertex normals disagree with each other, is accepted if each new triangle deviates
+  by less than `max_normal_angle` from the surface normal at the projection of its centroid, is
+  not opposed to its vertex normals, and its centroid is at most 5% of its longest edge farther
+  from the surface than the farther old centroid (the a-priori error bound of a triangle at
+  rho = 0.5 is 8.4% of its longest edge, eq. 4.14).
 
 The edge of the worst pair of triangles is flipped first, until no edge of `w` qualifies.
 Since every flip increases the smallest angle of the triangles it replaces, the smallest angle of
@@ -121,6 +128,18 @@ public:
     project_ = std::move(project);
     relocate_ = static_cast<bool>(project_);
   }
+  /// also repairs the poor umbrellas left by the flips and relocations (only with a projection,
+  /// off by default): a processed interior vertex whose umbrella has a smallest angle below 20
+  /// degrees is removed if it has valence 3 (its three triangles become one), or else collapsed
+  /// onto the neighbor at the other end of the shortest edge of one of its poor triangles (the
+  /// link condition holds, the triangles of the vertex are attached to that neighbor), if that
+  /// raises the smallest angle of the triangles involved by the margin, and each new triangle
+  /// passes the normal test against the triangle it replaces and, against the surface normal at
+  /// the projection of its centroid, the `max_normal_angle` test, with its centroid at most 5%
+  /// of its longest edge farther from the surface than the farthest old centroid. No vertex is
+  /// moved or created: the vertices and triangles passed on are fewer than those received (see
+  /// `number_of_removals()` and `number_of_collapses()`).
+  void set_vertex_removal(bool b) { remove_ = b && relocate_; }
   /// @}
 
   /// \name Output controller
@@ -220,6 +239,10 @@ public:
   std::size_t number_of_flips() const { return number_of_flips_; }
   /// number of vertices relocated so far
   std::size_t number_of_relocations() const { return number_of_relocations_; }
+  /// number of interior vertices of valence 3 removed so far (their three triangles became one)
+  std::size_t number_of_removals() const { return number_of_removals_; }
+  /// number of edges collapsed so far (a vertex merged into a neighbor)
+  std::size_t number_of_collapses() const { return number_of_collapses_; }
   /// number of triangles held in the band now
   std::size_t band_size() const { return band_size_; }
   /// largest number of triangles held in the band at once
@@ -348,6 +371,20 @@ private:
     flip_from(s);
     if (relocate_ && relocate(s))
       flip_from(s);
+    if (remove_or_collapse(s)) {
+      // s is gone: improve around the vertices of the changed triangles, then emit them
+      ++stamp_;
+      work_.clear();
+      for (std::size_t k = 0; k < created_.size(); ++k)
+        for (Index u : triangles_[created_[k]].v)
+          enqueue(u);
+      for (std::size_t k = 0; k < work_.size() && k < 64; ++k)
+        flip_around(work_[k]);
+      scratch_.assign(created_.begin(), created_.end());
+      for (Index t : scratch_)
+        try_emit(t);
+      return;
+    }
     Vertex& w = vertices_[s];
     if (relocate_) {
       w.out = number_forwarded_++;
@@ -541,9 +578,12 @@ private:
         (o2_ok && (dot(m1, o2) <= 0 || dot(m2, o2) <= 0)))
       return false;
     const double c = cos_max_normal_angle_;
-    if (dot(m1, vertices_[w].n) <= c || dot(m1, vertices_[b].n) <= c ||
-        dot(m1, vertices_[a].n) <= c || dot(m2, vertices_[b].n) <= c ||
-        dot(m2, vertices_[x].n) <= c || dot(m2, vertices_[a].n) <= c)
+    if ((dot(m1, vertices_[w].n) <= c || dot(m1, vertices_[b].n) <= c ||
+         dot(m1, vertices_[a].n) <= c || dot(m2, vertices_[b].n) <= c ||
+         dot(m2, vertices_[x].n) <= c || dot(m2, vertices_[a].n) <= c) &&
+        !(old_angle < repair_angle &&
+          surface_agrees(m1, w, b, a, std::array<Index, 2>{t1, t2}) &&
+          surface_agrees(m2, b, x, a, std::array<Index, 2>{t1, t2})))
       return false;
     cand = Candidate{t1, t2, x, a, b, old_angle, q1, q2};
     return true;
@@ -557,6 +597,256 @@ private:
       const int c = v[0] == w ? 0 : v[1] == w ? 1 : 2;
       umbrella_.push_back(Corner{t, v[(c + 1) % 3], v[(c + 2) % 3]});
     }
+  }
+
+  // The fallback of the vertex-normal test for the repairs of poor triangles (smallest angle
+  // below `repair_angle`) at sharp tips and thin folds, where the vertex normals disagree with
+  // each other: the new triangle `(a, b, c)` with unit normal `m` must deviate by less than
+  // `max_normal_angle` from the surface normal at the projection of its centroid, not be opposed
+  // to its vertex normals, and its centroid must not be farther from the surface than the
+  // farthest centroid of the triangles `old` it replaces (so the fidelity does not suffer).
+  // Only with a projection.
+  template <class Range>
+  bool surface_agrees(const Vec& m, Index a, Index b, Index c, const Range& old) const {
+    double d_old;
+    return project_ && max_surface_distance(old, d_old) && surface_agrees(m, a, b, c, d_old);
+  }
+  // the same with the largest distance of the old centroids to the surface, `d_old`; the new
+  // centroid may be farther by `fidelity_slack` times the new triangle's longest edge (a flip
+  // across a fold, or a larger triangle on a curved surface, has a larger chordal error)
+  bool surface_agrees(const Vec& m, Index a, Index b, Index c, double d_old) const {
+    if (!project_ || !(dot(m, m) > 0))
+      return false;
+    const Vec &pa = vertices_[a].p, &pb = vertices_[b].p, &pc = vertices_[c].p;
+    if (!(dot(m, vertices_[a].n) > 0 && dot(m, vertices_[b].n) > 0 && dot(m, vertices_[c].n) > 0))
+      return false;
+    double d;
+    Vec n;
+    if (!surface_distance(pa, pb, pc, d, n))
+      return false;
+    const double l2 = (std::max)({dot(sub(pa, pb), sub(pa, pb)), dot(sub(pb, pc), sub(pb, pc)),
+                                  dot(sub(pc, pa), sub(pc, pa))});
+    return dot(m, n) > cos_max_normal_angle_ && d <= d_old + fidelity_slack * std::sqrt(l2);
+  }
+  template <class Range> bool max_surface_distance(const Range& old, double& d_old) const {
+    d_old = 0;
+    for (Index t : old) {
+      const auto& v = triangles_[t].v;
+      double d;
+      Vec n;
+      if (!surface_distance(vertices_[v[0]].p, vertices_[v[1]].p, vertices_[v[2]].p, d, n))
+        return false;
+      d_old = (std::max)(d_old, d);
+    }
+    return true;
+  }
+  // distance from the centroid of (p, q, r) to its projection, and the unit normal there
+  bool surface_distance(const Vec& p, const Vec& q, const Vec& r, double& d, Vec& n) const {
+    const Vec c{(p[0] + q[0] + r[0]) / 3, (p[1] + q[1] + r[1]) / 3, (p[2] + q[2] + r[2]) / 3};
+    Vec x;
+    if (!project_(c, x, n))
+      return false;
+    n = unit(n);
+    const Vec e = sub(x, c);
+    d = std::sqrt(dot(e, e));
+    return dot(n, n) > 0 && std::isfinite(d);
+  }
+  // whether the triangle (a, b, c) with unit normal `m` passes the normal tests of a flip
+  // against the triangles `old` it replaces: not opposed to a reference old triangle, close to
+  // the vertex normals (or, for a repair, to the surface)
+  template <class Range>
+  bool normals_ok(const Vec& m, Index a, Index b, Index c, const Range& old, bool repair) const {
+    if (!(dot(m, m) > 0))
+      return false;
+    for (Index t : old) {
+      const auto& v = triangles_[t].v;
+      const Vec o = normal(vertices_[v[0]].p, vertices_[v[1]].p, vertices_[v[2]].p);
+      const bool reference = dot(o, o) > 0 && dot(o, vertices_[v[0]].n) > 0 &&
+                             dot(o, vertices_[v[1]].n) > 0 && dot(o, vertices_[v[2]].n) > 0;
+      if (reference && !(dot(m, o) > 0))
+        return false;
+    }
+    const double cm = cos_max_normal_angle_;
+    if (dot(m, vertices_[a].n) > cm && dot(m, vertices_[b].n) > cm && dot(m, vertices_[c].n) > cm)
+      return true;
+    return repair && surface_agrees(m, a, b, c, old);
+  }
+
+  // Removal of the interior vertex `s` of valence 3 (its three triangles become one) or its
+  // collapse onto a neighbor `x` along the shortest edge of one of its poor triangles (the
+  // triangles of `s` are attached to `x`), when its umbrella's smallest angle is below
+  // `repair_angle` and the operation raises it by the margin. Both keep the other vertices
+  // where they are. Only with relocation: `s` has not been passed on yet (vertices are passed
+  // on once processed). Returns the triangles changed (in `created_`) or false.
+  bool remove_or_collapse(Index s) {
+    Vertex& w = vertices_[s];
+    const std::size_t m = w.tris.size();
+    if (!remove_ || m < 3 || w.nbrs.size() != m)
+      return false;
+    double old_q = 1;
+    for (Index t : w.tris)
+      old_q = (std::min)(old_q, triangles_[t].quality);
+    if (!(angle_of_quality(old_q) < repair_angle))
+      return false;
+    build_umbrella(s);
+    // closed umbrella, sorted: umbrella_[k + 1].next == umbrella_[k].prev
+    for (std::size_t k = 0; k + 1 < m; ++k) {
+      std::size_t j = k + 1;
+      for (; j < m; ++j)
+        if (umbrella_[j].next == umbrella_[k].prev)
+          break;
+      if (j == m)
+        return false;
+      std::swap(umbrella_[k + 1], umbrella_[j]);
+    }
+    if (umbrella_[0].next != umbrella_[m - 1].prev)
+      return false;
+    for (std::size_t k = 0; k < m; ++k)
+      if (!contains(w.nbrs, umbrella_[k].next))
+        return false;
+    const double old_angle = angle_of_quality(old_q);
+    std::vector<Index> old;
+    for (const Corner& k : umbrella_)
+      old.push_back(k.t);
+    if (m == 3) {
+      const Index a = umbrella_[0].next, b = umbrella_[0].prev, c = umbrella_[1].prev;
+      // (a, b, c) must not exist already (a tetrahedron)
+      for (Index t : vertices_[a].tris) {
+        const auto& v = triangles_[t].v;
+        if (std::find(v.begin(), v.end(), s) == v.end() &&
+            std::find(v.begin(), v.end(), b) != v.end() &&
+            std::find(v.begin(), v.end(), c) != v.end())
+          return false;
+      }
+      const Vec &pa = vertices_[a].p, &pb = vertices_[b].p, &pc = vertices_[c].p;
+      const double q = min_angle_quality(pa, pb, pc);
+      if (!(angle_of_quality(q) > old_angle + angle_margin))
+        return false;
+      const Vec mn = normal(pa, pb, pc);
+      double d_old;
+      if (!normals_ok(mn, a, b, c, old, true) || !max_surface_distance(old, d_old) ||
+          !surface_agrees(mn, a, b, c, d_old))
+        return false;
+      // (s, a, b) becomes (a, b, c); (s, b, c) and (s, c, a) go
+      const Index t = umbrella_[0].t;
+      triangles_[t].v = {a, b, c};
+      triangles_[t].quality = q;
+      erase_value(vertices_[a].tris, umbrella_[2].t);
+      erase_value(vertices_[b].tris, umbrella_[1].t);
+      erase_value(vertices_[c].tris, umbrella_[1].t);
+      erase_value(vertices_[c].tris, umbrella_[2].t);
+      vertices_[c].tris.push_back(t);
+      for (std::size_t k = 1; k < 3; ++k)
+        kill_triangle(umbrella_[k].t);
+      w.tris.clear();
+      created_.push_back(t);
+      forget_vertex(s);
+      ++number_of_removals_;
+      return true;
+    }
+    // collapse s -> x = umbrella_[i].next, along the shortest edge of a poor triangle
+    double d_old = -1; // computed on demand
+    double best_q = old_q;
+    std::size_t best_i = m;
+    for (std::size_t i = 0; i < m; ++i) {
+      const Index x = umbrella_[i].next;
+      // (s, x) is the shortest edge of one of its two triangles, which is poor
+      const std::size_t ip = (i + m - 1) % m; // the triangle (s, prev, x): umbrella_[ip].prev == x
+      const Vec& ps = w.p;
+      const Vec& px = vertices_[x].p;
+      auto shortest = [&](const Corner& k) {
+        const Vec& p1 = vertices_[k.next].p;
+        const Vec& p2 = vertices_[k.prev].p;
+        const double l0 = dot(sub(px, ps), sub(px, ps));
+        return l0 <= dot(sub(p1, p2), sub(p1, p2)) &&
+               l0 <= dot(sub(ps, k.next == x ? p2 : p1), sub(ps, k.next == x ? p2 : p1));
+      };
+      if (!((angle_of_quality(triangles_[umbrella_[i].t].quality) < repair_angle &&
+             shortest(umbrella_[i])) ||
+            (angle_of_quality(triangles_[umbrella_[ip].t].quality) < repair_angle &&
+             shortest(umbrella_[ip]))))
+        continue;
+      // link condition: the common neighbors of s and x are the two opposite vertices
+      const Index a = umbrella_[i].prev, b = umbrella_[ip].next;
+      bool link_ok = true;
+      for (Index u : w.nbrs)
+        if (u != x && u != a && u != b && contains(vertices_[u].nbrs, x))
+          link_ok = false;
+      if (!link_ok || a == b)
+        continue;
+      double q = 1;
+      bool ok = true;
+      for (std::size_t k = 0; k < m && ok; ++k) {
+        if (k == i || k == ip)
+          continue;
+        const Vec& p1 = vertices_[umbrella_[k].next].p;
+        const Vec& p2 = vertices_[umbrella_[k].prev].p;
+        q = (std::min)(q, min_angle_quality(px, p1, p2));
+        if (!(q > best_q))
+          ok = false;
+      }
+      if (!ok || !(angle_of_quality(q) > old_angle + angle_margin))
+        continue;
+      for (std::size_t k = 0; k < m && ok; ++k) {
+        if (k == i || k == ip)
+          continue;
+        const Index u1 = umbrella_[k].next, u2 = umbrella_[k].prev;
+        const Vec mk = normal(px, vertices_[u1].p, vertices_[u2].p);
+        ok = normals_ok(mk, x, u1, u2, std::array<Index, 1>{umbrella_[k].t}, true);
+        if (ok && d_old < 0 && !max_surface_distance(old, d_old))
+          return false;
+        ok = ok && surface_agrees(mk, x, u1, u2, d_old);
+      }
+      if (!ok)
+        continue;
+      best_q = q;
+      best_i = i;
+    }
+    if (best_i == m)
+      return false;
+    const std::size_t i = best_i, ip = (i + m - 1) % m;
+    const Index x = umbrella_[i].next;
+    Vertex& vx = vertices_[x];
+    for (std::size_t k = 0; k < m; ++k) {
+      const Index t = umbrella_[k].t;
+      const Index u1 = umbrella_[k].next, u2 = umbrella_[k].prev;
+      if (k == i || k == ip) {
+        erase_value(vertices_[u1].tris, t);
+        erase_value(vertices_[u2].tris, t);
+        kill_triangle(t);
+        continue;
+      }
+      triangles_[t].v = {x, u1, u2};
+      triangles_[t].quality = min_angle_quality(vx.p, vertices_[u1].p, vertices_[u2].p);
+      vx.tris.push_back(t);
+      created_.push_back(t);
+    }
+    w.tris.clear();
+    for (Index u : w.nbrs)
+      if (u != x && !contains(vx.nbrs, u)) {
+        vx.nbrs.push_back(u);
+        vertices_[u].nbrs.push_back(x);
+      }
+    forget_vertex(s);
+    ++number_of_collapses_;
+    return true;
+  }
+  void kill_triangle(Index t) {
+    triangles_[t].alive = false;
+    free_triangles_.push_back(t);
+    --band_size_;
+  }
+  // drops the vertex `s` (no triangle left, never passed on)
+  void forget_vertex(Index s) {
+    Vertex& v = vertices_[s];
+    CGAL_assertion(v.tris.empty());
+    for (Index u : v.nbrs)
+      erase_value(vertices_[u].nbrs, s);
+    slot_of_.erase(v.id);
+    v.nbrs.clear();
+    v.finalized = v.processed = false;
+    v.unfinalized_neighbors = 0;
+    free_vertices_.push_back(s);
   }
 
   void flip_around(Index w) {
@@ -603,6 +893,11 @@ private:
 
   static constexpr double angle_margin = 1e-3;
   static constexpr double relocation_threshold = 0.25; // sin^2(30 degrees)
+  static constexpr double repair_angle = 20 * CGAL_PI / 180; // poor triangles, for the repairs
+  // how much farther from the surface than the old ones a repaired triangle's centroid may be, in
+  // units of its longest edge: below xi(0.5) = 0.084, the a-priori error bound of a triangle
+  // (eq. 4.14) at the default rho, so a repair stays within the bound the mesh is built for
+  static constexpr double fidelity_slack = 0.05;
 
   NextOutput& next_;
   bool enabled_;
@@ -616,8 +911,11 @@ private:
   unsigned stamp_ = 0;
   Projection project_;
   bool relocate_ = false;
+  bool remove_ = false;
   std::size_t number_forwarded_ = 0;
   std::size_t number_of_relocations_ = 0;
+  std::size_t number_of_removals_ = 0;
+  std::size_t number_of_collapses_ = 0;
   std::vector<Corner> umbrella_;
   std::size_t number_of_vertices_ = 0;
   std::size_t number_of_flips_ = 0;

@@ -329,6 +329,9 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
                          },
                          normal_guard)
                   : Band(output, flips, normal_guard);
+  // the band's repair of the umbrellas flips cannot fix (valence-3 vertices, caps at sharp
+  // tips; helper L's measurements: elephant-with-holes rho 1 min angle 11.7 -> 19.8)
+  band.set_vertex_removal(true);
   internal::Timed_output<Band> timed{band};
   internal::Triangulator_options opt;
   opt.rho = rho;
