@@ -44,10 +44,27 @@ if(TARGET map_meshes)
     TIMEOUT ${SMCP_TEST_TIMEOUT})
 endif()
 
+# helper I: compute_intersurface_map() on meshes with boundaries
+add_executable(test_map_with_boundaries test_map_with_boundaries.cpp)
+target_link_libraries(test_map_with_boundaries PRIVATE CGAL::Surface_mesh_cross_parameterization)
+add_test(NAME test_map_with_boundaries COMMAND test_map_with_boundaries ${SMCP_MESH_DIR})
+set_tests_properties(test_map_with_boundaries PROPERTIES
+  LABELS "Surface_mesh_cross_parameterization;unit"
+  TIMEOUT ${SMCP_TEST_TIMEOUT})
+
 add_executable(test_intersurface_map test_intersurface_map.cpp)
 target_link_libraries(test_intersurface_map PRIVATE CGAL::Surface_mesh_cross_parameterization)
 add_test(NAME test_intersurface_map COMMAND test_intersurface_map ${SMCP_MESH_DIR})
 set_tests_properties(test_intersurface_map PROPERTIES
+  LABELS "Surface_mesh_cross_parameterization;unit"
+  TIMEOUT ${SMCP_TEST_TIMEOUT})
+
+# helper H: meshes of positive genus (partition, simplification, map) on generated tori and
+# CGAL's knot1/knot (genus 1) and eight/joint (genus 2)
+add_executable(test_genus test_genus.cpp)
+target_link_libraries(test_genus PRIVATE CGAL::Surface_mesh_cross_parameterization)
+add_test(NAME test_genus COMMAND test_genus ${SMCP_MESH_DIR})
+set_tests_properties(test_genus PROPERTIES
   LABELS "Surface_mesh_cross_parameterization;unit"
   TIMEOUT ${SMCP_TEST_TIMEOUT})
 
@@ -69,12 +86,3 @@ if(TARGET geometry_image)
     LABELS "Surface_mesh_cross_parameterization;tool"
     TIMEOUT ${SMCP_TEST_TIMEOUT})
 endif()
-
-# helper H: meshes of positive genus (partition, simplification, map) on generated tori and
-# CGAL's knot1/knot (genus 1) and eight/joint (genus 2)
-add_executable(test_genus test_genus.cpp)
-target_link_libraries(test_genus PRIVATE CGAL::Surface_mesh_cross_parameterization)
-add_test(NAME test_genus COMMAND test_genus ${SMCP_MESH_DIR})
-set_tests_properties(test_genus PROPERTIES
-  LABELS "Surface_mesh_cross_parameterization;unit"
-  TIMEOUT ${SMCP_TEST_TIMEOUT})

@@ -13,6 +13,7 @@
 #include <CGAL/Surface_mesh_cross_parameterization/Intersurface_map.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -107,7 +108,14 @@ void check_export(const Map& map, const Mesh& m1, const Mesh& m2, const std::str
       same = same && target(h1, on1) == target(h2, on2);
   }
   CHECK(same, what << ": export connectivity");
-  CHECK(CGAL::is_closed(on1) && CGAL::is_valid_polygon_mesh(on1), what << ": export closed");
+  CHECK(CGAL::is_closed(on1) == CGAL::is_closed(m1) && CGAL::is_valid_polygon_mesh(on1),
+        what << ": export closed iff the input is");
+  if (!CGAL::is_closed(m1)) { // as many boundary loops as the inputs
+    std::vector<Mesh::Halfedge_index> loops, in1;
+    CGAL::Polygon_mesh_processing::extract_boundary_cycles(on1, std::back_inserter(loops));
+    CGAL::Polygon_mesh_processing::extract_boundary_cycles(m1, std::back_inserter(in1));
+    CHECK(loops.size() == in1.size(), what << ": export boundary loops");
+  }
   const double a1 = PMP::area(on1), a2 = PMP::area(on2);
   CHECK(near(a1, PMP::area(m1), 1e-9) && near(a2, PMP::area(m2), 1e-9),
         what << ": export areas " << a1 << " vs " << PMP::area(m1) << ", " << a2 << " vs "
@@ -255,6 +263,71 @@ void test_certificate_can_fail() {
   CHECK(!r.is_valid(), "certificate accepted a corrupted map");
 }
 
+// meshes with boundaries (Section 3.4.2): boundary meta edges must lie on boundary edges of
+// both meshes; boundary vertices are optimized along the boundary (half-disk charts) and the
+// vertices of the other mesh on that boundary stay on it
+void test_boundaries() {
+  // a square grid and a bent, non-uniformly stretched copy (same connectivity)
+  const Mesh g = grid(8, 1, 1);
+  Mesh h = g;
+  for (Vertex v : h.vertices()) {
+    const Point& q = h.point(v);
+    h.point(v) = Point(q.x() + 0.6 * q.x() * q.x(), q.y() * (1 + 0.8 * q.x()), 0.3 * q.x() * q.y());
+  }
+  // a sphere with a hole and an ellipsoid with the same hole
+  const Mesh holed = with_holes(icosphere(2), {{{1, 0, 0}}, {{0, 0, 1}}}, 30.);
+  const Mesh holed_ell = transformed(holed, 1.5, 1, 0.6, 0.1);
+  const std::vector<std::pair<const Mesh*, const Mesh*>> pairs = {{&g, &h}, {&holed, &holed_ell}};
+  const char* names[2] = {"grid vs bent grid", "sphere with 2 holes vs ellipsoid"};
+  for (std::size_t c = 0; c < pairs.size(); ++c) {
+    const Mesh &m1 = *pairs[c].first, &m2 = *pairs[c].second;
+    const std::string what = names[c];
+    std::size_t border_edges = 0;
+    for (auto e : m1.edges())
+      border_edges += m1.is_border(e);
+    Map map(m1, m2);
+    map.initialize_identical_connectivity();
+    check_certificate(map, what + " trivial");
+    CHECK(map.certify().boundary_meta_edges == border_edges,
+          what << ": boundary meta edges " << map.certify().boundary_meta_edges << " != "
+               << border_edges);
+    // boundary vertices alone first: they move along the boundary
+    std::size_t moved = 0;
+    for (int s = 0; s < 2; ++s)
+      for (Vertex v : (s == 0 ? m1 : m2).vertices())
+        if ((s == 0 ? m1 : m2).is_border(v))
+          moved += map.optimize_vertex(s, v);
+    CHECK(moved > 0, what << ": no boundary vertex moved");
+    check_certificate(map, what + " after moving boundary vertices");
+    double e0;
+    const double e = run_sweeps(map, 3, what, &e0);
+    CHECK(e > e0 + 1e-3, what << ": optimization did not improve (" << e0 << " -> " << e << ")");
+    CHECK(map.certify().boundary_meta_edges > border_edges,
+          what << ": boundary vertices of the two meshes should interleave");
+    check_export(map, m1, m2, what);
+    check_round_trip(map, m1, m2, what);
+    // corruption: a vertex of M2 on a boundary edge of M1 moved slightly inside its face
+    auto& mm = map.meta_mesh();
+    bool corrupted = false;
+    for (std::size_t i = 0; i < mm.vertex_capacity() && !corrupted; ++i) {
+      if (!mm.vertex(int(i)).alive || mm.kind(int(i)) != SMCP::Meta_vertex_kind::MESH_2_VERTEX)
+        continue;
+      auto& b = mm.vertex(int(i)).loc[0].second;
+      const auto h0 = m1.halfedge(mm.vertex(int(i)).loc[0].first);
+      for (int j = 0; j < 3 && !corrupted; ++j)
+        if (b[j] == 0 && b[(j + 1) % 3] > 0 && b[(j + 2) % 3] > 0 &&
+            m1.is_border(m1.opposite(j == 0 ? m1.next(h0) : j == 1 ? m1.prev(h0) : h0))) {
+          b[j] = 1e-3;
+          corrupted = true;
+        }
+    }
+    CHECK(corrupted, what << ": no vertex of M2 on a boundary edge of M1 to corrupt");
+    const SMCP::Certificate_report r = map.certify();
+    CHECK(!r.is_valid() && r.off_boundary_edges[0] > 0,
+          what << ": certificate accepted a vertex moved off the boundary");
+  }
+}
+
 // the vertex split of Progressive_mesh::Refiner::split_next(): the faces around t
 // counterclockwise from l to r move to the new vertex, placed at `pos`
 Vertex split(Mesh& m, Vertex t, Vertex l, Vertex r, const Point& pos) {
@@ -372,6 +445,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   test_metrics();
   test_certificate_can_fail();
+  test_boundaries();
   test_vertex_splits();
   test_options_and_fixed();
 

@@ -21,14 +21,14 @@ namespace CGAL {
 namespace Surface_mesh_cross_parameterization {
 
 /// \ingroup PkgSurfaceMeshCrossParameterizationRef
-/// \brief A continuous, bijective, piecewise-linear map between two closed triangle meshes M1
-/// and M2, represented by their meta-mesh (mutual tessellation, Section 3.2 of Schreiner's
-/// dissertation): every vertex of each mesh located on a face of the other (a
-/// `Polygon_mesh_processing::Face_location`), the crossings of their edges with the two split
-/// ratios, and kink points; the polygons are stored triangulated and the map is linear on
-/// each meta triangle.
+/// \brief A continuous, bijective, piecewise-linear map between two triangle meshes M1 and M2
+/// (closed, or with boundaries that the map takes onto each other), represented by their
+/// meta-mesh (mutual tessellation, Section 3.2 of Schreiner's dissertation): every vertex of
+/// each mesh located on a face of the other (a `Polygon_mesh_processing::Face_location`), the
+/// crossings of their edges with the two split ratios, and kink points; the polygons are
+/// stored triangulated and the map is linear on each meta triangle.
 ///
-/// \tparam TriangleMesh `CGAL::Surface_mesh<Point_3>` (closed, triangulated)
+/// \tparam TriangleMesh `CGAL::Surface_mesh<Point_3>` (triangulated, manifold)
 ///
 /// The meshes are referenced, not copied: they must outlive the map and stay unchanged.
 template <class TriangleMesh>
@@ -72,7 +72,8 @@ public:
   std::size_t number_of_meta_triangles() const { return mm_->number_of_triangles(); }
 
   /// the bijectivity certificate (exact orientation of every meta triangle in its host faces,
-  /// closed manifold meta-mesh, one turn around every meta vertex, covered areas)
+  /// manifold meta-mesh, one turn around every interior meta vertex, covered areas, boundary
+  /// meta edges on boundary edges of both meshes)
   Certificate_report certify() const { return mm_->certify(); }
 
   /// symmetric L2 stretch efficiency 2 / sum_T L2(T)^2 (scale-invariant, symmetric, <= 1,
@@ -89,8 +90,21 @@ public:
   bool optimize_vertex(int i, vertex_descriptor v) {
     if (fixed_[i][std::size_t(v)])
       return false;
-    return optimizer().optimize(i, v);
+    // an attempt that changed nothing is not repeated until the meta triangles of the
+    // neighbourhood change (the chart, hence the result, would be the same)
+    auto& last = tried_[i];
+    if (last.size() <= std::size_t(v))
+      last.resize(num_vertices(mm_->mesh(i)), 0);
+    if (last[std::size_t(v)] != 0 && !neighbourhood_changed_since(i, v, last[std::size_t(v)])) {
+      ++skipped_;
+      return false;
+    }
+    const bool moved = optimizer().optimize(i, v);
+    last[std::size_t(v)] = moved ? 0 : mm_->change_clock() + 1;
+    return moved;
   }
+  /// optimizations skipped because the neighbourhood did not change since the last attempt
+  std::size_t skipped_optimizations() const { return skipped_; }
   /// one sweep over all vertices of M2, then of M1; returns the number of accepted moves
   std::size_t optimize_sweep() {
     std::size_t n = 0;
@@ -121,7 +135,17 @@ private:
       opt_.reset(new internal::Vertex_optimizer<TriangleMesh>(*mm_, options_));
     return *opt_;
   }
+  bool neighbourhood_changed_since(int i, vertex_descriptor v, unsigned long long t) const {
+    const TriangleMesh& m = mm_->mesh(i);
+    for (auto f : faces_around_target(halfedge(v, m), m))
+      if (f != boost::graph_traits<TriangleMesh>::null_face() && mm_->face_stamp(i, f) >= t)
+        return true;
+    return false;
+  }
+
   std::unique_ptr<Meta_mesh> mm_;
+  std::vector<unsigned long long> tried_[2];
+  std::size_t skipped_ = 0;
   Optimizer_options options_;
   mutable std::unique_ptr<internal::Vertex_optimizer<TriangleMesh>> opt_;
   std::vector<bool> fixed_[2];

@@ -218,13 +218,8 @@ struct Intersurface_map_builder {
     };
     const auto t0 = Clock::now();
     Mapping_statistics& st = r.statistics_;
-    // the partition and the simplification handle boundaries; the optimization of the map
-    // does not yet (boundaries are path constraints there, Section 3.4.2)
-    if (!CGAL::is_closed(tm1) && !CGAL::is_closed(tm2))
-      throw Cross_parameterization_error(
-          Error_code::UNSUPPORTED_TOPOLOGY,
-          "compute_intersurface_map: meshes with boundaries are not supported yet (only "
-          "compute_consistent_partition() and simplify_to_base_mesh() handle them)");
+    // meshes with boundaries: the partition matches the loops (a different number of loops is a
+    // TOPOLOGY_MISMATCH there) and the optimization keeps boundaries on boundaries
 
     const auto t_partition = Clock::now();
     call_map_start(visitor, Mapping_phase::PARTITION, 0);
@@ -353,9 +348,9 @@ struct Intersurface_map_builder {
 } // namespace internal
 
 /// \ingroup PkgSurfaceMeshCrossParameterizationRef
-/// \brief Builds a continuous, bijective, piecewise-linear map between two closed triangle
-/// meshes of the same genus (any genus) with corresponding landmarks (Chapter 3 of the
-/// reference).
+/// \brief Builds a continuous, bijective, piecewise-linear map between two triangle meshes of
+/// the same genus (any genus), closed or with the same number of boundary loops, with
+/// corresponding landmarks (Chapter 3 of the reference).
 ///
 /// The meshes are partitioned consistently (`compute_consistent_partition()`), each refined
 /// copy is simplified into a progressive mesh whose base mesh is the patch layout
@@ -363,11 +358,17 @@ struct Intersurface_map_builder {
 /// replaying the vertex splits of both progressive meshes (one mesh at a time, a batch growing
 /// its vertex count by 1.5x, then the other), and after each split the new vertex, its parent
 /// and their neighbours are optimized (Section 3.4.1), all vertices whenever the total count
-/// grew by 1.5x, then again at full resolution. The result is certified: every meta triangle
-/// is strictly positive in its host face on both meshes (exact predicates), the meta-mesh is
-/// closed and manifold, winds once around every vertex and covers both meshes.
+/// grew by 1.5x, then again at full resolution. Boundaries are path constraints (Section
+/// 3.4.2): the boundary loops are matched by the partition, a boundary vertex of one mesh stays
+/// on the boundary of the other (its chart is a half-disk whose boundary edges lie on a line,
+/// and it moves by one line search along that line) and the vertices of the other mesh on that
+/// boundary stay on it. The result is certified: every meta triangle is strictly positive in
+/// its host face on both meshes (exact predicates), the meta-mesh is manifold, winds once
+/// around every interior vertex (half a turn, or the corner's angle, around a boundary one),
+/// covers both meshes, and its boundary edges lie on boundary edges of both meshes.
 ///
-/// \param tm1, tm2 closed, connected triangle meshes of the same genus
+/// \param tm1, tm2 connected triangle meshes of the same genus, closed or with the same number
+/// of boundary loops
 /// \param landmarks a range of pairs (vertex of `tm1`, vertex of `tm2`)
 /// \param np optional named parameters: those of `compute_consistent_partition()`, and
 /// \cgalNamedParamsBegin

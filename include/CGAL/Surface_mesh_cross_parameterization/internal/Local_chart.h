@@ -83,6 +83,7 @@ public:
     int tri[2]; // star triangles containing a boundary node
     int b_vertex;
     bool structural, is_free;
+    bool on_line = false; // on the boundary line of a half-disk chart (v on a boundary of A)
     Pt c;
   };
   struct Piece {
@@ -102,7 +103,9 @@ public:
   const MM& mm_;
   int s, o;
   vertex_descriptor v;
-  int k = 0;
+  int k = 0;  // star faces f_0 .. f_k-1
+  int nw = 0; // link vertices w_0 .. w_nw-1: k (closed star), k + 1 (v on a boundary of A)
+  bool open = false; // v on a boundary of A: the chart is a half-disk, v^ on the x-axis
   std::vector<face_descriptor> f;
   std::vector<vertex_descriptor> w;
   std::vector<std::array<int, 3>> cidx;
@@ -119,6 +122,8 @@ public:
   std::vector<std::vector<std::pair<int, double>>> mv; // per free node: (node, weight)
   bool convex = false;
 
+  int next_w(int i) const { return (i + 1) % nw; }
+
   int star_index(face_descriptor g) const {
     for (int i = 0; i < k; ++i)
       if (f[i] == g)
@@ -130,19 +135,36 @@ public:
     v = vv;
     const Mesh& A = mm_.mesh(s);
     const Mesh& B = mm_.mesh(o);
-    if (is_border(v, A))
-      return false;
     halfedge_descriptor h0 = opposite(halfedge(v, A), A), h = h0;
+    open = static_cast<bool>(is_border(v, A));
+    if (open) {
+      // start at the outgoing halfedge whose opposite is a border halfedge (one boundary fan)
+      int borders = 0;
+      for (halfedge_descriptor hh : halfedges_around_source(v, A))
+        if (is_border(opposite(hh, A), A)) {
+          h0 = hh;
+          ++borders;
+        }
+      if (borders != 1 || is_border(h0, A))
+        return false;
+      h = h0;
+    }
     do {
       f.push_back(face(h, A));
       w.push_back(target(h, A));
       h = opposite(prev(h, A), A);
-    } while (h != h0 && f.size() < 1000);
+    } while (h != h0 && !(open && is_border(h, A)) && f.size() < 1000);
     k = int(f.size());
-    if (k < 3 || h != h0)
+    if (open) {
+      if (!is_border(h, A))
+        return false;
+      w.push_back(target(h, A));
+    }
+    nw = int(w.size());
+    if (k < (open ? 2 : 3) || (!open && h != h0))
       return false;
-    for (int i = 0; i < k; ++i)
-      for (int j = i + 1; j < k; ++j)
+    for (int i = 0; i < nw; ++i)
+      for (int j = i + 1; j < nw; ++j)
         if (w[i] == w[j])
           return false;
     for (int i = 0; i < k; ++i) {
@@ -153,7 +175,7 @@ public:
           id[0] = q;
         if (c[q] == w[i])
           id[1] = q;
-        if (c[q] == w[(i + 1) % k])
+        if (c[q] == w[next_w(i)])
           id[2] = q;
       }
       if (id[0] < 0 || id[1] < 0 || id[2] < 0)
@@ -191,17 +213,21 @@ public:
         nd.tri[0] = nd.tri[1] = -1;
         if (nd.boundary) {
           if (nd.ab[2] == 0) {
-            nd.tri[0] = (fi + k - 1) % k;
+            nd.tri[0] = open && fi == 0 ? -1 : (fi + k - 1) % k;
             nd.tri[1] = fi;
           } else if (nd.ab[1] == 0) {
             nd.tri[0] = fi;
-            nd.tri[1] = (fi + 1) % k;
+            nd.tri[1] = open && fi == k - 1 ? -1 : (fi + 1) % k;
           } else
             nd.tri[0] = fi;
         }
+        // on the boundary of A: on the spoke (v, w_0) or (v, w_k) (or v~ itself)
+        nd.on_line = open && !nd.boundary &&
+                     ((fi == 0 && nd.ab[2] == 0) || (fi == k - 1 && nd.ab[1] == 0) ||
+                      (nd.ab[1] == 0 && nd.ab[2] == 0));
         nd.b_vertex = mm_.vertex(m).mesh_vertex[o];
         nd.structural = nd.boundary || nd.b_vertex >= 0;
-        nd.is_free = !nd.boundary && nd.b_vertex >= 0;
+        nd.is_free = !nd.boundary && !nd.on_line && nd.b_vertex >= 0;
         nd.c = Pt{0, 0};
         local[m] = int(nodes.size());
         if (mm_.vertex(m).mesh_vertex[s] == int(v))
@@ -210,7 +236,7 @@ public:
       }
     if (vnode < 0)
       return false;
-    for (int i = 0; i < k; ++i) {
+    for (int i = 0; i < nw; ++i) {
       auto it = local.find(mm_.meta_vertex_of(s, w[i]));
       if (it == local.end())
         return false;
@@ -260,23 +286,24 @@ public:
 
   // radii and angles of the 1-ring unfolding
   bool unfold() {
-    std::vector<std::vector<std::pair<double, int>>> spoke(k), bedge(k);
+    // spokes 0 .. nw-1, link edges 0 .. k-1 (edge i from w_i to w_i+1)
+    std::vector<std::vector<std::pair<double, int>>> spoke(nw), bedge(k + 1);
     for (std::size_t n = 0; n < nodes.size(); ++n) {
       const Node& nd = nodes[n];
-      const int fi = nd.fi, fn = (fi + 1) % k, fp = (fi + k - 1) % k;
+      const int fi = nd.fi, fn = next_w(fi), fp = open && fi == 0 ? k : (fi + k - 1) % k;
       const Bary& a = nd.ab;
       if (a[1] == 0 && a[2] == 0) {
-        for (int j = 0; j < k; ++j)
+        for (int j = 0; j < nw; ++j)
           spoke[j].push_back({0., int(n)});
       } else if (a[0] == 0) {
         if (a[2] == 0) {
           spoke[fi].push_back({1., int(n)});
           bedge[fi].push_back({0., int(n)});
-          bedge[fp].push_back({1., int(n)});
+          bedge[fp].push_back({1., int(n)}); // (bedge[k]: unused)
         } else if (a[1] == 0) {
           spoke[fn].push_back({1., int(n)});
           bedge[fi].push_back({1., int(n)});
-          bedge[fn].push_back({0., int(n)});
+          bedge[open && fn == k ? k : fn].push_back({0., int(n)});
         } else
           bedge[fi].push_back({a[2] / (a[1] + a[2]), int(n)});
       } else if (a[2] == 0)
@@ -292,22 +319,26 @@ public:
             mm_.position(o, nodes[l[j - 1].second].meta), mm_.position(o, nodes[l[j].second].meta))));
       return len;
     };
-    r.assign(k, 0.);
+    r.assign(nw, 0.);
     std::vector<double> l(k);
-    for (int i = 0; i < k; ++i) {
+    for (int i = 0; i < nw; ++i) {
       r[i] = length(spoke[i]);
+      if (!(r[i] > 0))
+        return false;
+    }
+    for (int i = 0; i < k; ++i) {
       l[i] = length(bedge[i]);
-      if (!(r[i] > 0) || !(l[i] > 0))
+      if (!(l[i] > 0))
         return false;
     }
     theta.assign(k, 0.);
     double sum = 0;
     const Point_3 pv = mm_.position(o, nodes[vnode].meta);
     for (int i = 0; i < k; ++i) {
-      double a = r[i], b = r[(i + 1) % k], c = l[i];
+      double a = r[i], b = r[next_w(i)], c = l[i];
       if (!(a + b > c && a + c > b && b + c > a)) {
         const Point_3 p0 = mm_.position(o, nodes[wnode[i]].meta),
-                      p1 = mm_.position(o, nodes[wnode[(i + 1) % k]].meta);
+                      p1 = mm_.position(o, nodes[wnode[next_w(i)]].meta);
         a = std::sqrt(CGAL::to_double(CGAL::squared_distance(pv, p0)));
         b = std::sqrt(CGAL::to_double(CGAL::squared_distance(pv, p1)));
         c = std::sqrt(CGAL::to_double(CGAL::squared_distance(p0, p1)));
@@ -319,7 +350,7 @@ public:
       sum += theta[i];
     }
     for (double& t : theta)
-      t *= 2 * CGAL_PI / sum;
+      t *= (open ? CGAL_PI : 2 * CGAL_PI) / sum;
     return true;
   }
 
@@ -394,7 +425,12 @@ public:
             continue;
           const std::size_t jn = (j + 1) % n;
           P.poly.push_back(cyc[j]);
-          P.on_bnd.push_back(nodes[cyc[jn]].structural ? fl[j] : 0);
+          // a run through non-structural nodes is on the boundary only along the boundary
+          // line (through v~ inside an edge of B); elsewhere it crossed the interior
+          char bnd = fl[j];
+          for (std::size_t q2 = jn; !nodes[cyc[q2]].structural; q2 = (q2 + 1) % n)
+            bnd = bnd && fl[q2] && nodes[cyc[q2]].on_line;
+          P.on_bnd.push_back(bnd);
         }
         if (P.poly.size() < 3)
           return false;
@@ -409,27 +445,34 @@ public:
     std::vector<double> th = theta;
     double R = 0;
     for (double x : r)
-      R += x / k;
+      R += x / nw;
     if (convex) {
       double mx = 0;
       for (double t : th)
         mx = std::max(mx, t);
       if (mx > 0.9 * CGAL_PI)
         for (double& t : th)
-          t = 2 * CGAL_PI / k;
+          t = (open ? CGAL_PI : 2 * CGAL_PI) / k;
     }
-    W.assign(k, Pt{0, 0});
+    W.assign(nw, Pt{0, 0});
     double phi = 0;
-    for (int i = 0; i < k; ++i) {
+    for (int i = 0; i < nw; ++i) {
       const double rad = convex ? R : r[i];
       W[i] = Pt{rad * std::cos(phi), rad * std::sin(phi)};
-      phi += th[i];
+      if (open && i == 0)
+        W[i] = Pt{rad, 0.}; // the boundary of A on the x-axis, exactly
+      if (open && i == k)
+        W[i] = Pt{-rad, 0.};
+      if (i < k)
+        phi += th[i];
     }
     for (Node& nd : nodes) {
-      const Pt &a = W[nd.fi], &b = W[(nd.fi + 1) % k];
+      const Pt &a = W[nd.fi], &b = W[next_w(nd.fi)];
       nd.c = Pt{nd.ab[1] * a.x + nd.ab[2] * b.x, nd.ab[1] * a.y + nd.ab[2] * b.y};
+      if (nd.on_line)
+        nd.c.y = 0; // (exact already: W_0, W_k and v^ are on the axis)
     }
-    for (int i = 0; i < k; ++i)
+    for (int i = 0; i < nw; ++i)
       nodes[wnode[i]].c = W[i];
   }
 
@@ -441,9 +484,9 @@ public:
       return 0;
     const int fi = nd.fi;
     if (nd.ab[2] == 0)
-      return (1ULL << fi) | (1ULL << ((fi + k - 1) % k));
+      return (1ULL << fi) | (open && fi == 0 ? 0ULL : 1ULL << ((fi + k - 1) % k));
     if (nd.ab[1] == 0)
-      return (1ULL << fi) | (1ULL << ((fi + 1) % k));
+      return (1ULL << fi) | (open && fi == k - 1 ? 0ULL : 1ULL << ((fi + 1) % k));
     return 1ULL << fi;
   }
   /// orientation of three nodes in the chart: exact on the chart coordinates, except that
@@ -466,7 +509,7 @@ public:
   bool star_is_valid() const {
     const Pt O{0, 0};
     for (int i = 0; i < k; ++i)
-      if (orient2(O, W[i], W[(i + 1) % k]) != CGAL::POSITIVE)
+      if (orient2(O, W[i], W[next_w(i)]) != CGAL::POSITIVE)
         return false;
     return true;
   }
@@ -475,7 +518,7 @@ public:
   bool place_free_at_current() {
     for (int u : free_nodes) {
       Node& nd = nodes[u];
-      const Pt &a = W[nd.fi], &b = W[(nd.fi + 1) % k];
+      const Pt &a = W[nd.fi], &b = W[next_w(nd.fi)];
       nd.c = Pt{nd.ab[1] * a.x + nd.ab[2] * b.x, nd.ab[1] * a.y + nd.ab[2] * b.y};
     }
     return true;

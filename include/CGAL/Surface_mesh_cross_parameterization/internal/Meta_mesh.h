@@ -64,6 +64,7 @@ public:
     m_[1] = &m2;
     for (int s = 0; s < 2; ++s) {
       in_host_[s].assign(num_faces(*m_[s]) + 1, {});
+      stamp_[s].assign(num_faces(*m_[s]) + 1, 0);
       vertex_of_[s].assign(num_vertices(*m_[s]), -1);
       area_[s] = 0;
       for (face_descriptor f : faces(*m_[s]))
@@ -97,6 +98,8 @@ public:
     const std::size_t nf = num_faces(*m_[s]) + 1, nv = num_vertices(*m_[s]);
     if (in_host_[s].size() < nf)
       in_host_[s].resize(nf);
+    if (stamp_[s].size() < nf)
+      stamp_[s].resize(nf, 0);
     if (cached_[s].size() < nf)
       cached_[s].resize(nf);
     if (vertex_of_[s].size() < nv)
@@ -227,6 +230,12 @@ public:
   const Vertex& vertex(int i) const { return V_[i]; }
   Vertex& vertex(int i) { return V_[i]; }
   const Triangle& triangle(int t) const { return T_[t]; }
+  /// a counter increased by every change of the meta triangles, and its value at the last
+  /// change of those hosted by the face `f` of M[s] (0: never changed)
+  unsigned long long change_clock() const { return clock_; }
+  unsigned long long face_stamp(int s, face_descriptor f) const {
+    return std::size_t(f) < stamp_[s].size() ? stamp_[s][std::size_t(f)] : clock_ + 1;
+  }
   const std::vector<int>& triangles_in_host(int s, face_descriptor f) const {
     return in_host_[s][std::size_t(f)];
   }
@@ -278,6 +287,7 @@ public:
     T_[t].host[1] = h1;
     T_[t].alive = true;
     in_host_[0][std::size_t(h0)].push_back(t);
+    stamp_[0][std::size_t(h0)] = stamp_[1][std::size_t(h1)] = ++clock_;
     in_host_[1][std::size_t(h1)].push_back(t);
     return t;
   }
@@ -292,6 +302,7 @@ public:
         }
     }
     T_[t].alive = false;
+    stamp_[0][std::size_t(T_[t].host[0])] = stamp_[1][std::size_t(T_[t].host[1])] = ++clock_;
     free_t_.push_back(t);
   }
 
@@ -521,9 +532,26 @@ public:
     }
   }
 
+  /// does the directed meta edge (a, b) of a triangle hosted by `f` lie on a boundary edge of
+  /// M[s] (both endpoints exactly on an edge of `f` whose other side has no face)?
+  bool is_on_mesh_boundary(int s, int a, int b, face_descriptor f) const {
+    Bary ba, bb;
+    if (!to_face(s, V_[a].loc[s], f, ba) || !to_face(s, V_[b].loc[s], f, bb))
+      return false;
+    for (int j = 0; j < 3; ++j) {
+      if (ba[j] != 0 || bb[j] != 0)
+        continue;
+      const halfedge_descriptor h0 = halfedge(f, *m_[s]);
+      const halfedge_descriptor h = j == 0 ? next(h0, *m_[s]) : j == 1 ? prev(h0, *m_[s]) : h0;
+      if (is_border(opposite(h, *m_[s]), *m_[s]))
+        return true;
+    }
+    return false;
+  }
+
   Certificate_report certify() const {
     Certificate_report r;
-    std::map<std::pair<int, int>, int> dir; // directed edge -> count
+    std::map<std::pair<int, int>, std::pair<int, int>> dir; // directed edge -> (count, triangle)
     std::vector<std::vector<std::pair<int, int>>> link(V_.size());
     std::vector<double> angle_sum[2] = {std::vector<double>(V_.size(), 0.),
                                         std::vector<double>(V_.size(), 0.)};
@@ -549,16 +577,27 @@ public:
         host_area[s][std::size_t(T_[t].host[s])] += area;
       }
       for (int k = 0; k < 3; ++k) {
-        ++dir[{v[k], v[(k + 1) % 3]}];
+        auto& d = dir[{v[k], v[(k + 1) % 3]}];
+        ++d.first;
+        d.second = int(t);
         link[v[k]].push_back({v[(k + 1) % 3], v[(k + 2) % 3]});
       }
     }
+    std::vector<char> on_boundary(V_.size(), 0);
     for (const auto& e : dir) {
-      if (e.first.first < e.first.second)
-        ++r.meta_edges;
       auto it = dir.find({e.first.second, e.first.first});
-      if (e.second != 1 || it == dir.end() || it->second != 1)
+      if (e.first.first < e.first.second || it == dir.end())
+        ++r.meta_edges;
+      if (e.second.first != 1 || (it != dir.end() && it->second.first != 1)) {
         ++r.non_manifold_edges;
+      } else if (it == dir.end()) {
+        // a boundary edge of the meta-mesh: on a boundary edge of both meshes
+        ++r.boundary_meta_edges;
+        on_boundary[e.first.first] = on_boundary[e.first.second] = 1;
+        for (int s = 0; s < 2; ++s)
+          if (!is_on_mesh_boundary(s, e.first.first, e.first.second, T_[e.second.second].host[s]))
+            ++r.off_boundary_edges[s];
+      }
     }
     std::vector<int> count[2] = {std::vector<int>(num_vertices(*m_[0]), 0),
                                  std::vector<int>(num_vertices(*m_[1]), 0)};
@@ -566,35 +605,52 @@ public:
       if (!V_[i].alive)
         continue;
       ++r.meta_vertices;
-      // link: one cycle
+      // link: one cycle (one path at a boundary vertex)
       const auto& L = link[i];
       bool ok = !L.empty();
       if (ok) {
         std::unordered_map<int, int> nxt;
-        for (const auto& e : L)
+        std::unordered_map<int, int> in_degree;
+        for (const auto& e : L) {
           if (!nxt.insert(e).second)
             ok = false;
+          ++in_degree[e.second];
+        }
         int x = L[0].first;
-        std::size_t steps = 0;
-        do {
-          auto it = nxt.find(x);
-          if (it == nxt.end()) {
+        if (on_boundary[i]) { // start at the only link vertex that is no edge's target
+          int starts = 0;
+          for (const auto& e : L)
+            if (!in_degree.count(e.first)) {
+              x = e.first;
+              ++starts;
+            }
+          if (starts != 1)
             ok = false;
+        }
+        // walk the cycle (path) from x: exactly |L| steps back to x (to the path's end)
+        const int x0 = x;
+        std::size_t steps = 0;
+        while (ok && steps < L.size()) {
+          auto it = nxt.find(x);
+          if (it == nxt.end())
             break;
-          }
           x = it->second;
           ++steps;
-        } while (x != L[0].first && steps <= L.size());
-        if (steps != L.size())
+          if (!on_boundary[i] && x == x0)
+            break;
+        }
+        if (steps != L.size() || (on_boundary[i] ? nxt.count(x) != 0 : x != x0))
           ok = false;
       }
       if (!ok)
         ++r.bad_vertex_links;
       for (int s = 0; s < 2; ++s) {
         const Location& l = V_[i].loc[s];
-        double cone = 2 * CGAL_PI;
+        double cone = on_boundary[i] ? CGAL_PI : 2 * CGAL_PI; // inside a face or an edge
         if (support_size(l.second) == 1)
           cone = cone_[s][location_vertex(s, l)];
+        else if (on_boundary[i] && support_size(l.second) == 3)
+          cone = 0; // a boundary vertex inside a face: always a failure
         if (std::abs(angle_sum[s][i] - cone) > 1e-6 * cone) {
           ++r.bad_angle_sums[s];
         }
@@ -631,6 +687,8 @@ private:
   std::vector<Triangle> T_;
   std::vector<int> free_v_, free_t_;
   std::vector<std::vector<int>> in_host_[2];
+  std::vector<unsigned long long> stamp_[2];
+  unsigned long long clock_ = 0;
   std::vector<int> vertex_of_[2];
 };
 

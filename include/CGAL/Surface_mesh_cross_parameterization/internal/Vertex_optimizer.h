@@ -48,6 +48,7 @@ public:
   typedef Meta_mesh<Mesh> MM;
   typedef Local_chart<Mesh> Chart;
   typedef typename MM::vertex_descriptor vertex_descriptor;
+  typedef typename MM::halfedge_descriptor halfedge_descriptor;
   typedef typename MM::face_descriptor face_descriptor;
   typedef typename MM::Bary Bary;
   typedef typename MM::Location Location;
@@ -81,6 +82,7 @@ public:
   /// optimizes the image of the vertex `v` of M[s]; true if the map was changed
   bool optimize(int s, vertex_descriptor v) {
     ++stats_.attempted;
+    old_cache_valid_ = false;
     Chart C(mm_, s);
     if (!C.build(v)) {
       ++stats_.unsupported;
@@ -191,16 +193,26 @@ public:
   /// stays a bijection; every new meta triangle is checked strictly positive on both meshes.
   /// (`t_is_fixed`: t is a landmark whose image must not move)
   bool split_vertex(int s, vertex_descriptor t, vertex_descriptor v, bool t_is_fixed = false) {
+    split_t_fixed_ = t_is_fixed;
     // first keep the image of t (only v is placed), then, unless t is fixed, place both
     // 0: geometric chart (1-ring unfolding), v where it lies in space; 1-4: convex chart, v at
     // the mean of its neighbours (perturbed); 5-8: convex chart, Tutte placement of t and v
     for (int attempt = 0; attempt < 18; ++attempt) {
       const int a = attempt % 9;
       split_strict_ = attempt < 9;
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+      std::size_t before[40];
+      std::copy(stats_.split_fail, stats_.split_fail + 40, before);
+#endif
       const bool ok = split_vertex(s, t, v, a == 0 ? 0 : (a - 1) % 4, t_is_fixed || a < 5, a == 0);
       split_strict_ = true;
       if (ok)
         return true;
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+      for (int q = 0; q < 40; ++q)
+        if (stats_.split_fail[q] != before[q])
+          std::cerr << "  attempt " << attempt << " fails " << q << std::endl;
+#endif
     }
 #ifdef CGAL_SMCP_DEBUG_SPLIT
     std::cerr << "split failed:";
@@ -223,6 +235,8 @@ private:
   struct Tau_data {
     Pt c[3];
     Form G; // chart -> B
+    double u[3], w[3]; // sqrt(det G) G and G / det G (see energy())
+    bool valid;        // det G > 0
     double xmin, xmax, ymin, ymax;
   };
   std::vector<Tau_data> td_;
@@ -260,7 +274,17 @@ private:
         d.c[j] = C.nodes[T.n[j]].c;
         q[j] = mm_.position(C.o, Location(C.pieces[T.piece].g, T.bb[j]));
       }
+      d.G = Form{0, 0, 0};
       pull_back(d.c[0], d.c[1], d.c[2], gram(q[0], q[1], q[2]), d.G);
+      const double det = d.G.a * d.G.c - d.G.b * d.G.b;
+      d.valid = det > 0;
+      const double sq = d.valid ? std::sqrt(det) : 0, id = d.valid ? 1 / det : 0;
+      d.u[0] = sq * d.G.a;
+      d.u[1] = sq * d.G.b;
+      d.u[2] = sq * d.G.c;
+      d.w[0] = id * d.G.a;
+      d.w[1] = id * d.G.b;
+      d.w[2] = id * d.G.c;
       d.xmin = std::min({d.c[0].x, d.c[1].x, d.c[2].x});
       d.xmax = std::max({d.c[0].x, d.c[1].x, d.c[2].x});
       d.ymin = std::min({d.c[0].y, d.c[1].y, d.c[2].y});
@@ -270,37 +294,48 @@ private:
     FA_.clear();
     const Point_3& pv = mm_.point(C.s, C.v);
     for (int i = 0; i < C.k; ++i)
-      FA_.push_back(gram(pv, mm_.point(C.s, C.w[i]), mm_.point(C.s, C.w[(i + 1) % C.k])));
+      FA_.push_back(gram(pv, mm_.point(C.s, C.w[i]), mm_.point(C.s, C.w[C.next_w(i)])));
   }
 
   static double clip_area(const Pt* tri, const Pt& t0, const Pt& t1, const Pt& t2) {
-    // fast paths: tri entirely outside one edge of t, or entirely inside t
-    {
-      const Pt* E[3][2] = {{&t0, &t1}, {&t1, &t2}, {&t2, &t0}};
-      bool inside = true;
-      for (int e = 0; e < 3; ++e) {
-        const double d0 = cross2(*E[e][0], *E[e][1], tri[0]), d1 = cross2(*E[e][0], *E[e][1], tri[1]),
-                     d2 = cross2(*E[e][0], *E[e][1], tri[2]);
-        if (d0 <= 0 && d1 <= 0 && d2 <= 0)
-          return 0;
-        if (d0 < 0 || d1 < 0 || d2 < 0)
-          inside = false;
-      }
-      if (inside)
-        return cross2(tri[0], tri[1], tri[2]) / 2;
+    // the signed distances of tri's corners to the edges of t: tri entirely outside one edge
+    // (area 0), entirely inside t (its area), or clipped by the edges it crosses only
+    const Pt* E[3][2] = {{&t0, &t1}, {&t1, &t2}, {&t2, &t0}};
+    double d[3][3];
+    bool crosses[3];
+    bool inside = true;
+    for (int e = 0; e < 3; ++e) {
+      const Pt &a = *E[e][0], &b = *E[e][1];
+      const double ex = b.x - a.x, ey = b.y - a.y;
+      for (int j = 0; j < 3; ++j)
+        d[e][j] = ex * (tri[j].y - a.y) - ey * (tri[j].x - a.x);
+      if (d[e][0] <= 0 && d[e][1] <= 0 && d[e][2] <= 0)
+        return 0;
+      crosses[e] = d[e][0] < 0 || d[e][1] < 0 || d[e][2] < 0;
+      inside = inside && !crosses[e];
     }
+    if (inside)
+      return cross2(tri[0], tri[1], tri[2]) / 2;
     Pt buf[2][12];
     int n = 3;
     for (int j = 0; j < 3; ++j)
       buf[0][j] = tri[j];
-    const Pt* E[3][2] = {{&t0, &t1}, {&t1, &t2}, {&t2, &t0}};
     int cur = 0;
+    bool first = true;
     for (int e = 0; e < 3 && n > 0; ++e) {
+      if (!crosses[e])
+        continue;
       const Pt &a = *E[e][0], &b = *E[e][1];
+      const double ex = b.x - a.x, ey = b.y - a.y;
+      double dist[12];
+      for (int j = 0; j < n; ++j)
+        dist[j] = first ? d[e][j] : ex * (buf[cur][j].y - a.y) - ey * (buf[cur][j].x - a.x);
+      first = false;
       int m = 0;
       for (int j = 0; j < n; ++j) {
-        const Pt &P = buf[cur][j], &Q = buf[cur][(j + 1) % n];
-        const double dp = cross2(a, b, P), dq = cross2(a, b, Q);
+        const int jn = j + 1 == n ? 0 : j + 1;
+        const Pt &P = buf[cur][j], &Q = buf[cur][jn];
+        const double dp = dist[j], dq = dist[jn];
         if (dp >= 0)
           buf[1 - cur][m++] = P;
         if ((dp >= 0) != (dq >= 0)) {
@@ -317,27 +352,45 @@ private:
     return area / 2;
   }
 
+  // The energy of the neighbourhood for v^ = p. For a star triangle t_i (form GA of chart -> A)
+  // and a piece tau (form Gt of chart -> B) overlapping on an area a, the term of eq. 3.2 is
+  // a n / 2 (sqrt(det Gt) / det GA KA + sqrt(det GA) / det Gt Kt), n = n(GA, Gt) the bilinear
+  // form det1 tr(G1^-1 G2); n is linear in Gt, so each star triangle needs only the sums of
+  // a sqrt(det Gt) Gt and of a Gt / det Gt over its pieces (KA, Kt: the mesh-area factors).
   double energy(const Chart& C, const Pt& p) const {
     const double inf = std::numeric_limits<double>::infinity();
     const double A1 = mm_.mesh_area(0), A2 = mm_.mesh_area(1);
+    const double K12 = A1 / (A2 * A2), K21 = A2 / (A1 * A1);
+    const double KA = C.s == 0 ? K12 : K21, Kt = C.s == 0 ? K21 : K12;
     double e = 0;
     for (int i = 0; i < C.k; ++i) {
-      const Pt &wa = C.W[i], &wb = C.W[(i + 1) % C.k];
+      const Pt &wa = C.W[i], &wb = C.W[C.next_w(i)];
       Form GA;
       if (!pull_back(p, wa, wb, FA_[i], GA))
         return inf;
+      const double detA = GA.a * GA.c - GA.b * GA.b;
+      if (!(detA > 0))
+        return inf;
       const double xmin = std::min({p.x, wa.x, wb.x}), xmax = std::max({p.x, wa.x, wb.x});
       const double ymin = std::min({p.y, wa.y, wb.y}), ymax = std::max({p.y, wa.y, wb.y});
+      double U[3] = {0, 0, 0}, V[3] = {0, 0, 0};
       for (const Tau_data& d : td_) {
         if (d.xmax <= xmin || d.xmin >= xmax || d.ymax <= ymin || d.ymin >= ymax)
           continue;
         const double a = clip_area(d.c, p, wa, wb);
         if (!(a > 0))
           continue;
-        const Form& G1 = C.s == 0 ? GA : d.G;
-        const Form& G2 = C.s == 0 ? d.G : GA;
-        e += symmetric_l2_squared(distortion_from_forms(G1.a, G1.b, G1.c, G2.a, G2.b, G2.c, a), A1, A2);
+        if (!d.valid)
+          return inf;
+        U[0] += a * d.u[0];
+        U[1] += a * d.u[1];
+        U[2] += a * d.u[2];
+        V[0] += a * d.w[0];
+        V[1] += a * d.w[1];
+        V[2] += a * d.w[2];
       }
+      auto n = [&](const double* G) { return GA.a * G[2] + GA.c * G[0] - 2 * GA.b * G[1]; };
+      e += (n(U) / detA * KA + std::sqrt(detA) * n(V) * Kt) / 2;
     }
     return e;
   }
@@ -346,13 +399,15 @@ private:
     Pt p{0, 0};
     double ep = energy(C, p);
     const double golden = (std::sqrt(5.) - 1) / 2;
-    for (int r = 0; r < opt_.line_search_rounds; ++r)
-      for (int q = 0; q < 2; ++q) {
+    // v on a boundary of A: one line search along the boundary line (Section 3.4.2)
+    const int rounds = C.open ? 1 : opt_.line_search_rounds, dirs = C.open ? 1 : 2;
+    for (int r = 0; r < rounds; ++r)
+      for (int q = 0; q < dirs; ++q) {
         const double ang = 0.3 + 2.399963 * r + q * CGAL_PI / 2;
-        const Pt d{std::cos(ang), std::sin(ang)};
+        const Pt d = C.open ? Pt{1., 0.} : Pt{std::cos(ang), std::sin(ang)};
         double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
         for (int i = 0; i < C.k; ++i) {
-          const Pt &a = C.W[i], &b = C.W[(i + 1) % C.k];
+          const Pt &a = C.W[i], &b = C.W[C.next_w(i)];
           const double g0 = cross2(a, b, p);
           const double sl = (b.x - a.x) * d.y - (b.y - a.y) * d.x;
           if (sl > 0)
@@ -401,6 +456,12 @@ private:
     std::vector<std::array<face_descriptor, 2>> hosts; // host[0] on M1, host[1] on M2
   };
 
+  // the A-location on spoke j (v, w_j) at parameter lam from v
+  Location spoke_location(const Chart& C, int j, double lam) const {
+    if (j < C.k)
+      return a_location(C, j, 1 - lam, lam, 0);
+    return a_location(C, C.k - 1, 1 - lam, 0, lam); // w_k of an open star
+  }
   Location a_location(const Chart& C, int i, double cv, double cw0, double cw1) const {
     Bary b = {0, 0, 0};
     b[C.cidx[i][0]] = cv;
@@ -420,9 +481,9 @@ private:
       ++stats_.rebuild_fail[std::min(r, 9)];
       return false;
     };
-    const int k = C.k;
+    const int k = C.k, nw = C.nw;
     for (int i = 0; i < k; ++i)
-      if (orient2(p, C.W[i], C.W[(i + 1) % k]) != CGAL::POSITIVE)
+      if (orient2(p, C.W[i], C.W[C.next_w(i)]) != CGAL::POSITIVE)
         return fail(1);
     // star triangle of every free vertex of B
     std::unordered_map<int, int> tri_of;
@@ -434,25 +495,68 @@ private:
         const double dw = std::sqrt((C.W[i].x - p.x) * (C.W[i].x - p.x) + (C.W[i].y - p.y) * (C.W[i].y - p.y));
         if (o1 == CGAL::ZERO || std::abs(cross2(p, C.W[i], X)) < 1e-10 * dw * std::sqrt(C.scale2()))
           return fail(2);
-        if (o1 == CGAL::POSITIVE && orient2(p, C.W[(i + 1) % k], X) == CGAL::NEGATIVE)
+        if (o1 == CGAL::POSITIVE && orient2(p, C.W[C.next_w(i)], X) == CGAL::NEGATIVE)
           found = i;
       }
-      if (found < 0 || orient2(C.W[found], C.W[(found + 1) % k], X) != CGAL::POSITIVE)
+      if (found < 0 || orient2(C.W[found], C.W[C.next_w(found)], X) != CGAL::POSITIVE)
         return fail(3);
+      { // nor nearly on the link: a later chart of the star would round it onto the link edge
+        const Pt &wa = C.W[found], &wb = C.W[C.next_w(found)];
+        const double dl = std::sqrt((wb.x - wa.x) * (wb.x - wa.x) + (wb.y - wa.y) * (wb.y - wa.y));
+        if (cross2(wa, wb, X) < 1e-10 * dl * std::sqrt(C.scale2()))
+          return fail(3);
+      }
       tri_of[u] = found;
     }
-    // tau holding v^
-    int tp = -1;
+    // vertices of B on the boundary line of an open star: on the spoke (v^, w_0) or (v^, w_k)
+    std::vector<std::pair<int, Location>> line_moves;
+    if (C.open)
+      for (std::size_t u = 0; u < C.nodes.size(); ++u) {
+        const auto& nd = C.nodes[u];
+        if (!nd.on_line || !nd.structural)
+          continue;
+        if (nd.c.x == p.x)
+          return fail(2);
+        const int j = nd.c.x > p.x ? 0 : k;
+        const double lam = (nd.c.x - p.x) / (C.W[j].x - p.x);
+        if (!(lam > 0 && lam < 1))
+          return fail(3);
+        tri_of[int(u)] = j == 0 ? 0 : k - 1;
+        line_moves.push_back({nd.meta, spoke_location(C, j, lam)});
+      }
+    // tau holding v^ (on an open star: on the boundary edge of a tau along the line)
+    int tp = -1, zero_edge = -1;
     for (std::size_t t = 0; t < C.taus.size() && tp < 0; ++t) {
       const auto& T = C.taus[t];
       bool in = true;
-      for (int j = 0; j < 3 && in; ++j)
-        in = orient2(C.nodes[T.n[j]].c, C.nodes[T.n[(j + 1) % 3]].c, p) == CGAL::POSITIVE;
-      if (in)
+      int ze = -1;
+      for (int j = 0; j < 3 && in; ++j) {
+        const auto& na = C.nodes[T.n[j]];
+        const auto& nb = C.nodes[T.n[(j + 1) % 3]];
+        const auto ori = orient2(na.c, nb.c, p);
+        if (C.open && ori == CGAL::ZERO && T.on_bnd[j] && na.c.y == 0 && nb.c.y == 0 && ze < 0)
+          ze = j;
+        else
+          in = ori == CGAL::POSITIVE;
+      }
+      if (in && C.open != (ze < 0)) {
         tp = int(t);
+        zero_edge = ze;
+      }
     }
     if (tp < 0)
       return fail(4);
+    { // v^ not within rounding of an edge of its tau (a later chart would put it on the edge)
+      const auto& T = C.taus[tp];
+      for (int j = 0; j < 3; ++j) {
+        if (j == zero_edge)
+          continue;
+        const Pt &a = C.nodes[T.n[j]].c, &b = C.nodes[T.n[(j + 1) % 3]].c;
+        const double l = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+        if (cross2(a, b, p) < 1e-10 * l * std::sqrt(C.scale2()))
+          return fail(4);
+      }
+    }
     P.added.clear();
     {
       typename MM::Vertex nv;
@@ -460,9 +564,11 @@ private:
       const auto& T = C.taus[tp];
       const Pt &c0 = C.nodes[T.n[0]].c, &c1 = C.nodes[T.n[1]].c, &c2 = C.nodes[T.n[2]].c;
       const double D = cross2(c0, c1, c2);
+      // the weight of corner j is 0 exactly on the opposite edge (j+1, j+2)
       nv.loc[C.o] = Location(C.pieces[T.piece].g,
-                             combine(T.bb, cross2(p, c1, c2) / D, cross2(c0, p, c2) / D,
-                                     cross2(c0, c1, p) / D));
+                             combine(T.bb, zero_edge == 1 ? 0. : cross2(p, c1, c2) / D,
+                                     zero_edge == 2 ? 0. : cross2(c0, p, c2) / D,
+                                     zero_edge == 0 ? 0. : cross2(c0, c1, p) / D));
       nv.mesh_vertex[C.s] = int(C.v);
       P.added.push_back(nv);
     }
@@ -483,7 +589,7 @@ private:
         if (!done_edges.insert({std::min(a, b), std::max(a, b)}).second)
           continue;
         const Pt &pa = C.nodes[a].c, &pb = C.nodes[b].c;
-        for (int j = 0; j < k; ++j) {
+        for (int j = 0; j < nw; ++j) {
           const Pt& wj = C.W[j];
           const int wn = C.wnode[j];
           if (a == wn || b == wn) {
@@ -508,7 +614,7 @@ private:
           if (!(tt > 1e-9 && tt < 1 - 1e-9 && lam > 1e-9 && lam < 1 - 1e-9))
             return fail(7);
           typename MM::Vertex nv;
-          nv.loc[C.s] = a_location(C, j, 1 - lam, lam, 0);
+          nv.loc[C.s] = spoke_location(C, j, lam);
           Bary bb;
           for (int q = 0; q < 3; ++q)
             bb[q] = (1 - tt) * T.bb[e][q] + tt * T.bb[(e + 1) % 3][q];
@@ -523,11 +629,12 @@ private:
     P.moved.clear();
     for (int u : C.free_nodes) {
       const int i = tri_of[u];
-      const Pt &X = C.nodes[u].c, &wa = C.W[i], &wb = C.W[(i + 1) % k];
+      const Pt &X = C.nodes[u].c, &wa = C.W[i], &wb = C.W[C.next_w(i)];
       const double D = cross2(p, wa, wb);
       P.moved.push_back({C.nodes[u].meta, a_location(C, i, cross2(X, wa, wb) / D,
                                                      cross2(p, X, wb) / D, cross2(p, wa, X) / D)});
     }
+    P.moved.insert(P.moved.end(), line_moves.begin(), line_moves.end());
     // cells tau n t_i; every item carries its coordinates in both host faces, and the fans are
     // validated with the exact orientation of the stored coordinates (the certificate's test)
     P.tris.clear();
@@ -573,7 +680,7 @@ private:
         }
         if (int(t) == tp && !push(p_ref, p))
           return fail(9);
-        for (int sp : {i, (i + 1) % k})
+        for (int sp : {i, C.next_w(i)})
           for (int e = 0; e < 3; ++e) {
             const int a = T.n[e], b = T.n[(e + 1) % 3];
             auto it = crossings.find({sp, std::min(a, b), std::max(a, b)});
@@ -624,7 +731,7 @@ private:
               any_positive = MM::positive(items[q].b[C.s], items[r].b[C.s], items[u].b[C.s]);
         if (!any_positive)
           continue; // all points on one line of the host face of A: the cell is empty
-        const Pt &wa = C.W[i], &wb = C.W[(i + 1) % k];
+        const Pt &wa = C.W[i], &wb = C.W[C.next_w(i)];
         const double D = cross2(p, wa, wb);
         typename MM::Vertex nv;
         nv.loc[C.s] = a_location(C, i, cross2(m, wa, wb) / D, cross2(p, m, wb) / D,
@@ -867,27 +974,49 @@ private:
       for (int j = 0; j < 3; ++j)
         new_edges.push_back({P.tris[t][j], P.tris[t][(j + 1) % 3]});
     }
-    for (int t : C.old_tris) {
-      const Triangle_distortion d = mm_.distortion(t);
-      area_old[0] += d.area1;
-      area_old[1] += d.area2;
-      const auto& v = mm_.triangle(t).v;
-      for (int j = 0; j < 3; ++j)
-        old_edges.push_back({v[j], v[(j + 1) % 3]});
+    // (the old side is the same for every candidate of one optimization: computed once)
+    const bool cached = old_cache_valid_;
+    if (cached) {
+      area_old[0] = old_area_[0];
+      area_old[1] = old_area_[1];
+    } else
+      for (int t : C.old_tris) {
+        const Triangle_distortion d = mm_.distortion(t);
+        area_old[0] += d.area1;
+        area_old[1] += d.area2;
+        const auto& v = mm_.triangle(t).v;
+        for (int j = 0; j < 3; ++j)
+          old_edges.push_back({v[j], v[(j + 1) % 3]});
+      }
+    // the directed edges without a twin (the boundary chain); a duplicated edge never matches.
+    // On an open star the chain along the boundary line changes (v^ moves along it): those
+    // edges are left out (the covered areas below check that the line is still covered)
+    std::unordered_set<int> on_line;
+    if (C.open) {
+      on_line.insert(-1);
+      for (const auto& nd : C.nodes)
+        if (nd.c.y == 0)
+          on_line.insert(nd.meta);
     }
-    // the directed edges without a twin (the boundary chain); a duplicated edge never matches
-    auto unmatched = [](std::vector<std::pair<int, int>> es) {
+    auto unmatched = [&](std::vector<std::pair<int, int>> es) {
       std::sort(es.begin(), es.end());
       std::vector<std::pair<int, int>> u;
       for (std::size_t j = 0; j < es.size(); ++j) {
         if ((j > 0 && es[j - 1] == es[j]) || (j + 1 < es.size() && es[j + 1] == es[j]))
           u.push_back({-1000000, -1000000});
-        else if (!std::binary_search(es.begin(), es.end(), std::make_pair(es[j].second, es[j].first)))
+        else if (!std::binary_search(es.begin(), es.end(), std::make_pair(es[j].second, es[j].first)) &&
+                 !(on_line.count(es[j].first) && on_line.count(es[j].second)))
           u.push_back(es[j]);
       }
       return u;
     };
-    if (unmatched(new_edges) != unmatched(old_edges)) {
+    if (!cached) {
+      old_chain_ = unmatched(old_edges);
+      old_area_[0] = area_old[0];
+      old_area_[1] = area_old[1];
+      old_cache_valid_ = true;
+    }
+    if (unmatched(new_edges) != old_chain_) {
       ++stats_.check_boundary;
       return false;
     }
@@ -904,7 +1033,7 @@ private:
       mm_.remove_triangle(t);
     for (std::size_t n = 0; n < C.nodes.size(); ++n) {
       const auto& nd = C.nodes[n];
-      if (!nd.boundary && !nd.is_free)
+      if (!nd.boundary && !nd.is_free && !(nd.on_line && nd.structural))
         mm_.remove_vertex(nd.meta);
       else if (int(n) == C.vnode)
         mm_.set_mesh_vertex(nd.meta, C.s, -1);
@@ -931,7 +1060,12 @@ private:
 
   MM& mm_;
   Options opt_;
+  // the boundary chain and covered areas of the neighbourhood before the operation (per optimize)
+  mutable bool old_cache_valid_ = false;
+  mutable std::vector<std::pair<int, int>> old_chain_;
+  mutable double old_area_[2] = {0, 0};
   bool split_strict_ = true;
+  bool split_t_fixed_ = false;
   Statistics stats_;
 };
 

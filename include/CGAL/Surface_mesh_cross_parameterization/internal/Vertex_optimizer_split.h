@@ -82,12 +82,42 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       }
   }
   const int k = int(old_faces.size());
-  if (k < 3)
+  // t on a boundary of A (before the split): its old star is an open fan w_0 .. w_k, laid out
+  // as a half-disk whose boundary edges (t, w_0) and (t, w_k) lie on the x-axis (Section 3.4.2:
+  // the boundary is a path constraint mapped to a straight line)
+  vertex_descriptor x_start = link.begin()->first;
+  {
+    std::unordered_set<vertex_descriptor> targets;
+    for (const auto& e : link)
+      targets.insert(e.second.first);
+    for (const auto& e : link)
+      if (!targets.count(e.first))
+        x_start = e.first;
+  }
+  const bool open = !link.empty() && link.count(x_start) &&
+                    [&] {
+                      for (const auto& e : link)
+                        if (e.second.first == x_start)
+                          return false;
+                      return true;
+                    }();
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+  if (attempt == 0 && geometric)
+    std::cerr << "split s=" << s << " open=" << open << " v_border=" << is_border(v, A).has_value()
+              << " k=" << k << " new_faces=" << new_faces.size() << " keep_t=" << keep_t << std::endl;
+#endif
+  if (k < (open ? 2 : 3))
     return split_fail(1);
+  const bool v_on_border = static_cast<bool>(is_border(v, A));
+  if (v_on_border && !open)
+    return split_fail(26);
+  if (open)
+    keep_t = true; // t stays on its boundary
+  const int nw = open ? k + 1 : k; // link vertices
   std::vector<vertex_descriptor> w;
   std::vector<face_descriptor> of;
   {
-    vertex_descriptor x = link.begin()->first;
+    vertex_descriptor x = x_start;
     for (int i = 0; i < k; ++i) {
       auto it = link.find(x);
       if (it == link.end())
@@ -96,36 +126,44 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       of.push_back(it->second.second);
       x = it->second.first;
     }
-    if (x != w[0])
+    if (open)
+      w.push_back(x);
+    else if (x != w[0])
       return split_fail(3);
   }
-  // convex chart: old angles at t, proportional, on the unit circle
+  // convex chart: old angles at t, proportional, on the unit circle (half-circle)
+  const double turn = open ? CGAL_PI : 2 * CGAL_PI;
   std::vector<double> th(k);
   double sum = 0, mx = 0;
   for (int i = 0; i < k; ++i) {
-    th[i] = MM::angle(mm_.point(s, t), mm_.point(s, w[i]), mm_.point(s, w[(i + 1) % k]));
+    th[i] = MM::angle(mm_.point(s, t), mm_.point(s, w[i]), mm_.point(s, w[(i + 1) % nw]));
     sum += th[i];
   }
   for (double& x : th) {
-    x *= 2 * CGAL_PI / sum;
+    x *= turn / sum;
     mx = std::max(mx, x);
   }
   if (mx > 0.9 * CGAL_PI) {
     if (geometric)
       return split_fail(30);
     for (double& x : th)
-      x = 2 * CGAL_PI / k;
+      x = turn / k;
   }
   // geometric chart: the 1-ring unfolding (radii |t w_i|); otherwise the convex circle chart
   std::unordered_map<vertex_descriptor, Pt> chart;
   chart[t] = Pt{0, 0};
   double phi = 0;
-  for (int i = 0; i < k; ++i) {
+  for (int i = 0; i < nw; ++i) {
     const double rad =
         geometric ? std::sqrt(CGAL::to_double(CGAL::squared_distance(mm_.point(s, t), mm_.point(s, w[i]))))
                   : 1.;
     chart[w[i]] = Pt{rad * std::cos(phi), rad * std::sin(phi)};
-    phi += th[i];
+    if (open && i == 0)
+      chart[w[i]] = Pt{rad, 0.};
+    if (open && i == k)
+      chart[w[i]] = Pt{-rad, 0.}; // exactly on the line
+    if (i < k)
+      phi += th[i];
   }
   // the old content
   std::vector<int> old_tris;
@@ -226,7 +264,26 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       chart[t] = Pt{(dv * st[0] + sv[0]) / D, (dv * st[1] + sv[1]) / D};
       chart[v] = Pt{(st[0] + dt * sv[0]) / D, (st[1] + dt * sv[1]) / D};
     }
-    if (attempt > 0) { // a deterministic perturbation (degenerate position of t or v)
+    if (v_on_border) {
+      // v on the boundary segment between t and its other boundary neighbour (w_0 or w_k)
+      vertex_descriptor wb = Mesh::null_vertex();
+      for (halfedge_descriptor hb : halfedges_around_target(halfedge(v, A), A))
+        if (is_border(hb, A) || is_border(opposite(hb, A), A)) {
+          const vertex_descriptor x = source(hb, A);
+          if (x != t)
+            wb = x;
+        }
+      if (wb != w[0] && wb != w[k])
+        return split_fail(27);
+      const double dt = std::sqrt(CGAL::to_double(CGAL::squared_distance(mm_.point(s, t), mm_.point(s, v))));
+      const double dw = std::sqrt(CGAL::to_double(CGAL::squared_distance(mm_.point(s, wb), mm_.point(s, v))));
+      static const double lams[9] = {-1, 0.5, 0.3, 0.7, 0.2, 0.8, 0.4, 0.6, 0.1};
+      double lam = attempt == 0 && geometric ? dt / (dt + dw) : lams[(attempt % 8) + 1];
+      if (!(lam > 0.05 && lam < 0.95))
+        lam = 0.5;
+      chart[t] = Pt{0, 0};
+      chart[v] = Pt{lam * chart[wb].x, 0.};
+    } else if (attempt > 0) { // a deterministic perturbation (degenerate position of t or v)
       const double e = 0.02 * attempt;
       if (!keep_t) {
         chart[t].x += e * std::cos(1.3 * attempt);
@@ -234,6 +291,119 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       }
       chart[v].x += e * std::cos(2.1 * attempt + 1);
       chart[v].y += e * std::sin(2.1 * attempt + 1);
+    }
+  }
+  // t kept (a fixed landmark, or on a boundary): if v's faces are not all positive at its
+  // tentative place, v goes to the centroid of the kernel of its link (the half-planes left of
+  // the edges opposite to v in its new faces), when that kernel is not empty
+  if (keep_t && !v_on_border && (split_t_fixed_ || open)) { // (else t moves in later attempts)
+    std::vector<std::pair<Pt, Pt>> hp; // v must be strictly left of a -> b
+    bool all_positive = true;
+    for (face_descriptor f : faces_around_target(halfedge(v, A), A)) {
+      if (f == boost::graph_traits<Mesh>::null_face())
+        continue;
+      auto c = mm_.corners(s, f);
+      while (c[0] != v)
+        std::rotate(c.begin(), c.begin() + 1, c.end());
+      if (!chart.count(c[1]) || !chart.count(c[2]))
+        return split_fail(7);
+      hp.push_back({chart[c[1]], chart[c[2]]});
+      all_positive = all_positive && orient2(chart[c[1]], chart[c[2]], chart[v]) == CGAL::POSITIVE;
+    }
+    if (!all_positive) {
+      double R = 1;
+      for (const auto& e : chart)
+        R = std::max(R, 2 * (std::abs(e.second.x) + std::abs(e.second.y)));
+      std::vector<Pt> poly = {{-R, -R}, {R, -R}, {R, R}, {-R, R}};
+      for (const auto& h : hp) {
+        std::vector<Pt> out;
+        for (std::size_t j = 0; j < poly.size(); ++j) {
+          const Pt &P0 = poly[j], &Q0 = poly[(j + 1) % poly.size()];
+          const double dp = cross2(h.first, h.second, P0), dq = cross2(h.first, h.second, Q0);
+          if (dp > 0)
+            out.push_back(P0);
+          if ((dp > 0) != (dq > 0)) {
+            const double u = dp / (dp - dq);
+            out.push_back(Pt{P0.x + u * (Q0.x - P0.x), P0.y + u * (Q0.y - P0.y)});
+          }
+        }
+        poly.swap(out);
+        if (poly.size() < 3)
+          break;
+      }
+      if (poly.size() >= 3) {
+        Pt m{0, 0};
+        for (const Pt& q : poly) {
+          m.x += q.x / poly.size();
+          m.y += q.y / poly.size();
+        }
+        chart[v] = m;
+      }
+    }
+  }
+  // nodes on the boundary line of an open chart, with their abscissa on it
+  std::vector<char> line(nodes.size(), 0);
+  std::vector<double> xline(nodes.size(), 0.);
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (open && nodes[n].c.y == 0) {
+      line[n] = 1;
+      xline[n] = nodes[n].c.x;
+    }
+  // An ear: v (or t) has a single face after the split, whose three corners are consecutive on
+  // the boundary; on a straight boundary line it would be flat. The line is then bent below the
+  // axis with its apex at the ear's tip (v, or t), by less than the height of the lowest node
+  // above the axis; the nodes on the bent line are located on A by their abscissa (exactly on
+  // the boundary edges), not by orientations.
+  int ear = 0; // 1: tip v, 2: tip t
+  double x_v = v_on_border ? chart[v].x : 0.;
+  if (v_on_border) {
+    std::size_t fv = 0, ft = 0;
+    for (face_descriptor f : faces_around_target(halfedge(v, A), A))
+      fv += f != boost::graph_traits<Mesh>::null_face();
+    for (face_descriptor f : faces_around_target(halfedge(t, A), A))
+      ft += f != boost::graph_traits<Mesh>::null_face();
+    ear = fv == 1 ? 1 : ft == 1 ? 2 : 0;
+  }
+  if (ear) {
+    double lo = ear == 1 ? std::min(0., x_v) : chart[w[k]].x;
+    double hi = ear == 1 ? std::max(0., x_v) : chart[w[0]].x;
+    if (ear == 1) { // between t and v's other boundary neighbour
+      const double xr = x_v > 0 ? chart[w[0]].x : chart[w[k]].x;
+      lo = std::min(0., xr);
+      hi = std::max(0., xr);
+    }
+    const double apex = ear == 1 ? x_v : 0.;
+    double ymin = hi - lo;
+    for (const Node& nd : nodes)
+      if (nd.c.y > 0)
+        ymin = std::min(ymin, nd.c.y);
+    // the depth: halved until every old meta triangle is still positive in the chart
+    double hgt = 0.25 * std::min(ymin, 0.5 * (hi - lo));
+    const std::vector<Pt> flat_c = [&] {
+      std::vector<Pt> c;
+      for (const Node& nd : nodes)
+        c.push_back(nd.c);
+      return c;
+    }();
+    const double t_y = chart[t].y, v_y = chart[v].y;
+    for (int halving = 0; halving < 40; ++halving, hgt /= 2) {
+      auto lowered = [&](double x) {
+        if (!(x > lo && x < hi))
+          return 0.;
+        return -hgt * (x <= apex ? (x - lo) / (apex - lo) : (hi - x) / (hi - apex));
+      };
+      for (std::size_t n = 0; n < nodes.size(); ++n)
+        nodes[n].c.y = line[n] ? lowered(xline[n]) : flat_c[n].y;
+      chart[t].y = t_y + lowered(chart[t].x);
+      chart[v].y = v_y + lowered(chart[v].x);
+      bool positive = true;
+      for (int tr : old_tris) {
+        const auto& T = mm_.triangle(tr);
+        positive = positive && orient2(nodes[local[T.v[0]]].c, nodes[local[T.v[1]]].c,
+                                       nodes[local[T.v[2]]].c) == CGAL::POSITIVE;
+      }
+      if (positive)
+        break;
     }
   }
   struct Alpha {
@@ -289,6 +459,10 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     taus.push_back(ta);
     tau_g.push_back(T.host[o]);
   }
+  if (ear)
+    for (const auto& T : taus)
+      if (orient2(nodes[T.n[0]].c, nodes[T.n[1]].c, nodes[T.n[2]].c) != CGAL::POSITIVE)
+        return split_fail(33);
   Patch P;
   // new A-locations of the old nodes
   std::vector<std::vector<int>> node_alphas(nodes.size());
@@ -311,6 +485,44 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
           if (a.c[j] == nd.sup[q])
             b[j] = nd.coef[q];
       P.moved.push_back({nd.meta, Location(a.f, b)});
+      continue;
+    }
+    if (ear && line[n] && mm_.vertex(nd.meta).mesh_vertex[s] != int(t)) {
+      // on the bent boundary line: on the boundary edge of A between the two consecutive
+      // vertices of A on the line around its abscissa
+      std::vector<std::pair<double, vertex_descriptor>> on_line = {
+          {chart[w[0]].x, w[0]}, {chart[w[k]].x, w[k]}, {0., t}, {x_v, v}};
+      std::sort(on_line.begin(), on_line.end(),
+                [](const std::pair<double, vertex_descriptor>& a,
+                   const std::pair<double, vertex_descriptor>& b) { return a.first < b.first; });
+      const double x = xline[n];
+      std::size_t j = 0;
+      while (j + 1 < on_line.size() && !(x >= on_line[j].first && x <= on_line[j + 1].first))
+        ++j;
+      if (j + 1 == on_line.size() || x == on_line[j].first || x == on_line[j + 1].first)
+        return split_fail(28);
+      const vertex_descriptor a = on_line[j].second, b = on_line[j + 1].second;
+      const double mu = (x - on_line[j].first) / (on_line[j + 1].first - on_line[j].first);
+      for (std::size_t q = 0; q < alphas.size(); ++q) {
+        const auto& c = alphas[q].c;
+        int ia = -1, ib = -1;
+        for (int jj = 0; jj < 3; ++jj) {
+          if (c[jj] == a)
+            ia = jj;
+          if (c[jj] == b)
+            ib = jj;
+        }
+        if (ia < 0 || ib < 0)
+          continue;
+        Bary bb = {0, 0, 0};
+        bb[ia] = 1 - mu;
+        bb[ib] = mu;
+        node_alphas[n].push_back(int(q));
+        P.moved.push_back({nd.meta, Location(alphas[q].f, bb)});
+        break;
+      }
+      if (node_alphas[n].empty())
+        return split_fail(29);
       continue;
     }
     if (keep_t && nd.nsup == 1 && nd.tcoef != 0 && mm_.vertex(nd.meta).mesh_vertex[s] != int(t)) {
@@ -374,24 +586,61 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
   const std::size_t n_placed = placed.size();
   for (vertex_descriptor x : placed) {
     const Pt& X = chart[x];
-    int found = -1;
+    const bool on_line = x == v && v_on_border; // on a boundary edge (on_bnd) of its tau
+    int found = -1, zero_edge = -1;
     for (std::size_t q = 0; q < taus.size() && found < 0; ++q) {
       const auto& T = taus[q];
       bool in = true;
-      for (int j = 0; j < 3 && in; ++j)
-        in = orient2(nodes[T.n[j]].c, nodes[T.n[(j + 1) % 3]].c, X) == CGAL::POSITIVE;
-      if (in)
+      int ze = -1;
+      for (int j = 0; j < 3 && in; ++j) {
+        const auto ori = orient2(nodes[T.n[j]].c, nodes[T.n[(j + 1) % 3]].c, X);
+        if (ori == CGAL::ZERO && on_line && T.on_bnd[j] && ze < 0 && nodes[T.n[j]].c.y == 0 &&
+            nodes[T.n[(j + 1) % 3]].c.y == 0)
+          ze = j;
+        else
+          in = ori == CGAL::POSITIVE;
+      }
+      if (in && on_line != (ze < 0)) {
         found = int(q);
+        zero_edge = ze;
+      }
+    }
+    double lw[3] = {0, 0, 0};
+    if (on_line && ear) {
+      // on the bent line: the boundary edge of a tau whose ends bracket v's abscissa
+      found = -1;
+      for (std::size_t q = 0; q < taus.size() && found < 0; ++q)
+        for (int j = 0; j < 3 && found < 0; ++j) {
+          const int a = taus[q].n[j], b = taus[q].n[(j + 1) % 3];
+          if (!taus[q].on_bnd[j] || !line[a] || !line[b])
+            continue;
+          const double xa = xline[a], xb = xline[b];
+          if (x_v == xa || x_v == xb)
+            return split_fail(31);
+          if ((x_v - xa) * (x_v - xb) < 0) {
+            found = int(q);
+            lw[j] = (xb - x_v) / (xb - xa);
+            lw[(j + 1) % 3] = (x_v - xa) / (xb - xa);
+          }
+        }
+      if (found < 0)
+        return split_fail(32);
+    } else if (found >= 0) {
+      const auto& T = taus[found];
+      const Pt &c0 = nodes[T.n[0]].c, &c1 = nodes[T.n[1]].c, &c2 = nodes[T.n[2]].c;
+      const double D = cross2(c0, c1, c2);
+      // weight of corner j: 0 exactly on the edge opposite to it (edge (j+1, j+2))
+      lw[0] = zero_edge == 1 ? 0. : cross2(X, c1, c2) / D;
+      lw[1] = zero_edge == 2 ? 0. : cross2(c0, X, c2) / D;
+      lw[2] = zero_edge == 0 ? 0. : cross2(c0, c1, X) / D;
     }
     if (found < 0)
       return split_fail(12);
     const auto& T = taus[found];
-    const Pt &c0 = nodes[T.n[0]].c, &c1 = nodes[T.n[1]].c, &c2 = nodes[T.n[2]].c;
-    const double D = cross2(c0, c1, c2);
+    const double l0 = lw[0], l1 = lw[1], l2 = lw[2];
     typename MM::Vertex nv;
     nv.loc[s] = mm_.vertex_location(s, x);
-    nv.loc[o] = Location(tau_g[found], combine(T.bb, cross2(X, c1, c2) / D,
-                                               cross2(c0, X, c2) / D, cross2(c0, c1, X) / D));
+    nv.loc[o] = Location(tau_g[found], combine(T.bb, l0, l1, l2));
     nv.mesh_vertex[s] = int(x);
     P.added.push_back(nv);
     vref[x] = -int(P.added.size());
@@ -411,6 +660,11 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
         continue;
       if (!aedges.insert({std::min(x, y), std::max(x, y)}).second)
         continue;
+      { // a boundary edge of A crosses nothing (the edges of B along it are boundary edges too)
+        const auto he = halfedge(x, y, A);
+        if (he.second && (is_border(he.first, A) || is_border(opposite(he.first, A), A)))
+          continue;
+      }
       if (y < x)
         std::swap(x, y);
       const Pt &px = chart[x], &py = chart[y];
@@ -627,17 +881,59 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     }
     for (face_descriptor f : new_faces)
       area_faces += mm_.face_area(s, f);
-    auto unmatched = [](const std::multiset<std::pair<int, int>>& es) {
+    // (on a boundary of A, the chain along the boundary line gains v: those edges are left out;
+    // the covered areas below check that the line is still covered)
+    std::unordered_set<int> on_line;
+    if (open) {
+      for (std::size_t n = 0; n < nodes.size(); ++n)
+        if (line[n])
+          on_line.insert(nodes[n].meta);
+      if (v_on_border)
+        on_line.insert(vref[v]);
+    }
+    auto unmatched = [&](const std::multiset<std::pair<int, int>>& es) {
       std::multiset<std::pair<int, int>> u;
       for (const auto& e : es)
-        if (es.count({e.second, e.first}) == 0)
-          u.insert(e);
-        else if (es.count(e) != 1)
+        if (es.count({e.second, e.first}) == 0) {
+          if (!(on_line.count(e.first) && on_line.count(e.second)))
+            u.insert(e);
+        } else if (es.count(e) != 1)
           u.insert({-1000000, -1000000});
       return u;
     };
-    if (unmatched(ne) != unmatched(oe))
+    if (unmatched(ne) != unmatched(oe)) {
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+      const auto un = unmatched(ne), uo = unmatched(oe);
+      std::cerr << "   chain new " << un.size() << " old " << uo.size() << " tris " << P.tris.size() << " old " << old_tris.size() << ":";
+      for (const auto& e : un)
+        if (!uo.count(e))
+          std::cerr << " +(" << e.first << "," << e.second << ")";
+      for (const auto& e : uo)
+        if (!un.count(e))
+          std::cerr << " -(" << e.first << "," << e.second << ")";
+      std::cerr << std::endl;
+      for (const auto& e : un)
+        if (!uo.count(e))
+          for (int m : {e.first, e.second})
+            if (local.count(m)) {
+              const Node& nd = nodes[local[m]];
+              const auto& L0 = mm_.vertex(m).loc[s];
+              std::cerr << "    node " << m << " boundary " << nd.boundary << " c " << nd.c.x << "," << nd.c.y
+                        << " kind " << int(mm_.kind(m)) << " locA " << L0.second[0] << " " << L0.second[1] << " " << L0.second[2]
+                        << " nsup " << nd.nsup << " tcoef " << nd.tcoef << " on_spoke " << nd.on_spoke << std::endl;
+            } else
+              std::cerr << "    ref " << m << " not a node" << std::endl;
+      for (const auto& e : uo)
+        if (!un.count(e))
+          for (int m : {e.first, e.second})
+            if (local.count(m)) {
+              const Node& nd = nodes[local[m]];
+              std::cerr << "    old node " << m << " boundary " << nd.boundary << " c " << nd.c.x << "," << nd.c.y
+                        << " kind " << int(mm_.kind(m)) << " nsup " << nd.nsup << std::endl;
+            }
+#endif
       return split_fail(23);
+    }
     if (!(std::abs(area_new[s] - area_faces) <= 1e-9 * area_faces) ||
         !(std::abs(area_new[o] - area_old_o) <= 1e-9 * area_old_o))
       return split_fail(24);
