@@ -94,40 +94,26 @@ int run(int argc, char** argv) {
   std::string landmark_file, prefix;
   int size = 129, iterations = 3;
   bool keep = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const std::string& name) -> std::string {
-      if (i + 1 >= argc)
-        throw Tool_error{name + " needs a value", 2};
-      return argv[++i];
-    };
-    auto integer = [&](const std::string& name, int lo, int hi) {
-      const std::string s = value(name);
-      char* end = nullptr;
-      const long v = std::strtol(s.c_str(), &end, 10);
-      if (s.empty() || *end != '\0' || v < lo || v > hi)
-        throw Tool_error{name + " must be an integer in [" + std::to_string(lo) + ", " +
-                             std::to_string(hi) + "] (got '" + s + "')",
-                         2};
-      return int(v);
-    };
+  Arguments args{argc, argv, 0};
+  for (args.i = 1; args.i < argc; ++args.i) {
+    const std::string a = argv[args.i];
     if (a == "-h" || a == "--help") {
       usage(std::cout);
       return 0;
     } else if (a == "--out") {
-      prefix = value(a);
+      prefix = args.value(a);
       if (prefix.empty())
         throw Tool_error{"--out needs a non-empty prefix", 2};
     } else if (a == "--size") {
-      size = integer(a, 3, 4097);
+      size = args.integer(a, 3, 4097);
       if (size % 2 == 0)
         throw Tool_error{"--size must be odd (the octahedron's edges run along the grid)", 2};
     } else if (a == "--landmarks")
-      landmark_file = value(a);
+      landmark_file = args.value(a);
     else if (a == "--keep-landmarks")
       keep = true;
     else if (a == "--iterations")
-      iterations = integer(a, 0, 1000);
+      iterations = args.integer(a, 0, 1000);
     else if (!a.empty() && a[0] == '-')
       throw Tool_error{"unknown option '" + a + "' (see --help)", 2};
     else
@@ -150,27 +136,12 @@ int run(int argc, char** argv) {
     throw Tool_error{"'" + pos[0] + "' has fewer than six vertices", 1};
   std::array<Vertex, 6> landmarks;
   if (!landmark_file.empty()) {
-    std::ifstream is(landmark_file);
-    if (!is)
-      throw Tool_error{"cannot open the landmark file '" + landmark_file + "'", 1};
-    std::string line;
-    int line_no = 0, k = 0;
+    int k = 0;
     std::set<Vertex> used;
-    while (std::getline(is, line)) {
-      ++line_no;
-      const std::size_t hash = line.find('#');
-      if (hash != std::string::npos)
-        line.erase(hash);
-      std::istringstream ls(line);
+    read_index_file(landmark_file, [&](const std::string& where, std::istringstream& ls) {
       long i;
       std::string rest;
-      const std::string where = landmark_file + ":" + std::to_string(line_no) + ": ";
-      if (!(ls >> i)) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos)
-          continue;
-        throw Tool_error{where + "expected a vertex index", 1};
-      }
-      if (ls >> rest)
+      if (!(ls >> i) || (ls >> rest))
         throw Tool_error{where + "expected one vertex index", 1};
       if (i < 0 || std::size_t(i) >= m.number_of_vertices())
         throw Tool_error{where + "vertex index out of range", 1};
@@ -180,7 +151,7 @@ int run(int argc, char** argv) {
       if (!used.insert(v).second)
         throw Tool_error{where + "vertex " + std::to_string(i) + " is already a landmark", 1};
       landmarks[std::size_t(k++)] = v;
-    }
+    });
     if (k != 6)
       throw Tool_error{landmark_file + ": expected six landmarks, got " + std::to_string(k), 1};
   } else

@@ -49,46 +49,31 @@ void usage(std::ostream& os) {
         "  -h, --help        this text\n";
 }
 
-// the topology the map needs: one connected manifold triangle mesh; genus and boundary loops
 int run(int argc, char** argv) {
   std::vector<std::string> pos;
   std::string landmark_file, prefix;
   int extremes = -1, iterations = 3, frames = 0;
   bool keep = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const std::string& name) -> std::string {
-      if (i + 1 >= argc)
-        throw Tool_error{name + " needs a value", 2};
-      return argv[++i];
-    };
-    auto integer = [&](const std::string& name, int lo, int hi) {
-      const std::string s = value(name);
-      char* end = nullptr;
-      const long v = std::strtol(s.c_str(), &end, 10);
-      if (s.empty() || *end != '\0' || v < lo || v > hi)
-        throw Tool_error{name + " must be an integer in [" + std::to_string(lo) + ", " +
-                             std::to_string(hi) + "] (got '" + s + "')",
-                         2};
-      return int(v);
-    };
+  Arguments args{argc, argv, 0};
+  for (args.i = 1; args.i < argc; ++args.i) {
+    const std::string a = argv[args.i];
     if (a == "-h" || a == "--help") {
       usage(std::cout);
       return 0;
     } else if (a == "--out") {
-      prefix = value(a);
+      prefix = args.value(a);
       if (prefix.empty())
         throw Tool_error{"--out needs a non-empty prefix", 2};
     } else if (a == "--landmarks")
-      landmark_file = value(a);
+      landmark_file = args.value(a);
     else if (a == "--extremes")
-      extremes = integer(a, 0, 14);
+      extremes = args.integer(a, 0, 14);
     else if (a == "--keep-landmarks")
       keep = true;
     else if (a == "--iterations")
-      iterations = integer(a, 0, 1000);
+      iterations = args.integer(a, 0, 1000);
     else if (a == "--frames")
-      frames = integer(a, 2, 101);
+      frames = args.integer(a, 2, 101);
     else if (!a.empty() && a[0] == '-')
       throw Tool_error{"unknown option '" + a + "' (see --help)", 2};
     else
@@ -110,27 +95,11 @@ int run(int argc, char** argv) {
                      1};
   std::vector<std::pair<Vertex, Vertex>> landmarks;
   std::set<Vertex> used1, used2;
-  if (!landmark_file.empty()) {
-    std::ifstream is(landmark_file);
-    if (!is)
-      throw Tool_error{"cannot open the landmark file '" + landmark_file + "'", 1};
-    std::string line;
-    int line_no = 0;
-    while (std::getline(is, line)) {
-      ++line_no;
-      const std::size_t hash = line.find('#');
-      if (hash != std::string::npos)
-        line.erase(hash);
-      std::istringstream ls(line);
+  if (!landmark_file.empty())
+    read_index_file(landmark_file, [&](const std::string& where, std::istringstream& ls) {
       long i, j;
       std::string rest;
-      const std::string where = landmark_file + ":" + std::to_string(line_no) + ": ";
-      if (!(ls >> i)) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos)
-          continue;
-        throw Tool_error{where + "expected \"i j\"", 1};
-      }
-      if (!(ls >> j) || (ls >> rest))
+      if (!(ls >> i) || !(ls >> j) || (ls >> rest))
         throw Tool_error{where + "expected \"i j\"", 1};
       if (i < 0 || j < 0 || std::size_t(i) >= m1.number_of_vertices() ||
           std::size_t(j) >= m2.number_of_vertices())
@@ -143,8 +112,7 @@ int run(int argc, char** argv) {
       landmarks.emplace_back(a, b);
       used1.insert(a);
       used2.insert(b);
-    }
-  }
+    });
   if (extremes < 0)
     extremes = landmark_file.empty() ? 6 : 0;
   static const std::array<std::array<double, 3>, 14> dirs = {

@@ -171,6 +171,50 @@ struct Progress {
   }
 };
 
+// command-line parsing: the value of the option at argv[i] is argv[i + 1]
+struct Arguments {
+  int argc;
+  char** argv;
+  int i;
+  std::string value(const std::string& name) {
+    if (i + 1 >= argc)
+      throw Tool_error{name + " needs a value", 2};
+    return argv[++i];
+  }
+  int integer(const std::string& name, int lo, int hi) {
+    const std::string s = value(name);
+    char* end = nullptr;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    if (s.empty() || *end != '\0' || v < lo || v > hi)
+      throw Tool_error{name + " must be an integer in [" + std::to_string(lo) + ", " +
+                           std::to_string(hi) + "] (got '" + s + "')",
+                       2};
+    return int(v);
+  }
+};
+
+// a file of vertex indices, one record per line, '#' starts a comment: calls
+// `record(where, line)` for every line that is not blank, `where` being "FILE:LINE: "
+inline void read_index_file(
+    const std::string& file,
+    const std::function<void(const std::string&, std::istringstream&)>& record) {
+  std::ifstream is(file);
+  if (!is)
+    throw Tool_error{"cannot open the landmark file '" + file + "'", 1};
+  std::string line;
+  int line_no = 0;
+  while (std::getline(is, line)) {
+    ++line_no;
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos)
+      line.erase(hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos)
+      continue;
+    std::istringstream ls(line);
+    record(file + ":" + std::to_string(line_no) + ": ", ls);
+  }
+}
+
 // main(): runs `run` and turns every error into one line "<tool>: error: ..." and an exit code
 inline int main_wrapper(const char* tool, const std::function<int()>& run) {
   try {
