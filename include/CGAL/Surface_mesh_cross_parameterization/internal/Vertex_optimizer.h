@@ -476,6 +476,53 @@ private:
     return r;
   }
 
+  // Triangulation of one cell (the corners `items` of a piece of the overlay inside one face of
+  // each mesh, sorted around their centroid), shared by rebuild() and split_vertex():
+  // fan_from_a_corner() appends the fan from the first corner whose triangles are all
+  // `positive` and returns true (nothing is appended otherwise); has_positive_triple() tells
+  // whether some three corners are not collinear on mesh s (else the cell is empty);
+  // fan_around() appends the fan around a Steiner item, false if a triangle is not `positive`.
+  template <class Item, class Positive>
+  static bool fan_from_a_corner(const std::vector<Item>& items, const Positive& positive,
+                                const face_descriptor (&host)[2], Patch& P) {
+    const std::size_t n = items.size();
+    for (std::size_t a = 0; a < n; ++a) {
+      bool ok = true;
+      for (std::size_t q = 1; q + 1 < n && ok; ++q)
+        ok = positive(items[a], items[(a + q) % n], items[(a + q + 1) % n]);
+      if (!ok)
+        continue;
+      for (std::size_t q = 1; q + 1 < n; ++q) {
+        P.tris.push_back({items[a].ref, items[(a + q) % n].ref, items[(a + q + 1) % n].ref});
+        P.hosts.push_back({host[0], host[1]});
+      }
+      return true;
+    }
+    return false;
+  }
+  template <class Item>
+  static bool has_positive_triple(const std::vector<Item>& items, int s) {
+    const std::size_t n = items.size();
+    for (std::size_t q = 0; q + 2 < n; ++q)
+      for (std::size_t r = q + 1; r + 1 < n; ++r)
+        for (std::size_t u = r + 1; u < n; ++u)
+          if (MM::positive(items[q].b[s], items[r].b[s], items[u].b[s]))
+            return true;
+    return false;
+  }
+  template <class Item, class Positive>
+  static bool fan_around(const Item& st, const std::vector<Item>& items, const Positive& positive,
+                         const face_descriptor (&host)[2], Patch& P) {
+    const std::size_t n = items.size();
+    for (std::size_t q = 0; q < n; ++q) {
+      if (!positive(st, items[q], items[(q + 1) % n]))
+        return false;
+      P.tris.push_back({st.ref, items[q].ref, items[(q + 1) % n].ref});
+      P.hosts.push_back({host[0], host[1]});
+    }
+    return true;
+  }
+
   bool rebuild(const Chart& C, const Pt& p, Patch& P) const {
     auto fail = [&](int r) {
       ++stats_.rebuild_fail[std::min(r, 9)];
@@ -690,7 +737,6 @@ private:
         if (items.size() < 3)
           continue;
         const Pt m = sort_around_centroid(items);
-        const std::size_t n = items.size();
         // positive on both meshes (exact), and no edge shorter than 1e-7 times the chart size
         // at a vertex placed by this operation (keeps the meta-mesh free of slivers whose
         // coordinates would be dominated by rounding)
@@ -705,31 +751,10 @@ private:
           return MM::positive(a.b[0], b.b[0], c.b[0]) && MM::positive(a.b[1], b.b[1], c.b[1]) &&
                  !short_edge(a, b) && !short_edge(b, c) && !short_edge(c, a);
         };
-        bool done = false;
-        for (std::size_t a = 0; a < n && !done; ++a) {
-          bool ok = true;
-          for (std::size_t q = 1; q + 1 < n && ok; ++q)
-            ok = positive(items[a], items[(a + q) % n], items[(a + q + 1) % n]);
-          if (!ok)
-            continue;
-          for (std::size_t q = 1; q + 1 < n; ++q) {
-            P.tris.push_back({items[a].ref, items[(a + q) % n].ref, items[(a + q + 1) % n].ref});
-            P.hosts.push_back({host[0], host[1]});
-          }
-          done = true;
-        }
-        if (done)
+        if (fan_from_a_corner(items, positive, host, P))
           continue;
         // no positive fan from a corner: an empty (flat) cell, or a Steiner point at the center
-        double area = 0;
-        for (std::size_t q = 0; q < n; ++q)
-          area += cross2(m, items[q].c, items[(q + 1) % n].c);
-        bool any_positive = false;
-        for (std::size_t q = 0; q + 2 < n && !any_positive; ++q)
-          for (std::size_t r = q + 1; r + 1 < n && !any_positive; ++r)
-            for (std::size_t u = r + 1; u < n && !any_positive; ++u)
-              any_positive = MM::positive(items[q].b[C.s], items[r].b[C.s], items[u].b[C.s]);
-        if (!any_positive)
+        if (!has_positive_triple(items, C.s))
           continue; // all points on one line of the host face of A: the cell is empty
         const Pt &wa = C.W[i], &wb = C.W[C.next_w(i)];
         const double D = cross2(p, wa, wb);
@@ -745,13 +770,8 @@ private:
         st.ref = -int(P.added.size());
         for (int side = 0; side < 2; ++side)
           mm_.to_face(side, nv.loc[side], host[side], st.b[side]);
-        (void)area;
-        for (std::size_t q = 0; q < n; ++q) {
-          if (!positive(st, items[q], items[(q + 1) % n]))
-            return fail(8);
-          P.tris.push_back({st.ref, items[q].ref, items[(q + 1) % n].ref});
-          P.hosts.push_back({host[0], host[1]});
-        }
+        if (!fan_around(st, items, positive, host, P))
+          return fail(8);
       }
     }
     return !P.tris.empty();

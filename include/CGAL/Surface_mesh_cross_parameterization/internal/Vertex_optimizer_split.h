@@ -777,31 +777,12 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       if (items.size() < 3)
         continue;
       const Pt m = sort_around_centroid(items);
-      const std::size_t n = items.size();
       auto positive = [&](const Item& a, const Item& b, const Item& c) {
         return MM::positive(a.b[0], b.b[0], c.b[0]) && MM::positive(a.b[1], b.b[1], c.b[1]);
       };
-      bool done = false;
-      for (std::size_t a = 0; a < n && !done; ++a) {
-        bool ok = true;
-        for (std::size_t r = 1; r + 1 < n && ok; ++r)
-          ok = positive(items[a], items[(a + r) % n], items[(a + r + 1) % n]);
-        if (!ok)
-          continue;
-        for (std::size_t r = 1; r + 1 < n; ++r) {
-          P.tris.push_back({items[a].ref, items[(a + r) % n].ref, items[(a + r + 1) % n].ref});
-          P.hosts.push_back({host[0], host[1]});
-        }
-        done = true;
-      }
-      if (done)
+      if (fan_from_a_corner(items, positive, host, P))
         continue;
-      bool any_positive = false;
-      for (std::size_t a = 0; a + 2 < n && !any_positive; ++a)
-        for (std::size_t b = a + 1; b + 1 < n && !any_positive; ++b)
-          for (std::size_t c = b + 1; c < n && !any_positive; ++c)
-            any_positive = MM::positive(items[a].b[s], items[b].b[s], items[c].b[s]);
-      if (!any_positive)
+      if (!has_positive_triple(items, s))
         continue;
       // Steiner point at the center
       const Pt &c0 = nodes[T.n[0]].c, &c1 = nodes[T.n[1]].c, &c2 = nodes[T.n[2]].c;
@@ -817,12 +798,8 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       st.ref = -int(P.added.size());
       for (int side = 0; side < 2; ++side)
         mm_.to_face(side, nv.loc[side], host[side], st.b[side]);
-      for (std::size_t r = 0; r < n; ++r) {
-        if (!positive(st, items[r], items[(r + 1) % n]))
-          return split_fail(19);
-        P.tris.push_back({st.ref, items[r].ref, items[(r + 1) % n].ref});
-        P.hosts.push_back({host[0], host[1]});
-      }
+      if (!fan_around(st, items, positive, host, P))
+        return split_fail(19);
     }
   }
   // remove what is not needed any more: interior old nodes and new non-crossing vertices
