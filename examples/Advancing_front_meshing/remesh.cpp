@@ -118,6 +118,9 @@ const char* usage_text =
     "                  while they are created instead of building the mesh in memory\n"
     "  --min-edge L    minimum edge length (>= 0)\n"
     "  --max-edge L    maximum edge length (>= 0)\n"
+    "  --max-error-pct P  absolute error target in percent of the input's bounding-box diagonal\n"
+    "                  (> 0): ideal edges deviate at most that much from the surface; with a\n"
+    "                  large --rho (up to 2.0944) the sizes follow the absolute error only\n"
     "  --ring K        ring size of the curvature estimation by jet fitting (integer >= 1)\n"
     "  --quiet         no progress on standard error\n"
     "  -h, --help      print this help and exit\n"
@@ -137,6 +140,7 @@ struct Options {
   bool quiet = false;
   bool has_min_edge = false, has_max_edge = false, has_ring = false;
   double min_edge = 0, max_edge = 0;
+  double max_error_pct = 0; // 0: no absolute error target
   int ring = 3;
 };
 
@@ -188,6 +192,10 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
     } else if (a == "--max-edge") {
       opt.max_edge = parse_number(a, value());
       opt.has_max_edge = true;
+    } else if (a == "--max-error-pct") {
+      opt.max_error_pct = parse_number(a, value());
+      if (!(opt.max_error_pct > 0))
+        throw Usage_error{"--max-error-pct must be > 0, got '" + std::string(argv[i]) + "'"};
     } else if (a == "--ring") {
       const std::string text = value();
       const double v = parse_number(a, text.c_str());
@@ -736,7 +744,8 @@ int remesh_main(int argc, char** argv) {
       opt.has_max_edge && opt.max_edge > 0 ? opt.max_edge : std::numeric_limits<double>::infinity();
   auto np = P::combine(P::rho(opt.rho), P::eta(opt.eta), P::edge_flips(opt.flips),
                        P::minimum_edge_length(min_edge), P::maximum_edge_length(max_edge),
-                       P::curvature_ring_size(opt.ring), P::visitor(visitor));
+                       P::curvature_ring_size(opt.ring),
+                       P::max_error(opt.max_error_pct / 100. * diagonal), P::visitor(visitor));
 
   Temporary_output tmp(opt.output);
   Result r = run(opt, in, np, visitor, tmp.path());

@@ -353,6 +353,34 @@ void test_sizes_and_inputs() {
   const Point x(0, 0.2, 0);
   check(rel_err(f(x), 0.2 * slope + 0.01 / eta) <= 1e-15, "g = (1-1/eta)d + l/eta (eq. 4.12)");
 
+  // absolute error target (set_max_error, lead): below the rho size, the ideal edge's a-priori
+  // error l xi(2 asin(l kappa / 2)) of eq. 4.14 equals delta; above it, the rho size is kept
+  {
+    const double big_rho = 2.0943951, delta = 0.01;
+    Field d(big_rho, 1.25);
+    check(d.max_error() == 0 && d.ideal_size(2) == Field(big_rho, 1.25).ideal_size(2),
+          "no max_error by default");
+    d.set_max_error(delta);
+    for (double kappa : {0.01, 0.3, 1., 10., 60., 200.}) {
+      const double l = d.ideal_size(kappa), l_rho = 2 * std::sin(big_rho / 2) / kappa;
+      const double angle = 2 * std::asin((std::min)(1., l * kappa / 2));
+      const double err = l * Field::xi(angle);
+      check(l <= l_rho * (1 + 1e-15), "max_error: never above the rho size, kappa " + num(kappa));
+      if (l < l_rho * (1 - 1e-12))
+        check(rel_err(err, delta) <= 1e-12, "max_error: ideal edge error == delta, kappa " +
+                                                num(kappa) + " got " + num(err));
+      else
+        check(err <= delta * (1 + 1e-12), "max_error: rho size within delta, kappa " + num(kappa));
+    }
+    check(std::abs(d.ideal_size(0.01) - std::sqrt(3 * delta * (2 - delta * 0.01) / 0.01)) <=
+              1e-12,
+          "max_error: closed form");
+    check(throws_code([&] { d.set_max_error(-1); }, AFM::Error_code::INVALID_PARAMETER) &&
+              throws_code([&] { d.set_max_error(std::numeric_limits<double>::infinity()); },
+                          AFM::Error_code::INVALID_PARAMETER),
+          "max_error: invalid values throw INVALID_PARAMETER");
+  }
+
   // input validation
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();

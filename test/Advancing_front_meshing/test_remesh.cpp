@@ -476,6 +476,52 @@ static void test_analytic_and_stream() {
             << " q_median " << q.q_median << "\n";
 }
 
+// ------------------------------------------------------------------ absolute error target
+// max_error (lead, session 5): sizes also bounded by the length at which an ideal edge's
+// a-priori error reaches delta. On a sphere (exact curvature) the output must be finer than with
+// rho alone, within its reported bound, and the bound within the target up to the edge-length
+// tolerance of connection triangles; on bunny00 (with the largest rho: absolute error only) the
+// two-sided Hausdorff distance must stay within the reported per-triangle bound.
+static void test_max_error(const std::string& dir, const Mesh& sphere) {
+  auto hausdorff = [](const Mesh& a, const Mesh& b, double tol) {
+    return std::max(PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(a, b, tol),
+                    PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(b, a, tol));
+  };
+  const double diag = AFM::compute_quality(sphere).bbox_diagonal;
+  Mesh coarse, fine;
+  const AFM::Meshing_statistics sr = AFM::remesh(sphere, coarse, P::combine(P::rho(1.0), P::eta(1.25)));
+  const double delta = 0.002 * diag; // far below rho 1.0's bound (about 1.9% of the diagonal)
+  const AFM::Meshing_statistics sd =
+      AFM::remesh(sphere, fine, P::combine(P::rho(1.0), P::eta(1.25), P::max_error(delta)));
+  const double h = hausdorff(fine, sphere, 1e-4 * diag);
+  std::cout << "max_error sphere: delta " << delta / diag * 100 << "% faces " << sr.faces << " -> "
+            << sd.faces << " bound " << sd.error_bound / diag * 100 << "% hausdorff "
+            << h / diag * 100 << "%\n";
+  CHECK(sd.faces > 2 * sr.faces, "max_error sphere: finer than rho alone");
+  CHECK(h <= sd.error_bound + 1e-4 * diag, "max_error sphere: Hausdorff within the bound");
+  CHECK(sd.error_bound <= 2 * delta, "max_error sphere: bound " << sd.error_bound << " vs delta "
+                                                                 << delta);
+  CHECK(AFM::compute_quality(fine).min_angle_deg >= 15, "max_error sphere: min angle");
+  Mesh bunny, out;
+  if (!CGAL::IO::read_OFF(dir + "/bunny00.off", bunny)) {
+    CHECK(false, "cannot read bunny00.off");
+    return;
+  }
+  const double bd = AFM::compute_quality(bunny).bbox_diagonal;
+  const AFM::Meshing_statistics sb = AFM::remesh(
+      bunny, out, P::combine(P::rho(2.0943951), P::eta(1.25), P::max_error(0.0011 * bd)));
+  const double hb = hausdorff(out, bunny, 1e-4 * bd);
+  const AFM::Quality_report q = AFM::compute_quality(out);
+  std::cout << "max_error bunny00 (0.11%): faces " << sb.faces << " bound "
+            << sb.error_bound / bd * 100 << "% hausdorff " << hb / bd * 100 << "% min angle "
+            << q.min_angle_deg << "\n";
+  CHECK(hb <= sb.error_bound + 1e-4 * bd, "max_error bunny00: Hausdorff within the bound");
+  CHECK(CGAL::is_closed(out) && !PMP::does_self_intersect(out) && q.min_angle_deg >= 15,
+        "max_error bunny00: closed, no self-intersection, min angle " << q.min_angle_deg);
+  expect_throw("max_error < 0", AFM::Error_code::INVALID_PARAMETER,
+               [&] { AFM::remesh(sphere, out, P::max_error(-1.)); });
+}
+
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : "data/meshes";
   const double pi = 3.14159265358979323846;
@@ -605,6 +651,7 @@ int main(int argc, char** argv) {
                                      << " faces, min angle " << a);
   }
 
+  test_max_error(dir, sphere);
   std::cout << (failures == 0 ? "all checks passed" : "some checks FAILED") << "\n";
   return failures == 0 ? 0 : 1;
 }

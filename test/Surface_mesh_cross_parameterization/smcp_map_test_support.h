@@ -50,8 +50,14 @@ bool location_on_border(const Mesh& m, const Location& l) {
   return false;
 }
 
+// what run_pair() measured on the map it built
+struct Pair_map_result {
+  SMCP::Mapping_statistics statistics;
+  std::size_t landmarks = 0, automatic_landmarks = 0;
+};
+
 // the end-to-end checks on one pair
-void run_pair(const std::string& name, const Mesh& m1, const Mesh& m2,
+Pair_map_result run_pair(const std::string& name, const Mesh& m1, const Mesh& m2,
               const std::vector<std::pair<Vertex, Vertex>>& lm, bool keep_landmarks,
               double reference_efficiency = 0) {
   Counting_visitor visitor;
@@ -183,6 +189,11 @@ void run_pair(const std::string& name, const Mesh& m1, const Mesh& m2,
   CHECK(te <= 1e-9 * diag1, name << ": attribute transfer (worst " << te << ")");
   const_cast<Mesh&>(m2).remove_property_map(carried);
   const_cast<Mesh&>(m1).remove_property_map(coords);
+  Pair_map_result result;
+  result.statistics = st;
+  result.landmarks = map.landmarks().size();
+  result.automatic_landmarks = map.automatic_landmarks().size();
+  return result;
 }
 
 template <class F>

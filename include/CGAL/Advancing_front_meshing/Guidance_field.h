@@ -117,6 +117,31 @@ public:
   FT max_size() const { return FT(max_size_); }
 
   /*!
+  sets the absolute error target \f$ \delta \f$ (0, the default, turns it off). With
+  \f$ \delta > 0 \f$ the ideal size of a sample of curvature \f$ \kappa \f$ becomes the smaller of
+  \f$ 2\sin(\rho/2)/\kappa \f$ and the length \f$ l_\delta(\kappa) \f$ at which the a-priori error
+  of eq. 4.14 reaches \f$ \delta \f$: an edge \f$ l \f$ subtends \f$ \rho_l = 2\arcsin(l\kappa/2) \f$
+  on the osculating circle, and \f$ l\,\xi(\rho_l) = (1 - \sqrt{1 - l^2\kappa^2/3})/\kappa \f$, so
+  \f$ l\,\xi(\rho_l) = \delta \f$ in closed form gives
+  \f$ l_\delta(\kappa) = \sqrt{3\delta(2 - \delta\kappa)/\kappa} \f$ (for \f$ \delta\kappa < 1 \f$;
+  \f$ \sqrt{3}/\kappa \f$, i.e. \f$ \rho_l = 2\pi/3 \f$, beyond). \f$ \rho \f$ bounds the angular
+  accuracy (the error relative to the curvature radius), \f$ \delta \f$ the absolute one: on flat
+  parts \f$ \rho \f$ alone allows errors that grow with the radius, on curved parts it spends
+  triangles on errors far below \f$ \delta \f$. Set it before adding samples.
+  \throws Meshing_error with code `Error_code::INVALID_PARAMETER` unless \f$ \delta \f$ is finite and
+  \f$ \ge 0 \f$.
+  */
+  void set_max_error(FT delta) {
+    const double d = CGAL::to_double(delta);
+    if (!(d >= 0 && d < std::numeric_limits<double>::infinity()))
+      throw Meshing_error(Error_code::INVALID_PARAMETER,
+                          "Guidance_field: max_error must be finite and >= 0, got " + str(d));
+    max_error_ = d;
+  }
+  /// the absolute error target \f$ \delta \f$ (0: none)
+  FT max_error() const { return FT(max_error_); }
+
+  /*!
   the ideal edge size for the maximum absolute curvature `kappa` (eq. 4.1):
   \f$ 2\sin(\rho/2)/\kappa \f$ clamped to [`min_size()`, `max_size()`]; `max_size()` for
   \f$ \kappa = 0 \f$.
@@ -316,7 +341,12 @@ private:
                           "Guidance_field: curvature must be finite and >= 0, got " + str(kappa));
     if (kappa == 0)
       return max_size_;
-    return clamp(size_factor_ / kappa);
+    double l = size_factor_ / kappa;
+    if (max_error_ > 0) {
+      const double dk = (std::min)(1., max_error_ * kappa);
+      l = (std::min)(l, std::sqrt(3. * max_error_ * (2. - dk) / kappa));
+    }
+    return clamp(l);
   }
 
   static void check_point(const Point_3& p) {
@@ -333,7 +363,7 @@ private:
   }
 
   double rho_, eta_, min_size_, max_size_;
-  double slope_ = 0, size_factor_ = 0;
+  double slope_ = 0, size_factor_ = 0, max_error_ = 0;
   std::vector<std::pair<Point_3, FT>> samples_;
   std::size_t samples_added_ = 0;
   internal::Guidance_evaluation_tree tree_;

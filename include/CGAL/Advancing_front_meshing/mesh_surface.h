@@ -175,6 +175,17 @@ inline void check_parameters(double rho, double eta, double lmin, double lmax, i
 ///     \cgalParamType{double > 0}
 ///     \cgalParamDefault{infinity}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{max_error}
+///     \cgalParamDescription{absolute error target \f$\delta\f$ (same unit as the surface): the
+///       ideal size of a sample of curvature \f$\kappa\f$ is also at most
+///       \f$\sqrt{3\delta(2 - \delta\kappa)/\kappa}\f$, the length at which the a-priori error
+///       of eq. 4.14 of an ideal edge reaches \f$\delta\f$ (see
+///       `Guidance_field::set_max_error()`); combine it with a large `rho` (up to
+///       \f$2\pi/3\f$) to size by absolute error, as a Delaunay mesher's facet distance does.
+///       0 turns it off.}
+///     \cgalParamType{double >= 0}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{edge_flips}
 ///     \cgalParamDescription{whether the edge-flip band improves the triangles behind the
 ///       fronts (`Edge_flip_band` with the normal guard \f$\max(45^\circ, \rho)\f$)}
@@ -260,6 +271,7 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   visitor.start_phase(Phase::GUIDANCE_FIELD);
   auto t0 = std::chrono::steady_clock::now();
   Guidance_field<K> field{FT(rho), FT(eta), FT(lmin), FT(lmax)};
+  field.set_max_error(FT(choose_parameter(get_parameter(np, internal_np::max_error_v), 0.)));
   std::array<double, 6> bbox{
       {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
        std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
