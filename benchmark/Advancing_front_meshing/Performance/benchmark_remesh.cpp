@@ -3,6 +3,7 @@
 // Author(s): The Advancing_front_meshing team
 //
 // benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] [--timeout S]
+//                  [--delta-rho R] [--no-equal-error]
 //
 // Speed, memory and quality of CGAL::Advancing_front_meshing::remesh() against two CGAL peers,
 // in the same run, on the same machine:
@@ -13,12 +14,15 @@
 //  (3) CGAL Mesh_3 surface meshing of the polyhedral domain (Polyhedral_mesh_domain_3,
 //      make_mesh_3 with facet criteria only: facet_angle 25, no facet_size, facet_distance
 //      searched over up to 4 trials so that its two-sided Hausdorff error matches (1)'s);
-//      closed inputs only.
+//      closed inputs only;
+//  (4) this package with the absolute error target max_error (rho --delta-rho, default 1.0),
+//      max_error searched (up to 5 trials) so that its Hausdorff error is at most that of the
+//      matched Mesh_3 run of (3): the equal-error comparison (faces, q(0.5%), time).
 // Each method runs in a forked child process so that each row has its own peak resident set
 // (VmHWM of /proc/self/status); the child sends its timings, peak memory and output mesh back
 // through a pipe, and the parent measures quality and the two-sided Hausdorff distance
 // (PMP::bounded_error_symmetric_Hausdorff_distance, error bound 1e-4 of the bbox diagonal).
-// Prints two Markdown tables on standard output, progress on standard error.
+// Prints three Markdown tables on standard output, progress on standard error.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -398,6 +402,7 @@ struct Model_summary {
   Row afm, iso, m3;
   Row m3_accurate; // fewest-faces Mesh_3 trial at most as far as this package's error
   bool has_m3_accurate = false;
+  Row at_m3_error; // this package with max_error, searched to Mesh_3's error (matched row)
 };
 
 double hausdorff(const Mesh& a, const Mesh& b, double diag) {
@@ -456,25 +461,33 @@ void print_row(std::ostream& out, const Row& r, const Model& m) {
 struct Options {
   std::string data_dir;
   double rho = 0.5, eta = 1.25;
+  double delta_rho = 1.0;   // rho of the max_error runs
+  bool equal_error = true;  // run this package with max_error at Mesh_3's error
   bool big = false;
   unsigned timeout = 900;
   std::vector<std::string> models{"bunny00",          "armadillo",           "bear",   "eight",
                                   "mesh_with_border", "elephant-with-holes", "fandisk"};
 };
 
-Row run_this(const Model& model, const Options& opt) {
+// this package at opt.rho, or, with max_error > 0, at opt.delta_rho with that absolute error
+Row run_this(const Model& model, const Options& opt, double max_error = 0) {
   Row row;
   row.model = model.name;
   row.is_this = true;
-  row.method = "this package (rho " + fixed(opt.rho, 2) + ", eta " + fixed(opt.eta, 2) + ")";
-  std::cerr << "[" << model.name << "] this package ..." << std::flush;
+  const double rho = max_error > 0 ? opt.delta_rho : opt.rho, eta = opt.eta;
+  row.method = "this package (rho " + fixed(rho, 2) + ", eta " + fixed(eta, 2) +
+               (max_error > 0 ? ", max_error " + fixed(100 * max_error / model.diag, 3) + "%" : "") +
+               ")";
+  std::cerr << "[" << model.name << "] this package"
+            << (max_error > 0 ? " max_error=" + fixed(100 * max_error / model.diag, 4) + "%" : "")
+            << " ..." << std::flush;
   const Mesh& in = model.mesh;
-  const double rho = opt.rho, eta = opt.eta;
   Run run = run_forked(
       [&](Run_numbers& n, Mesh& out) -> const Mesh* {
         Memory_visitor vis{&n};
-        const AFM::Meshing_statistics s =
-            AFM::remesh(in, out, P::combine(P::rho(rho), P::eta(eta), P::visitor(std::ref(vis))));
+        const AFM::Meshing_statistics s = AFM::remesh(
+            in, out, P::combine(P::rho(rho), P::eta(eta), P::max_error(max_error),
+                                P::visitor(std::ref(vis))));
         n.t_curv = s.time_curvature;
         n.t_guid = s.time_guidance_field;
         n.t_trim = s.time_trimming;
@@ -504,6 +517,34 @@ Row run_this(const Model& model, const Options& opt) {
   else
     std::cerr << " failed: " << row.message << "\n";
   return row;
+}
+
+// This package with max_error searched (up to 5 trials, proportional steps: the error is about
+// linear in max_error) so that its Hausdorff error is at most `target` and as close as possible:
+// the equal-error comparison with Mesh_3 that the issue asks for (rho alone sizes by the angle,
+// not by the distance, see the manual's AFM_Def_ideal).
+Row run_this_at_error(const Model& model, const Options& opt, double target) {
+  double d = target / 1.5; // measured error / max_error was 1.2-1.5 on bunny00 and armadillo
+  Row best;
+  bool have = false;
+  for (int trial = 0; trial < 5; ++trial) {
+    Row r = run_this(model, opt, d);
+    if (!r.ok) {
+      if (!have)
+        best = r;
+      break;
+    }
+    const bool within = r.hausdorff <= target * 1.02;
+    if (!have || (within && (best.hausdorff > target * 1.02 || r.q.faces < best.q.faces)) ||
+        (!within && best.hausdorff > target * 1.02 && r.hausdorff < best.hausdorff)) {
+      best = r;
+      have = true;
+    }
+    if (within && r.hausdorff >= 0.95 * target)
+      break;
+    d *= 0.98 * target / r.hausdorff;
+  }
+  return best;
 }
 
 // isotropic_remeshing with target edge length L on the child's copy-on-write copy of the input
@@ -676,13 +717,15 @@ std::string load_average() {
 
 const char* usage =
     "usage: benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] "
-    "[--timeout S]\n"
+    "[--timeout S] [--delta-rho R] [--no-equal-error]\n"
     "  DATA_DIR   directory holding CGAL's meshes (bunny00.off, armadillo.off, ...)\n"
     "  --rho R    this package's rho (default 0.5)\n"
     "  --eta E    this package's eta (default 1.25)\n"
     "  --big      also run a >= 1M-face mesh: bunny00 split 1-to-4 twice at edge midpoints\n"
     "  --models   comma-separated subset of the models (default: all seven)\n"
-    "  --timeout  seconds allowed for one method run (default 900)\n";
+    "  --timeout  seconds allowed for one method run (default 900)\n"
+    "  --delta-rho R  rho of the runs with max_error at Mesh_3's error (default 1.0)\n"
+    "  --no-equal-error  skip those runs\n";
 
 } // namespace
 
@@ -701,6 +744,10 @@ int main(int argc, char** argv) {
         return 0;
       } else if (a == "--rho")
         opt.rho = std::stod(value());
+      else if (a == "--delta-rho")
+        opt.delta_rho = std::stod(value());
+      else if (a == "--no-equal-error")
+        opt.equal_error = false;
       else if (a == "--eta")
         opt.eta = std::stod(value());
       else if (a == "--big")
@@ -789,6 +836,8 @@ int main(int argc, char** argv) {
     const double target_h = sum.afm.ok ? sum.afm.hausdorff : sum.iso.ok ? sum.iso.hausdorff : -1;
     if (target_h > 0 || !model.closed) {
       sum.m3 = run_mesh3(model, target_h, opt, sum.m3_accurate, sum.has_m3_accurate);
+      if (opt.equal_error && sum.m3.ok)
+        sum.at_m3_error = run_this_at_error(model, opt, sum.m3.hausdorff);
     } else {
       sum.m3.model = name;
       sum.m3.method = "Mesh_3";
@@ -799,6 +848,8 @@ int main(int argc, char** argv) {
     rows.emplace_back(sum.m3, &model);
     if (sum.has_m3_accurate)
       rows.emplace_back(sum.m3_accurate, &model);
+    if (!sum.at_m3_error.method.empty())
+      rows.emplace_back(sum.at_m3_error, &model);
     summaries.push_back(sum);
     model.mesh = Mesh(); // keep the parent small for the next children
   }
@@ -851,6 +902,25 @@ int main(int argc, char** argv) {
         << " | " << ratio(a.ok && i.ok, a.hausdorff, i.hausdorff, 2) << " | "
         << (a.ok && a.n.t_tri > 0 ? fixed(double(a.q.faces) / a.n.t_tri, 0) : std::string(dash))
         << " | " << memory(a) << " | " << memory(i) << " | " << memory(m) << " |\n";
+  }
+  if (opt.equal_error) {
+    out << "\nAt Mesh_3's error (this package with max_error, rho " << fixed(opt.delta_rho, 2)
+        << ", searched to at most the Hausdorff error of the matched Mesh_3 row):\n\n";
+    out << "| model | Mesh_3 faces | Mesh_3 Hausdorff % | this faces | this Hausdorff % "
+           "| faces this/Mesh_3 | q(0.5%) this | q(0.5%) Mesh_3 | min angle this | time this/Mesh_3 |\n";
+    out << "|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+    for (std::size_t k = 0; k < summaries.size(); ++k) {
+      const Model_summary& s = summaries[k];
+      const Row &m = s.m3, &a = s.at_m3_error;
+      if (!m.ok || !a.ok)
+        continue;
+      const double diag = models[k].diag;
+      out << "| " << s.model << " | " << m.q.faces << " | " << fixed(100 * m.hausdorff / diag, 3)
+          << " | " << a.q.faces << " | " << fixed(100 * a.hausdorff / diag, 3) << " | "
+          << fixed(double(a.q.faces) / double(m.q.faces), 2) << " | " << fixed(a.q.q_p05, 3)
+          << " | " << fixed(m.q.q_p05, 3) << " | " << fixed(a.q.min_angle_deg, 1) << " | "
+          << fixed(a.n.wall / m.n.wall, 2) << " |\n";
+    }
   }
   out << "\nTimes are wall-clock seconds of the method alone (input already in memory); CPU s "
          "counts all threads. Peak MB is the process's resident-set high-water mark (VmHWM) "
