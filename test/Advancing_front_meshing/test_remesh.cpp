@@ -476,6 +476,60 @@ static void test_analytic_and_stream() {
             << " q_median " << q.q_median << "\n";
 }
 
+// ------------------------------------------------------------------ forced seeds
+// The remeshing surface with the seeds replaced (a model of AdvancingFrontSurface: seeds() is
+// the only member it changes).
+struct Seeded_surface : AFM::Triangle_mesh_surface<Mesh> {
+  std::vector<Point> forced_seeds;
+  explicit Seeded_surface(const Mesh& m) : AFM::Triangle_mesh_surface<Mesh>(m) {}
+  template <class OutputIterator>
+  OutputIterator seeds(OutputIterator out) const {
+    for (const Point& p : forced_seeds)
+      *out++ = p;
+    return out;
+  }
+};
+
+// Regression (session 4): on fandisk, a seed at the centroid of face 2742 stuck fronts that
+// the forced closing could not close: a quadrilateral whose two diagonals were output edges
+// elsewhere (rho 0.5; now closed by a fan around a new vertex), and the second loop of a
+// front split at a pinch that was never closed (rho 1). The output must be a closed, valid
+// mesh of one component.
+static void test_forced_seed(const std::string& dir) {
+  Mesh in;
+  if (!CGAL::IO::read_OFF(dir + "/fandisk.off", in)) {
+    ++failures;
+    std::cerr << "FAIL cannot read " << dir << "/fandisk.off\n";
+    return;
+  }
+  const Topology ti = topology(in);
+  Seeded_surface surface(in);
+  surface.forced_seeds.push_back(Point(0.4603, 0.19795, 0.04133333333333333));
+  for (double rho : {0.5, 1.0}) {
+    const std::string tag = "fandisk forced seed rho=" + std::to_string(rho);
+    Mesh out;
+    AFM::Polygon_mesh_output<Mesh> output(out);
+    try {
+      AFM::mesh_surface(surface, output, P::combine(P::rho(rho), P::eta(1.25)));
+    } catch (const std::exception& e) {
+      ++failures;
+      std::cerr << "FAIL " << tag << ": " << e.what() << "\n";
+      continue;
+    }
+    CHECK(CGAL::is_valid_polygon_mesh(out) && CGAL::is_triangle_mesh(out), tag << ": valid");
+    const Topology to = topology(out);
+    CHECK(to.closed, tag << ": closed");
+    CHECK(to.components == ti.components, tag << ": components " << to.components);
+    // Not checked yet: at rho 0.5 a merge of two fronts at a sharp corner adds a handle
+    // (Euler characteristic 0 instead of 2), and at rho 1 a forced closing in a fold of the
+    // creases self-intersects (both also before the fix; the default seed has neither).
+    if (rho == 0.5)
+      CHECK(!PMP::does_self_intersect(out), tag << ": self-intersections");
+    std::cout << tag << ": faces " << num_faces(out) << " min_angle "
+              << AFM::compute_quality(out).min_angle_deg << "\n";
+  }
+}
+
 // ------------------------------------------------------------------ absolute error target
 // max_error (lead, session 5): sizes also bounded by the length at which an ideal edge's
 // a-priori error reaches delta. On a sphere (exact curvature) the output must be finer than with
@@ -651,6 +705,7 @@ int main(int argc, char** argv) {
                                      << " faces, min angle " << a);
   }
 
+  test_forced_seed(dir);
   test_max_error(dir, sphere);
   std::cout << (failures == 0 ? "all checks passed" : "some checks FAILED") << "\n";
   return failures == 0 ? 0 : 1;

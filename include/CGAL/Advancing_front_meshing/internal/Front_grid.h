@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_MESHING_INTERNAL_FRONT_GRID_H
 #define CGAL_ADVANCING_FRONT_MESHING_INTERNAL_FRONT_GRID_H
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -15,109 +16,205 @@ namespace CGAL {
 namespace Advancing_front_meshing {
 namespace internal {
 
-// A multi-level hash grid over front edges, keyed by edge midpoints. An edge of length L is
-// stored at the level k with unit * 2^k >= L in cells of size 4 * unit * 2^k, so a ball query
-// of radius R visits about ((2R + L) / cell + 1)^3 cells per non-empty level. Because the
-// guidance field is Lipschitz, the edges near a point have comparable lengths and only a few
-// levels are populated near any query. (Level counts only grow: a level once used stays
-// visited, so a hash collision can never hide a live edge.) Entries are removed lazily: an entry
-// (edge, stamp) is alive while the caller's `is_alive(edge, stamp)` says so; dead entries are
-// compacted when their cell is visited.
+// A multi-level hash grid of axis-aligned boxes (the triangulator's front-edge fences, output
+// triangles and output vertices), answering "which boxes overlap this box?".
+//
+// An item of size s (at least the largest side of its box; the caller may pass more, e.g. to
+// put points at the level of their guidance value) is stored at the level k with
+// unit * 2^k >= s, in the cell of size `cell_factor * unit * 2^k` that holds its box center. A
+// query visits, on every non-empty level, the cells whose centers may belong to an overlapping
+// box (the query box grown by half the level's item size), and tests the items' boxes, stored
+// in the cells, before calling back: far items cost a few float comparisons in contiguous
+// memory, not an access to the caller's data. Boxes are kept in float, rounded outwards, so the
+// test never rejects a box that overlaps (it may accept one that touches within a float ulp;
+// the caller's exact tests decide). Because the guidance field is Lipschitz, the items near a
+// point have comparable sizes and only a few levels are populated near any query (level counts
+// only grow: a level once used stays visited).
+//
+// Items are small non-negative ids. insert() of an id already present moves it (its old box is
+// removed), remove() deletes it: removal is immediate (swap with the last item of its cell), so
+// queries never meet dead items.
 class Front_grid {
 public:
-  struct Item {
-    int id;
-    unsigned stamp;
-  };
+  typedef std::array<double, 6> Box; // xmin, ymin, zmin, xmax, ymax, zmax
 
-  explicit Front_grid(double unit = 1.0) : unit_(unit) { level_count_.fill(0); }
-
-  void reset(double unit, const std::array<double, 3>& origin) {
-    unit_ = unit;
-    origin_ = origin;
-    for (auto& m : cells_)
-      m.clear();
-    items_.clear();
+  explicit Front_grid(double unit = 1.0, double cell_factor = 4.0)
+      : unit_(unit), cell_factor_(cell_factor) {
     level_count_.fill(0);
   }
 
-  void insert(int id, unsigned stamp, const std::array<double, 3>& mid, double length) {
-    const int k = level_of(length);
+  void reset(double unit, const std::array<double, 3>& origin, double cell_factor = 4.0) {
+    unit_ = unit;
+    origin_ = origin;
+    cell_factor_ = cell_factor;
+    for (auto& m : cells_)
+      m.clear();
+    for (auto& m : coarse_)
+      m.clear();
+    cells_storage_.clear();
+    coarse_counts_.clear();
+    where_.clear();
+    level_count_.fill(0);
+  }
+
+  // stores `box` for `id` (replacing its previous box, if any); `size` >= the box's largest side
+  void insert(int id, const Box& box, double size) {
+    remove(id);
+    const int k = level_of(size);
     const double cs = cell_size(k);
-    const long cx = coord(mid[0], 0, cs), cy = coord(mid[1], 1, cs), cz = coord(mid[2], 2, cs);
-    const std::uint64_t key = cell_key(cx, cy, cz);
-    std::uint32_t& slot = cells_[k].find_or_insert(key, static_cast<std::uint32_t>(items_.size()));
-    if (slot == items_.size())
-      items_.push_back(Cell{{{cx, cy, cz}}, false, {}});
-    Cell& cell = items_[slot];
-    if (cell.c[0] != cx || cell.c[1] != cy || cell.c[2] != cz)
-      cell.mixed = true; // two cells with the same hash share the slot
-    cell.items.push_back(Item{id, stamp});
+    const long cx = coord(0.5 * (box[0] + box[3]), 0, cs),
+               cy = coord(0.5 * (box[1] + box[4]), 1, cs),
+               cz = coord(0.5 * (box[2] + box[5]), 2, cs);
+    const std::uint32_t slot =
+        cells_[k].find_or_insert(cell_key(cx, cy, cz),
+                                 static_cast<std::uint32_t>(cells_storage_.size()));
+    if (slot == cells_storage_.size())
+      cells_storage_.emplace_back();
+    const std::uint32_t cslot =
+        coarse_[k].find_or_insert(cell_key(coarse(cx), coarse(cy), coarse(cz)),
+                                  static_cast<std::uint32_t>(coarse_counts_.size()));
+    if (cslot == coarse_counts_.size())
+      coarse_counts_.push_back(0);
+    ++coarse_counts_[cslot];
+    std::vector<Item>& items = cells_storage_[slot];
+    Item it;
+    for (int d = 0; d < 3; ++d) {
+      it.lo[d] = round_down(box[d]);
+      it.hi[d] = round_up(box[d + 3]);
+    }
+    it.id = id;
+    if (static_cast<std::size_t>(id) >= where_.size())
+      where_.resize(static_cast<std::size_t>(id) + 1, Where{none, 0, 0});
+    where_[id] = Where{slot, static_cast<std::uint32_t>(items.size()), cslot};
+    items.push_back(it);
     ++level_count_[k];
   }
 
-  // calls f(id) for every live edge whose midpoint is within R + (max half length of its level)
-  // of c, i.e. every live edge that may come within R of c (and some more).
-  // Only the items inserted with a length in [min_length, max_length] are needed (the caller
-  // may know it, e.g. from the Lipschitz bound of the guidance field): the levels that cannot
-  // hold such an item are skipped.
-  template <class Alive, class F>
-  void query(const std::array<double, 3>& c, double R, const Alive& is_alive, F&& f,
-             double min_length = 0,
-             double max_length = std::numeric_limits<double>::infinity()) {
+  void remove(int id) {
+    if (id < 0 || static_cast<std::size_t>(id) >= where_.size() || where_[id].slot == none)
+      return;
+    const Where w = where_[id];
+    std::vector<Item>& items = cells_storage_[w.slot];
+    if (w.index + 1 != items.size()) {
+      items[w.index] = items.back();
+      where_[items[w.index].id].index = w.index;
+    }
+    items.pop_back();
+    --coarse_counts_[w.coarse];
+    where_[id].slot = none;
+  }
+
+  // calls f(id) for every item whose box may overlap the closed box `q` (every one that does,
+  // and a few that miss it by a float ulp). Only items inserted with a size in
+  // [min_size, max_size] are needed (the caller may know it, e.g. from the Lipschitz bound of
+  // the guidance field): the levels that cannot hold such an item are skipped.
+  // f must not insert or remove items.
+  template <class F>
+  void query(const Box& q, F&& f, double min_size = 0,
+             double max_size = std::numeric_limits<double>::infinity()) const {
+    float qlo[3], qhi[3];
+    for (int d = 0; d < 3; ++d) {
+      qlo[d] = round_down(q[d]);
+      qhi[d] = round_up(q[d + 3]);
+    }
+    auto visit = [&](const std::vector<Item>& items) {
+      for (const Item& it : items) // (non-short-circuit: one branch per item)
+        if ((it.lo[0] <= qhi[0]) & (it.hi[0] >= qlo[0]) & (it.lo[1] <= qhi[1]) &
+            (it.hi[1] >= qlo[1]) & (it.lo[2] <= qhi[2]) & (it.hi[2] >= qlo[2]))
+          f(it.id);
+    };
     for (int k = 0; k < kLevels; ++k) {
       if (level_count_[k] == 0)
         continue;
-      // level k holds the lengths in (unit 2^(k-1), unit 2^k] (level 0: [0, unit])
+      // level k holds the sizes in (unit 2^(k-1), unit 2^k] (level 0: [0, unit])
       const double level_max = unit_ * std::ldexp(1.0, k);
       const double level_min = k == 0 ? 0.0 : 0.5 * level_max;
-      if (k < kLevels - 1 && (level_max < min_length || level_min > max_length))
+      if (k < kLevels - 1 && (level_max < min_size || level_min > max_size))
         continue;
       const double cs = cell_size(k);
-      const double Rk = R + 0.5 * unit_ * std::ldexp(1.0, k);
+      // the center of a box of side <= level_max overlapping q is within level_max / 2 of q
+      const double h = 0.5 * level_max * (1 + 1e-12);
       long lo[3], hi[3];
       for (int d = 0; d < 3; ++d) {
-        lo[d] = coord(c[d] - Rk, d, cs);
-        hi[d] = coord(c[d] + Rk, d, cs);
+        lo[d] = coord(q[d] - h, d, cs);
+        hi[d] = coord(q[d + 3] + h, d, cs);
       }
-      auto visit = [&](std::vector<Item>& items) {
-        std::size_t w = 0;
-        for (std::size_t r = 0; r < items.size(); ++r)
-          if (is_alive(items[r].id, items[r].stamp))
-            items[w++] = items[r];
-        items.resize(w);
-        for (std::size_t r = 0; r < w; ++r)
-          f(items[r].id);
-      };
       const Cell_map& level = cells_[k];
       const double ncells =
           double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
       if (ncells > double(level.size())) {
         // the box covers more cells than the level holds: scan the level's cells instead
-        level.for_each([&](std::uint32_t slot) {
-          const Cell& cell = items_[slot];
-          if (cell.mixed || (cell.c[0] >= lo[0] && cell.c[0] <= hi[0] && cell.c[1] >= lo[1] &&
-                             cell.c[1] <= hi[1] && cell.c[2] >= lo[2] && cell.c[2] <= hi[2]))
-            visit(items_[slot].items);
-        });
+        level.for_each([&](std::uint32_t slot) { visit(cells_storage_[slot]); });
         continue;
       }
-      for (long x = lo[0]; x <= hi[0]; ++x)
-        for (long y = lo[1]; y <= hi[1]; ++y)
-          for (long z = lo[2]; z <= hi[2]; ++z) {
-            const std::uint32_t slot = level.find(cell_key(x, y, z));
-            if (slot != Cell_map::none)
-              visit(items_[slot].items);
+      auto visit_cells = [&](const long* a, const long* b) {
+        for (long x = a[0]; x <= b[0]; ++x)
+          for (long y = a[1]; y <= b[1]; ++y)
+            for (long z = a[2]; z <= b[2]; ++z) {
+              const std::uint32_t slot = level.find(cell_key(x, y, z));
+              if (slot != Cell_map::none)
+                visit(cells_storage_[slot]);
+            }
+      };
+      if (ncells <= 8) {
+        visit_cells(lo, hi);
+        continue;
+      }
+      // many (mostly empty) cells, e.g. on a level of items much smaller than the query: visit
+      // only the fine cells within the occupied coarse cells
+      const Cell_map& cmap = coarse_[k];
+      long clo[3], chi[3];
+      for (int d = 0; d < 3; ++d) {
+        clo[d] = coarse(lo[d]);
+        chi[d] = coarse(hi[d]);
+      }
+      for (long x = clo[0]; x <= chi[0]; ++x)
+        for (long y = clo[1]; y <= chi[1]; ++y)
+          for (long z = clo[2]; z <= chi[2]; ++z) {
+            const std::uint32_t cslot = cmap.find(cell_key(x, y, z));
+            if (cslot == Cell_map::none || coarse_counts_[cslot] == 0)
+              continue;
+            const long c[3] = {x, y, z};
+            long a[3], b[3];
+            for (int d = 0; d < 3; ++d) {
+              a[d] = std::max(lo[d], c[d] * kCoarse);
+              b[d] = std::min(hi[d], c[d] * kCoarse + kCoarse - 1);
+            }
+            visit_cells(a, b);
           }
     }
   }
 
 private:
   static constexpr int kLevels = 48;
+  static constexpr long kCoarse = 8; // fine cells per coarse cell and dimension
+  static constexpr std::uint32_t none = 0xffffffffu;
+
+  struct Item {
+    float lo[3], hi[3];
+    int id;
+  };
+  struct Where {
+    std::uint32_t slot, index, coarse;
+  };
+
+  static float round_down(double x) {
+    float f = static_cast<float>(x);
+    if (static_cast<double>(f) > x)
+      f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    return f;
+  }
+  static float round_up(double x) {
+    float f = static_cast<float>(x);
+    if (static_cast<double>(f) < x)
+      f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    return f;
+  }
 
   // Open-addressing hash table (linear probing, Fibonacci hashing) from cell keys to slots of
-  // `items_`: about three times faster than std::unordered_map here, where finds dominate and
-  // most probed cells are empty.
+  // `cells_storage_`: about three times faster than std::unordered_map here, where finds
+  // dominate and most probed cells are empty. Two cells whose 64-bit keys collide share a slot,
+  // which only adds items that the box test rejects.
   class Cell_map {
   public:
     static constexpr std::uint32_t none = 0xffffffffu;
@@ -127,9 +224,10 @@ private:
       slots_.clear();
       size_ = 0;
       shift_ = 64;
+      filter_.clear();
     }
     std::uint32_t find(std::uint64_t key) const {
-      if (size_ == 0)
+      if (size_ == 0 || !(filter_[filter_word(key)] & filter_bit(key)))
         return none;
       const std::size_t mask = keys_.size() - 1;
       for (std::size_t i = index(key);; i = (i + 1) & mask) {
@@ -141,6 +239,8 @@ private:
     }
     // the slot of `key`, inserted with `slot` if absent
     std::uint32_t& find_or_insert(std::uint64_t key, std::uint32_t slot) {
+      if (filter_.empty())
+        filter_.assign(kFilterWords, 0);
       if (2 * (size_ + 1) > keys_.size())
         grow();
       const std::size_t mask = keys_.size() - 1;
@@ -151,6 +251,7 @@ private:
       keys_[i] = key;
       slots_[i] = slot;
       ++size_;
+      filter_[filter_word(key)] |= filter_bit(key);
       return slots_[i];
     }
     template <class F>
@@ -161,6 +262,16 @@ private:
     }
 
   private:
+    // A bit per hashed cell key (keys are never removed): most probed cells are empty, and
+    // this 8 KB filter answers for them from the cache instead of a probe of the table.
+    static constexpr std::size_t kFilterWords = 1024;
+    static std::size_t filter_word(std::uint64_t key) {
+      return static_cast<std::size_t>((key * 0xD6E8FEB86659FD93ull) >> 54);
+    }
+    static std::uint64_t filter_bit(std::uint64_t key) {
+      return std::uint64_t(1) << ((key * 0xD6E8FEB86659FD93ull) >> 48 & 63);
+    }
+    std::vector<std::uint64_t> filter_; // kFilterWords once the first key is inserted
     std::size_t index(std::uint64_t key) const {
       return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
     }
@@ -186,15 +297,17 @@ private:
     int shift_ = 64;
   };
 
-  int level_of(double length) const {
-    if (!(length > unit_))
+  int level_of(double size) const {
+    if (!(size > unit_))
       return 0;
     int e;
-    const double m = std::frexp(length / unit_, &e); // length/unit = m * 2^e, m in [0.5, 1)
+    const double m = std::frexp(size / unit_, &e); // size/unit = m * 2^e, m in [0.5, 1)
     int k = (m == 0.5) ? e - 1 : e;
     return k < kLevels ? k : kLevels - 1;
   }
-  double cell_size(int k) const { return 4.0 * unit_ * std::ldexp(1.0, k); }
+  // the coarse cell of a fine cell coordinate (floor division)
+  static long coarse(long c) { return c >= 0 ? c / kCoarse : -((-c + kCoarse - 1) / kCoarse); }
+  double cell_size(int k) const { return cell_factor_ * unit_ * std::ldexp(1.0, k); }
   long coord(double x, int d, double cs) const {
     return static_cast<long>(std::floor((x - origin_[d]) / cs));
   }
@@ -206,14 +319,15 @@ private:
   }
 
   double unit_;
+  double cell_factor_;
   std::array<double, 3> origin_{{0, 0, 0}};
   std::array<Cell_map, kLevels> cells_;
-  struct Cell {
-    std::array<long, 3> c; // cell coordinates (the table holds only their hash)
-    bool mixed;            // a hash collision put items of another cell here too
-    std::vector<Item> items;
-  };
-  std::vector<Cell> items_; // the occupied cells
+  // per level, the number of items in each coarse cell (kCoarse^3 fine cells), so that a query
+  // skips the empty regions of a level without probing their fine cells
+  std::array<Cell_map, kLevels> coarse_;
+  std::vector<std::uint32_t> coarse_counts_;
+  std::vector<std::vector<Item>> cells_storage_; // the items of the occupied cells
+  std::vector<Where> where_;                     // id -> (cell slot, index), slot none if absent
   std::array<long, kLevels> level_count_;
 };
 

@@ -18,6 +18,15 @@
 #include <queue>
 #include <vector>
 
+// CGAL_AFM_PROFILE_TRIANGULATOR: count the work of the triangulator (development aid; the
+// counters are printed to std::cerr at the end of run())
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+#include <iostream>
+#define CGAL_AFM_COUNT(name, n) (prof_.name += (n))
+#else
+#define CGAL_AFM_COUNT(name, n) ((void)0)
+#endif
+
 namespace CGAL {
 namespace Advancing_front_meshing {
 namespace internal {
@@ -77,6 +86,8 @@ class Triangulator {
     int front;
     unsigned edge_stamp; // changes when the edge (this -> next) changes
     unsigned heap_stamp; // changes when this FE or its neighbours change
+    unsigned free_dead[2]; // edge_stamp at which the free triangle failed for good
+    float conn_key;        // quality of the last connection candidate (2: none searched yet)
     bool alive;
     Vector_3 tn; // unit normal of the output triangle on the right of the edge (0: boundary)
     std::array<double, 6> fbox; // bounding box of the edge's fence at full height
@@ -130,9 +141,10 @@ public:
     const double diag =
         std::sqrt(CGAL::square(bbox[3] - bbox[0]) + CGAL::square(bbox[4] - bbox[1]) +
                   CGAL::square(bbox[5] - bbox[2]));
-    grid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
-    vgrid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
-    tgrid_.reset(std::max(diag, 1e-300) * std::ldexp(1.0, -30), {{bbox[0], bbox[1], bbox[2]}});
+    const double unit = std::max(diag, 1e-300) * std::ldexp(1.0, -30);
+    grid_.reset(unit, {{bbox[0], bbox[1], bbox[2]}}, kFrontCells);
+    vgrid_.reset(unit, {{bbox[0], bbox[1], bbox[2]}}, kVertexCells);
+    tgrid_.reset(unit, {{bbox[0], bbox[1], bbox[2]}}, kTriangleCells);
 
     for (const auto& loop : loops)
       init_boundary_front(loop);
@@ -158,6 +170,22 @@ public:
       }
     stats_.vertices = verts_.size();
     call_progress(visitor_, stats_.faces, open_fronts_ == 0 ? 1.0 : -1.0, 0);
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+    const double F = double(std::max<std::size_t>(1, stats_.faces));
+    std::cerr << "profile per face: pops free " << prof_.pops[0] / F << " connect "
+              << prof_.pops[1] / F << " retry " << prof_.pops[2] / F << " | free_candidate "
+              << prof_.free_cand / F << " (projections " << prof_.proj / F << ", vgrid items/query "
+              << prof_.vq_items / double(std::max<std::uint64_t>(1, prof_.vq))
+              << ") | connection_candidate " << prof_.conn_cand / F << " edges/query "
+              << prof_.conn_near / double(std::max<std::uint64_t>(1, prof_.conn_cand))
+              << " | triangle_valid " << prof_.tv / F << " edges/test "
+              << prof_.tv_edges / double(std::max<std::uint64_t>(1, prof_.tv)) << " fence preds/test "
+              << prof_.tv_fence / double(std::max<std::uint64_t>(1, prof_.tv)) << " | meets_output "
+              << prof_.mo / F << " tris/test "
+              << prof_.mo_tris / double(std::max<std::uint64_t>(1, prof_.mo)) << " preds/test "
+              << prof_.mo_pred / double(std::max<std::uint64_t>(1, prof_.mo)) << " | field evals "
+              << prof_.field / F << "\n";
+#endif
   }
 
 private:
@@ -200,6 +228,18 @@ private:
     return unit(CGAL::cross_product(b - a, c - a));
   }
   double fence_height(int v) const { return fence_scale_ * fence_factor_ * verts_[v].g; }
+  // The fence of the front edge u -> w is the ruled quad between the posts u +- h(u) n(u) and
+  // w +- h(w) n(w). Where the normals at u and w differ by an angle theta, the ruling halfway
+  // along the edge is only cos(theta/2) as tall as the posts: on a surface that turns faster
+  // than the guidance field resolves (a crest held up by the minimum edge length), a step
+  // passed over such a sagging fence and crossed the front edge (skull_2.9.inr at the smallest
+  // grid spacing, test_volume: a fold). The posts of such an edge grow by 1 / cos(theta/2) =
+  // 2 / |n(u) + n(w)| (at most 4), so the whole fence is at least as tall as eq. 4.14 needs.
+  // (A shared vertex keeps the post direction: the fences of consecutive edges still meet.)
+  double fence_sag(int u, int w) const {
+    const double s = len(verts_[u].n + verts_[w].n);
+    return s >= 2.0 * 0.999 ? 1.0 : (s > 0.5 ? 2.0 / s : 4.0);
+  }
 
   // ---------------------------------------------------------------- bookkeeping
   int new_vertex(const Point_3& p, const Vector_3& n) {
@@ -207,13 +247,15 @@ private:
     v.p = p;
     v.n = unit(n);
     v.g = CGAL::to_double(field_(p));
+    CGAL_AFM_COUNT(field, 1);
     v.refs = 0;
     verts_.push_back(v);
     adj_.emplace_back();
     const int id = static_cast<int>(verts_.size()) - 1;
     out_.add_vertex(static_cast<std::size_t>(id), v.p, v.n);
     // cells of about g: a clearance query of radius g/2 visits a few cells of a few vertices
-    vgrid_.insert(id, 0, arr(v.p), 0.25 * v.g);
+    const std::array<double, 3> c = arr(v.p);
+    vgrid_.insert(id, {{c[0], c[1], c[2], c[0], c[1], c[2]}}, 0.25 * v.g);
     return id;
   }
   int new_fe(int v, int front) {
@@ -223,6 +265,8 @@ private:
     f.front = front;
     f.edge_stamp = 0;
     f.heap_stamp = 0;
+    f.free_dead[0] = f.free_dead[1] = std::numeric_limits<unsigned>::max();
+    f.conn_key = 2.0f;
     f.alive = true;
     f.tn = Vector_3(0, 0, 0);
     fes_.push_back(f);
@@ -233,6 +277,7 @@ private:
   }
   void kill_fe(int f) {
     fes_[f].alive = false;
+    grid_.remove(f);
     --front_vertices_;
     const int v = fes_[f].v;
     if (--verts_[v].refs == 0) {
@@ -249,20 +294,16 @@ private:
   void edge_changed(int f) {
     FE& e = fes_[f];
     ++e.edge_stamp;
-    const Point_3& a = verts_[e.v].p;
-    const Point_3& b = verts_[fes_[e.next].v].p;
     {
       // the fence at full height (fence_scale_ <= 1 only lowers it)
       const Vertex& U = verts_[e.v];
       const Vertex& W = verts_[fes_[e.next].v];
-      const double hu = fence_factor_ * U.g, hw = fence_factor_ * W.g;
+      const double sag = fence_sag(e.v, fes_[e.next].v);
+      const double hu = sag * fence_factor_ * U.g, hw = sag * fence_factor_ * W.g;
       e.fbox = bbox_of(U.p - hu * U.n, W.p - hw * W.n, W.p + hw * W.n);
       extend(e.fbox, U.p + hu * U.n);
     }
-    const std::array<double, 3> pa = arr(a), pb = arr(b);
-    grid_.insert(f, e.edge_stamp,
-                 {{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])}},
-                 dist(a, b));
+    grid_.insert(f, e.fbox, max_side(e.fbox));
   }
   void link(int a, int b) {
     fes_[a].next = b;
@@ -478,8 +519,7 @@ private:
     const double r2 = r * r;
     bool hit = false;
     tgrid_.query(
-        c, r, [](int, unsigned) { return true; },
-        [&](int t) {
+        {{c[0] - r, c[1] - r, c[2] - r, c[0] + r, c[1] + r, c[2] + r}}, [&](int t) {
           if (hit)
             return;
           const std::array<int, 3>& T = tris_[t];
@@ -564,8 +604,8 @@ private:
     const Point_3 &pa = verts_[a].p, &pb = verts_[b].p, &pc = verts_[c].p;
     const double e = std::max(dist(pa, pb), std::max(dist(pb, pc), dist(pc, pa)));
     tris_.push_back({{a, b, c}});
-    tri_boxes_.push_back(bbox_of(pa, pb, pc));
-    tgrid_.insert(static_cast<int>(tris_.size()) - 1, 0, arr(CGAL::centroid(pa, pb, pc)), e);
+    const std::array<double, 6> tb = bbox_of(pa, pb, pc);
+    tgrid_.insert(static_cast<int>(tris_.size()) - 1, tb, max_side(tb));
     out_.add_triangle(static_cast<std::size_t>(a), static_cast<std::size_t>(b),
                       static_cast<std::size_t>(c));
     ++stats_.faces;
@@ -631,20 +671,6 @@ private:
           return false;
     }
 
-    // nearby front edges
-    std::array<double, 3> c = arr(CGAL::centroid(P[0], P[1], P[2]));
-    double R = 0;
-    for (int i = 0; i < 3; ++i)
-      R = std::max(R, dist(P[i], Point_3(c[0], c[1], c[2])));
-    // edges farther than the fence heights (bounded through the Lipschitz guidance field) and
-    // the clearances cannot interfere
-    const double Rq =
-        R +
-        gbar * std::max(2.0 * fence_factor_,
-                        clearance * std::max(opt_.vertex_clearance, opt_.edge_clearance)) +
-        1e-12;
-    candidates_.clear();
-    grid_.query(c, Rq, alive_edge(), [&](int f) { candidates_.push_back(f); });
     std::array<double, 6> tb = bbox_of(P[0], P[1], P[2]);
     const int new_corner = (vid[0] < 0) ? 0 : (vid[1] < 0) ? 1 : (vid[2] < 0) ? 2 : -1;
     // the new edges of a connection triangle (between existing vertices not yet joined)
@@ -653,8 +679,6 @@ private:
       for (int i = 0; i < 3; ++i)
         new_edge[i] = !adjacent(vid[i], vid[(i + 1) % 3]);
     const double connection_clearance = opt_.connection_clearance * fence_scale_ * gbar;
-    // an edge whose fence box is farther from the triangle's box than every clearance distance
-    // can neither be too close nor have its fence crossed
     double margin = 0;
     if (new_corner >= 0 && clearance > 0)
       margin =
@@ -663,17 +687,19 @@ private:
     if (new_corner < 0)
       margin = std::max(margin, connection_clearance);
     margin = 1.001 * margin + 1e-12 * gbar;
+    // the nearby front edges: an edge whose fence box (at full height) is farther from the
+    // triangle's box than every clearance distance can neither be too close nor have its fence
+    // crossed
+    candidates_.clear();
+    grid_.query({{tb[0] - margin, tb[1] - margin, tb[2] - margin, tb[3] + margin,
+                  tb[4] + margin, tb[5] + margin}},
+                [&](int f) { candidates_.push_back(f); });
+    CGAL_AFM_COUNT(tv, 1);
+    CGAL_AFM_COUNT(tv_edges, candidates_.size());
     for (int f : candidates_) {
       const FE& e = fes_[f];
       if (e.front == skip_front)
         continue;
-      {
-        bool apart = false;
-        for (int d = 0; d < 3 && !apart; ++d)
-          apart = tb[d] - margin > e.fbox[d + 3] || e.fbox[d] > tb[d + 3] + margin;
-        if (apart)
-          continue;
-      }
       const int u = e.v, w = fes_[e.next].v;
       int shared_u = -1, shared_w = -1;
       for (int i = 0; i < 3; ++i) {
@@ -706,13 +732,15 @@ private:
         for (int i = 0; i < 3; ++i)
           if (new_edge[i] && seg_dist(U.p, P[i], P[(i + 1) % 3]) < connection_clearance)
             return false;
-      const double hu = fence_height(u), hw = fence_height(w);
+      const double sag = fence_sag(u, w);
+      const double hu = sag * fence_height(u), hw = sag * fence_height(w);
       const Point_3 f0 = U.p - hu * U.n, f1 = W.p - hw * W.n, f2 = W.p + hw * W.n,
                     f3 = U.p + hu * U.n;
       std::array<double, 6> fb = bbox_of(f0, f1, f2);
       extend(fb, f3);
       if (!overlap(tb, fb))
         continue;
+      CGAL_AFM_COUNT(tv_fence, 1);
       if (shared_u < 0 && shared_w < 0) {
         if (pred_.triangle_fence_intersection(P[0], P[1], P[2], f0, f1, f2, f3))
           return false;
@@ -739,19 +767,13 @@ private:
   // vertex must be disjoint; triangles sharing one vertex must not have the opposite side of
   // one meet the other.
   bool meets_output(const std::array<Point_3, 3>& P, const std::array<int, 3>& vid) {
-    const std::array<double, 3> c = arr(CGAL::centroid(P[0], P[1], P[2]));
-    double R = 0;
-    for (int i = 0; i < 3; ++i)
-      R = std::max(R, dist(P[i], Point_3(c[0], c[1], c[2])));
     const std::array<double, 6> tb = bbox_of(P[0], P[1], P[2]);
     bool hit = false;
-    tgrid_.query(
-        c, R, [](int, unsigned) { return true; },
-        [&](int t) {
+    CGAL_AFM_COUNT(mo, 1);
+    tgrid_.query(tb, [&](int t) {
           if (hit)
             return;
-          if (!overlap(tb, tri_boxes_[t]))
-            return;
+          CGAL_AFM_COUNT(mo_tris, 1);
           const std::array<int, 3>& T = tris_[t];
           const Point_3 &q0 = verts_[T[0]].p, &q1 = verts_[T[1]].p, &q2 = verts_[T[2]].p;
           int shared = 0, si = -1, sj = -1;
@@ -777,8 +799,8 @@ private:
     return hit;
   }
 
-  auto alive_edge() const {
-    return [this](int f, unsigned stamp) { return fes_[f].alive && fes_[f].edge_stamp == stamp; };
+  static double max_side(const std::array<double, 6>& b) {
+    return std::max(b[3] - b[0], std::max(b[4] - b[1], b[5] - b[2]));
   }
   static std::array<double, 6> bbox_of(const Point_3& a, const Point_3& b, const Point_3& c) {
     std::array<double, 6> bb{{CGAL::to_double(a.x()), CGAL::to_double(a.y()),
@@ -811,9 +833,36 @@ private:
     Point_3 p;
     Vector_3 n;
   };
+  struct Projection_cache_entry {
+    int fe;
+    unsigned stamp;
+    int slot;
+    Point_3 q;
+    Vector_3 n;
+  };
 
-  // the free triangle of edge fa -> next(fa), scaled by `scale`; false on interference
+  // The free triangle of edge fa -> next(fa), scaled by `scale`; false on interference.
+  // A failure that no later step can undo (the tentative vertex cannot be placed, or lands
+  // too close to an output vertex: output vertices are never removed) is remembered for the
+  // edge's current version, for the two (scale, clearance) pairs of the unrelaxed steps, so
+  // an edge touched again and again by its neighbours is not projected again.
   bool free_candidate(int fa, double scale, double clearance, Free_candidate& fc) {
+    const int slot = (scale == 1.0 && clearance == 1.0) ? 0
+                     : (scale == 0.75 && clearance == 0.8) ? 1
+                                                          : -1;
+    FE& e = fes_[fa];
+    if (slot >= 0 && e.free_dead[slot] == e.edge_stamp)
+      return false;
+    bool permanent = false;
+    const bool ok = free_candidate_impl(fa, scale, clearance, slot, fc, permanent);
+    if (!ok && permanent && slot >= 0)
+      e.free_dead[slot] = e.edge_stamp;
+    return ok;
+  }
+  bool free_candidate_impl(int fa, double scale, double clearance, int slot, Free_candidate& fc,
+                           bool& permanent) {
+    permanent = true;
+    CGAL_AFM_COUNT(free_cand, 1);
     const FE& a = fes_[fa];
     const int fb = a.next;
     const Vertex& va = verts_[a.v];
@@ -832,30 +881,45 @@ private:
     const double r2 = da * da - x * x;
     if (!(r2 > 0))
       return false;
-    const Vector_3 axis = (vb.p - va.p) / l;
-    const Point_3 c = va.p + x * axis;
     const Vector_3 nbar = edge_normal(fa);
-    Vector_3 left = CGAL::cross_product(nbar, axis);
-    if (!(len(left) > 1e-12))
-      return false;
-    left = unit(left);
-    const Point_3 t = c + std::sqrt(r2) * left;
     Point_3 q;
     Vector_3 nq;
-    if (!surface_.project_on_ring(va.p, vb.p, FT(da), FT(db), t, nbar, q, nq)) {
-      if (!surface_.project(t, q, nq))
+    // the tentative vertex depends only on the edge's current version and the scale: an edge
+    // evaluated again (its free triangle was blocked by a front that may have moved since)
+    // reuses it from a small direct-mapped cache
+    Projection_cache_entry* ce =
+        slot >= 0 ? &projection_cache_[(static_cast<std::size_t>(fa) * 2 + slot) &
+                                       (projection_cache_.size() - 1)]
+                  : nullptr;
+    if (ce && ce->fe == fa && ce->slot == slot && ce->stamp == a.edge_stamp) {
+      q = ce->q;
+      nq = ce->n;
+    } else {
+      const Vector_3 axis = (vb.p - va.p) / l;
+      const Point_3 c = va.p + x * axis;
+      Vector_3 left = CGAL::cross_product(nbar, axis);
+      if (!(len(left) > 1e-12))
         return false;
-      // the fallback does not preserve edge lengths: keep the free-triangle ratio bound
-      const double e1 = dist(q, va.p), e2 = dist(q, vb.p);
-      const double mx = std::max(l, std::max(e1, e2)), mn = std::min(l, std::min(e1, e2));
-      if (!(mx <= opt_.eta * mn))
+      left = unit(left);
+      const Point_3 t = c + std::sqrt(r2) * left;
+      CGAL_AFM_COUNT(proj, 1);
+      if (!surface_.project_on_ring(va.p, vb.p, FT(da), FT(db), t, nbar, q, nq)) {
+        if (!surface_.project(t, q, nq))
+          return false;
+        // the fallback does not preserve edge lengths: keep the free-triangle ratio bound
+        const double e1 = dist(q, va.p), e2 = dist(q, vb.p);
+        const double mx = std::max(l, std::max(e1, e2)), mn = std::min(l, std::min(e1, e2));
+        if (!(mx <= opt_.eta * mn))
+          return false;
+      }
+      nq = unit(nq);
+      if (!(CGAL::to_double(nq * (va.n + vb.n)) > 0))
         return false;
+      if (!(CGAL::to_double(nq * nbar) > 0.2))
+        return false;
+      if (ce)
+        *ce = Projection_cache_entry{fa, a.edge_stamp, slot, q, nq};
     }
-    nq = unit(nq);
-    if (!(CGAL::to_double(nq * (va.n + vb.n)) > 0))
-      return false;
-    if (!(CGAL::to_double(nq * nbar) > 0.2))
-      return false;
     fc.p = q;
     fc.n = nq;
     const double gbar = 0.5 * (da + db);
@@ -868,10 +932,12 @@ private:
       const std::array<double, 3> pq = arr(q);
       // g is (1 - 1/eta)-Lipschitz: a vertex v within r of q has
       // |g(v) - g(a)| <= (1 - 1/eta) (r + |q - a|); vgrid_ holds vertices at 0.25 g(v)
+      CGAL_AFM_COUNT(vq, 1);
       const double spread = 1.01 * (1.0 - 1.0 / opt_.eta) * (r + dist(q, va.p)) + 1e-12 * va.g;
       vgrid_.query(
-          pq, r, [](int, unsigned) { return true; },
+          {{pq[0] - r, pq[1] - r, pq[2] - r, pq[0] + r, pq[1] + r, pq[2] + r}},
           [&](int v) {
+            CGAL_AFM_COUNT(vq_items, 1);
             if (!near && v != a.v && v != fes_[fb].v && dist(verts_[v].p, q) < r)
               near = true;
           },
@@ -879,6 +945,7 @@ private:
       if (near)
         return false;
     }
+    permanent = false;
     return triangle_valid({{va.p, vb.p, q}}, {{a.v, fes_[fb].v, -1}}, {{fa, fb, -1}}, nbar + nq,
                           gbar, clearance);
   }
@@ -900,33 +967,30 @@ private:
     std::vector<Cand>& cands = conn_cands_;
     cands.clear();
     near_.clear();
-    grid_.query(mid, R, alive_edge(), [&](int f) { near_.push_back(f); });
+    grid_.query({{mid[0] - R, mid[1] - R, mid[2] - R, mid[0] + R, mid[1] + R, mid[2] + R}},
+                [&](int f) { near_.push_back(f); });
+    CGAL_AFM_COUNT(conn_cand, 1);
+    CGAL_AFM_COUNT(conn_near, near_.size());
     const Vector_3 nbar = edge_normal(fa);
     const Point_3 m(mid[0], mid[1], mid[2]);
-    for (int f : near_) {
-      // both endpoints of each nearby edge are candidate vertices
-      for (int g : {f, fes_[f].next}) {
-        const int v = fes_[g].v;
-        if (v == a.v || v == fes_[fb].v || (!allow_merge && fes_[g].front != a.front))
-          continue;
-        const Point_3& pv = verts_[v].p;
-        if (dist(pv, m) > R || !(CGAL::to_double(verts_[v].n * nbar) > 0))
-          continue;
-        if (!(CGAL::to_double(CGAL::cross_product(vb.p - va.p, pv - va.p) * nbar) > 0))
-          continue;
-        double q = quality(va.p, vb.p, pv);
-        if (!(q > 0.02))
-          continue;
-        q = std::min(q, forced_quality(fa, g));
-        if (!(q > 0.02))
-          continue;
-        bool dup = false;
-        for (const Cand& c : cands)
-          if (c.f == g)
-            dup = true;
-        if (!dup)
-          cands.push_back(Cand{q, g});
-      }
+    for (int g : near_) {
+      // the start vertex of each nearby edge is a candidate (a front element's vertex lies in
+      // the box of its own edge, so every front element within R is found once)
+      const int v = fes_[g].v;
+      if (v == a.v || v == fes_[fb].v || (!allow_merge && fes_[g].front != a.front))
+        continue;
+      const Point_3& pv = verts_[v].p;
+      if (dist(pv, m) > R || !(CGAL::to_double(verts_[v].n * nbar) > 0))
+        continue;
+      if (!(CGAL::to_double(CGAL::cross_product(vb.p - va.p, pv - va.p) * nbar) > 0))
+        continue;
+      double q = quality(va.p, vb.p, pv);
+      if (!(q > 0.02))
+        continue;
+      q = std::min(q, forced_quality(fa, g));
+      if (!(q > 0.02))
+        continue;
+      cands.push_back(Cand{q, g});
     }
     std::sort(cands.begin(), cands.end(),
               [](const Cand& x, const Cand& y) { return x.score > y.score; });
@@ -1289,6 +1353,36 @@ private:
     return rescue_fill(front, max_size, 0) || rescue_fill(front, max_size, 1);
   }
 
+  // Is the loop `ring` (front elements) simple in the projection along `nn`: do its
+  // non-adjacent edges (not sharing a vertex) stay strictly apart? (exact predicates)
+  bool simple_in_projection(const std::vector<int>& ring, const Vector_3& nn) const {
+    const int N = static_cast<int>(ring.size());
+    auto P = [&](int i) -> const Point_3& { return verts_[fes_[ring[i]].v].p; };
+    auto V = [&](int i) { return fes_[ring[i]].v; };
+    for (int i = 0; i < N; ++i)
+      for (int j = i + 2; j < N; ++j) {
+        if (i == 0 && j == N - 1)
+          continue;
+        const int a0 = V(i), a1 = V((i + 1) % N), b0 = V(j), b1 = V((j + 1) % N);
+        if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1)
+          continue;
+        const Point_3 &pa = P(i), &pb = P((i + 1) % N), &pc = P(j), &pd = P((j + 1) % N);
+        const bool s1 = pred_.positive_triangle(pa, pb, pc, pa + nn);
+        const bool s2 = pred_.positive_triangle(pa, pb, pd, pa + nn);
+        const bool s3 = pred_.positive_triangle(pc, pd, pa, pc + nn);
+        const bool s4 = pred_.positive_triangle(pc, pd, pb, pc + nn);
+        const bool n1 = pred_.positive_triangle(pb, pa, pc, pa + nn);
+        const bool n2 = pred_.positive_triangle(pb, pa, pd, pa + nn);
+        const bool n3 = pred_.positive_triangle(pd, pc, pa, pc + nn);
+        const bool n4 = pred_.positive_triangle(pd, pc, pb, pc + nn);
+        // strictly separated if c, d on the same strict side of ab, or a, b of cd
+        const bool sep = (s1 && s2) || (n1 && n2) || (s3 && s4) || (n3 && n4);
+        if (!sep)
+          return false;
+      }
+    return true;
+  }
+
   bool rescue_fill(int front, int max_size, int axis_kind) {
     Front& F = fronts_[front];
     if (!F.alive || F.size > max_size || F.size < 3)
@@ -1316,29 +1410,8 @@ private:
       for (int j = i + 1; j < N; ++j)
         if (V(i) == V(j))
           pinched = true;
-    // simple in projection: non-adjacent edges (not sharing a vertex) do not cross
-    for (int i = 0; i < N && !pinched; ++i)
-      for (int j = i + 2; j < N; ++j) {
-        if (i == 0 && j == N - 1)
-          continue;
-        const int a0 = V(i), a1 = V((i + 1) % N), b0 = V(j), b1 = V((j + 1) % N);
-        if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1)
-          continue;
-        const Point_3 &pa = P(i), &pb = P((i + 1) % N), &pc = P(j), &pd = P((j + 1) % N);
-        const bool s1 = pred_.positive_triangle(pa, pb, pc, pa + nn);
-        const bool s2 = pred_.positive_triangle(pa, pb, pd, pa + nn);
-        const bool s3 = pred_.positive_triangle(pc, pd, pa, pc + nn);
-        const bool s4 = pred_.positive_triangle(pc, pd, pb, pc + nn);
-        const bool n1 = pred_.positive_triangle(pb, pa, pc, pa + nn);
-        const bool n2 = pred_.positive_triangle(pb, pa, pd, pa + nn);
-        const bool n3 = pred_.positive_triangle(pd, pc, pa, pc + nn);
-        const bool n4 = pred_.positive_triangle(pd, pc, pb, pc + nn);
-        // strictly separated if c, d on the same strict side of ab, or a, b of cd
-        const bool sep = (s1 && s2) || (n1 && n2) || (s3 && s4) || (n3 && n4);
-        if (!sep) {
-          return false;
-        }
-      }
+    if (!pinched && !simple_in_projection(ring, nn))
+      return false;
     std::vector<int>& arg = dp_arg_;
     const double best = polygon_dp(
         N, [&](int i, int k, int j) { return quality(P(i), P(k), P(j)); },
@@ -1435,43 +1508,19 @@ private:
         }
       }
       if (best_e >= 0) {
+        // (a split leaves a -> x ... in one loop and x' -> b ... in the other: the second
+        // loop is the one of b, not of x, and may keep the old front id, which the caller's
+        // pass over the fronts has already seen)
+        const int fb = ring[(best_e + 1) % N];
         do_connect(ring[best_e], ring[best_x]); // counted as a connection triangle
-        const int f1 = fes_[ring[best_e]].front, f2 = fes_[ring[best_x]].front;
+        const int f1 = fes_[ring[best_e]].front, f2 = fes_[fb].front;
         const bool ok1 = force_close(f1);
         const bool ok2 = f2 == f1 || force_close(f2);
         return ok1 && ok2;
       }
     }
-    if (!pinched && N >= 5) {
-      double cx = 0, cy = 0, cz = 0;
-      for (int e : ring) {
-        const std::array<double, 3> p = arr(verts_[fes_[e].v].p);
-        cx += p[0];
-        cy += p[1];
-        cz += p[2];
-      }
-      Point_3 c;
-      Vector_3 nc;
-      if (surface_.project(Point_3(cx / N, cy / N, cz / N), c, nc)) {
-        bool ok = true;
-        for (int i = 0; i < N && ok; ++i) {
-          const Point_3& p = verts_[fes_[ring[i]].v].p;
-          const Point_3& q = verts_[fes_[ring[(i + 1) % N]].v].p;
-          ok = pred_.positive_triangle(p, q, c, c + nc) && quality(p, q, c) > 0.01 &&
-               !meets_output({{p, q, c}}, {{fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, -1}});
-        }
-        if (ok) {
-          const int vc = new_vertex(c, nc);
-          for (int i = 0; i < N; ++i)
-            emit_triangle(fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, vc);
-          stats_.forced_triangles += N;
-          close_front(front, ring);
-          out_.finalize_vertex(static_cast<std::size_t>(vc));
-          std::vector<int>().swap(adj_[vc]);
-          return true;
-        }
-      }
-    }
+    if (!pinched && N >= 5 && fan_close(front, true))
+      return true;
     // ear clipping
     while (F.size > 3) {
       int best = -1;
@@ -1494,8 +1543,11 @@ private:
           best = x;
         }
       }
-      if (best < 0)
-        return false;
+      if (best < 0) {
+        // every ear would create an edge that exists already (e.g. a quadrilateral whose two
+        // diagonals are edges of the output elsewhere): only a new vertex can close it
+        return fan_close(front, false);
+      }
       const int p = fes_[best].prev, n = fes_[best].next;
       emit_triangle(fes_[p].v, fes_[best].v, fes_[n].v);
       ++stats_.forced_triangles;
@@ -1512,6 +1564,58 @@ private:
     emit_triangle(v0, v1, v2);
     ++stats_.forced_triangles;
     close_front(front, {f0, f1, f2});
+    return true;
+  }
+
+  // Closes a front through distinct vertices by a fan around a new vertex at its centroid,
+  // projected onto the surface. With `checked`, only if every fan triangle is positively
+  // oriented, not too flat and meets no output triangle. Without, whenever the vertices are
+  // distinct (at the unprojected centroid if the projection fails): all new edges end at the
+  // new vertex, so the fan never duplicates an edge, and the output stays a closed 2-manifold.
+  bool fan_close(int front, bool checked) {
+    std::vector<int> ring;
+    if (!front_ring(front, ring))
+      return false;
+    const int N = static_cast<int>(ring.size());
+    if (N < 3)
+      return false;
+    for (int i = 0; i < N; ++i)
+      for (int j = i + 1; j < N; ++j)
+        if (fes_[ring[i]].v == fes_[ring[j]].v)
+          return false;
+    double cx = 0, cy = 0, cz = 0;
+    Vector_3 nsum(0, 0, 0);
+    for (int e : ring) {
+      const std::array<double, 3> p = arr(verts_[fes_[e].v].p);
+      cx += p[0];
+      cy += p[1];
+      cz += p[2];
+      nsum = nsum + verts_[fes_[e].v].n;
+    }
+    const Point_3 m(cx / N, cy / N, cz / N);
+    Point_3 c;
+    Vector_3 nc;
+    if (!surface_.project(m, c, nc)) {
+      if (checked)
+        return false;
+      c = m;
+      nc = nsum;
+    }
+    if (checked)
+      for (int i = 0; i < N; ++i) {
+        const Point_3& p = verts_[fes_[ring[i]].v].p;
+        const Point_3& q = verts_[fes_[ring[(i + 1) % N]].v].p;
+        if (!(pred_.positive_triangle(p, q, c, c + nc) && quality(p, q, c) > 0.01 &&
+              !meets_output({{p, q, c}}, {{fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, -1}})))
+          return false;
+      }
+    const int vc = new_vertex(c, nc);
+    for (int i = 0; i < N; ++i)
+      emit_triangle(fes_[ring[i]].v, fes_[ring[(i + 1) % N]].v, vc);
+    stats_.forced_triangles += N;
+    close_front(front, ring);
+    out_.finalize_vertex(static_cast<std::size_t>(vc));
+    std::vector<int>().swap(adj_[vc]);
     return true;
   }
 
@@ -1545,12 +1649,13 @@ private:
       const int fa = en.fe;
       if (!fes_[fa].alive || fes_[fa].heap_stamp != en.stamp)
         continue;
+      CGAL_AFM_COUNT(pops[en.cls], 1);
       const int front = fes_[fa].front;
       if (!fronts_[front].alive)
         continue;
       if (close_if_triangle(front))
         continue;
-      if (en.cls == CONNECT) {
+      if (en.cls == CONNECT && en.target >= 0) {
         const int fv = en.target;
         if (fes_[fv].alive) {
           const int fb = fes_[fa].next;
@@ -1580,9 +1685,15 @@ private:
                 if (fronts_[fr].alive && rescue_fill(static_cast<int>(fr), 16))
                   rescued = true;
             if (!rescued) {
-              for (std::size_t fr = 0; fr < fronts_.size(); ++fr)
-                if (fronts_[fr].alive && force_close(static_cast<int>(fr)))
-                  ++stats_.forced_fronts;
+              // (closing a front may split others off: repeat while it helps)
+              for (bool closed = true; closed;) {
+                closed = false;
+                for (std::size_t fr = 0; fr < fronts_.size(); ++fr)
+                  if (fronts_[fr].alive && force_close(static_cast<int>(fr))) {
+                    ++stats_.forced_fronts;
+                    closed = true;
+                  }
+              }
               break;
             }
             stuck = 0;
@@ -1596,10 +1707,27 @@ private:
       fence_scale_ = relax == 0 ? 1.0 : (relax == 1 ? 0.7 : 0.5);
       const double scale = relax == 0 ? 1.0 : (relax == 1 ? 0.7 : 0.5);
       const double clearance = relax == 0 ? 1.0 : (relax == 1 ? 0.6 : 0.3);
+      // (a deferred connection entry behaves as the free entry it replaces: the smaller free
+      // triangle is only tried by stale connections and retries)
+      const bool deferred = en.cls == CONNECT && en.target < 0;
       if (free_candidate(fa, scale, clearance, fc) ||
-          (relax == 0 && en.cls != FREE && free_candidate(fa, 0.75, 0.8, fc))) {
+          (relax == 0 && en.cls != FREE && !deferred && free_candidate(fa, 0.75, 0.8, fc))) {
         do_free(fa, fc);
         stuck = 0;
+        continue;
+      }
+      if (en.cls == FREE && fes_[fa].conn_key < 2.0f) {
+        // No free triangle, and the edge was searched for a connection before: it waits for
+        // a connection, searched again only when its entry reaches the top of the heap (all
+        // free triangles are built first, and an edge is touched again and again by its
+        // advancing neighbours meanwhile), keyed by the quality of its last connection
+        // candidate. (The first search is done now, as the reference does.)
+        Entry c = en;
+        c.cls = CONNECT;
+        c.key = fes_[fa].conn_key;
+        c.target = -1;
+        c.seq = seq_++;
+        push(c);
         continue;
       }
       const int fv =
@@ -1611,13 +1739,31 @@ private:
           const Vertex& va = verts_[fes_[fa].v];
           const Vertex& vb = verts_[fes_[fes_[fa].next].v];
           c.key = static_cast<float>(quality(va.p, vb.p, verts_[fes_[fv].v].p));
+          fes_[fa].conn_key = c.key;
           c.target = fv;
           c.seq = seq_++;
           push(c);
-        } else {
-          do_connect(fa, fv);
-          stuck = 0;
+          continue;
         }
+        if (deferred) {
+          // a deferred entry: connect now unless a better connection waits
+          const Vertex& va = verts_[fes_[fa].v];
+          const Vertex& vb = verts_[fes_[fes_[fa].next].v];
+          const float q = static_cast<float>(quality(va.p, vb.p, verts_[fes_[fv].v].p));
+          fes_[fa].conn_key = q;
+          while (!heap_.empty() && !entry_valid(heap_.top()))
+            heap_.pop();
+          if (!heap_.empty() && heap_.top().cls == CONNECT && heap_.top().key > q) {
+            Entry c = en;
+            c.key = q;
+            c.target = fv;
+            c.seq = seq_++;
+            push(c);
+            continue;
+          }
+        }
+        do_connect(fa, fv);
+        stuck = 0;
         continue;
       }
       // nothing possible now: retry later
@@ -1650,17 +1796,29 @@ private:
   Point_3 area_center_;
   double area_radius_ = 0;
   bool area_disabled_ = true;
-  Front_grid grid_;  // front edges
+  // cells of the grids in units of their items' size (measured on bunny00 / armadillo)
+  static constexpr double kFrontCells = 4.0, kVertexCells = 4.0, kTriangleCells = 4.0;
+  Front_grid grid_;  // front edges (their fence boxes)
   Front_grid vgrid_; // all output vertices (at the level of their guidance value)
   Front_grid tgrid_; // all output triangles, for the intersection guard
   std::vector<std::array<int, 3>> tris_;
-  std::vector<std::array<double, 6>> tri_boxes_; // their bounding boxes
   std::uint64_t seq_ = 0, ops_ = 0;
   std::size_t front_vertices_ = 0;
   std::size_t open_fronts_ = 0;
   Meshing_statistics stats_;
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+  struct Profile {
+    std::uint64_t pops[3] = {0, 0, 0}, free_cand = 0, conn_cand = 0, conn_near = 0, tv = 0,
+                  tv_edges = 0, tv_fence = 0, mo = 0, mo_tris = 0, mo_pred = 0, field = 0,
+                  proj = 0, vq = 0, vq_items = 0;
+  } prof_;
+#endif
   std::vector<int> candidates_, near_;
   std::vector<Cand> conn_cands_;
+  // tentative free vertices that passed the placement tests, by (front element, scale slot)
+  std::vector<Projection_cache_entry> projection_cache_ =
+      std::vector<Projection_cache_entry>(std::size_t(1) << 14, Projection_cache_entry{-1, 0, -1,
+                                                                                 Point_3(), Vector_3()});
   mutable std::vector<int> poly_, dp_arg_;
 };
 
