@@ -14,6 +14,7 @@
 //  (d) the leaves do not depend on the number of threads (with TBB).
 // argv[1] (the data directory) is not used. Timings are printed, never asserted.
 
+#include <CGAL/Advancing_front_meshing/Guidance_field.h>
 #include <CGAL/Advancing_front_meshing/internal/Certified_sampling.h>
 #include <CGAL/Advancing_front_meshing/internal/Interval_bounds.h>
 #include <CGAL/Advancing_front_meshing/internal/Isosurface_boundary.h>
@@ -447,10 +448,10 @@ struct Octree_result {
 
 template <class Field>
 Octree_result<Field> run_octree(const Field& f, double rho, double min_size, double max_size,
-                                int depth) {
+                                int depth, double max_error = 0) {
   Octree_result<Field> r;
   const auto t0 = std::chrono::steady_clock::now();
-  r.st = AI::certified_octree(f, 0., rho, min_size, max_size, depth,
+  r.st = AI::certified_octree(f, 0., rho, min_size, max_size, depth, max_error,
                               [&r](const AI::Certified_leaf& l) { r.leaves.push_back(l); });
   r.seconds = seconds_since(t0);
   return r;
@@ -624,6 +625,33 @@ void test_octree() {
     // clamps: min_size certifies early, max_size caps the leaves
     const auto clamped = run_octree(f, 0.5, 0.05, 0.2, 10);
     check_octree("torus/clmp", f, clamped, 0.5, 0.05, 0.2, pts);
+    // an absolute error target: every certified leaf's half-diagonal is at most the (smaller)
+    // ideal size the guidance field with set_max_error() gives its sample, at rho 0.5 and at a
+    // large rho (where the error target decides everywhere)
+    for (const double rho_e : {0.5, 2.0}) {
+      const double delta = 4e-3;
+      const auto err = run_octree(f, rho_e, 0, inf, 10, delta);
+      check_octree("torus/err", f, err, rho_e, 0, inf, pts);
+      CGAL::Advancing_front_meshing::Guidance_field<CGAL::Epick> gf(rho_e, 1.25);
+      gf.set_max_error(delta);
+      int bad_err = 0;
+      for (const auto& l : err.leaves)
+        if (l.certified && !(half_diagonal(l.box) <= gf.ideal_size(l.kappa)))
+          ++bad_err;
+      check(bad_err == 0, "torus/err: certified leaves satisfy d <= l(kappa) with max_error (" +
+                              std::to_string(bad_err) + " do not)");
+      const auto plain = run_octree(f, rho_e, 0, inf, 10);
+      check(err.st.leaves > plain.st.leaves,
+            "torus/err: the error target refines the octree (" + std::to_string(err.st.leaves) +
+                " vs " + std::to_string(plain.st.leaves) + " leaves)");
+      bool threw = false;
+      try {
+        run_octree(f, rho_e, 0, inf, 10, -1.);
+      } catch (const CGAL::Advancing_front_meshing::Meshing_error&) {
+        threw = true;
+      }
+      check(threw, "octree: a negative max_error throws");
+    }
   }
   // flat ellipsoid, axes 1, 1, 0.1 (kappa_max 100 at the rim, 0.1 at the poles)
   {

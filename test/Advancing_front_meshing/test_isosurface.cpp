@@ -409,6 +409,8 @@ struct Expect {
   double min_median = 0.95;
   double interior_distance = 1e-12; // |f - a| / |grad f| / diagonal, vertices not on a boundary
   double boundary_distance = 1e-6;  // the same for the boundary vertices
+  double max_error = 0; // > 0: passed as max_error (absolute); the error must stay below eta^2
+                        // times it (see test_builtins)
 };
 
 template <class Field>
@@ -421,7 +423,8 @@ static void check_isosurface(const std::string& name, const Field& field, double
   try {
     st = AFM::mesh_isosurface(
         field, isovalue, m,
-        P::combine(P::rho(rho), P::eta(eta), P::positive_inside(positive_inside)));
+        P::combine(P::rho(rho), P::eta(eta), P::positive_inside(positive_inside),
+                   P::max_error(ex.max_error)));
   } catch (const std::exception& e) {
     ++failures;
     std::cerr << "FAIL " << tag << ": " << e.what() << "\n";
@@ -492,6 +495,10 @@ static void check_isosurface(const std::string& name, const Field& field, double
   }
   CHECK(worst_error <= st.error_bound * (1 + 1e-6),
         tag << ": error " << worst_error << " above the bound " << st.error_bound);
+  if (ex.max_error > 0)
+    CHECK(worst_error <= eta * eta * ex.max_error,
+          tag << ": error " << worst_error << " above eta^2 times the error target "
+              << ex.max_error);
   // quality
   CHECK(q.min_angle_deg >= ex.min_angle, tag << ": min angle " << q.min_angle_deg);
   CHECK(q.fraction_q_below_half <= ex.max_below_half,
@@ -534,6 +541,22 @@ static void test_builtins() {
                        1.25, ex);
     }
   });
+  // absolute error target (max_error) with the largest rho: the sizes follow the error and the
+  // octree certifies its leaves against the smaller ideal sizes; the quality targets hold. The
+  // target is the a-priori error of edges of the ideal length; the fronts build edges up to
+  // about eta times the guidance field, and the error grows with the square of the length, so
+  // the sampled error is checked against eta^2 times the target (measured: 0.75 (torus) to 1.40
+  // (sphere, constant curvature: the longest edges meet the largest curvature) times it)
+  for (const char* name : {"sphere", "torus", "genus2", "tangle", "half_torus"}) {
+    const IF::Builtin_field<K> field(name);
+    const CGAL::Bbox_3 b = field.domain();
+    Expect ex;
+    ex.max_error = 0.003 * std::sqrt(CGAL::square(b.xmax() - b.xmin()) +
+                                     CGAL::square(b.ymax() - b.ymin()) +
+                                     CGAL::square(b.zmax() - b.zmin()));
+    check_isosurface(std::string(name) + " (max_error 0.3%)", field, field.isovalue(),
+                     field.positive_inside(), field.topology(), 2.0943951, 1.25, ex);
+  }
   // the field used directly (not through Builtin_field)
   const AFM::Implicit_function<IF::Torus> torus(IF::Torus(), IF::Torus::domain(),
                                                 IF::Torus::root_cells());

@@ -3,17 +3,27 @@
 // Author(s): The Advancing_front_meshing team
 //
 // benchmark_isosurface DATA_DIR [--rho R] [--eta E] [--grid N] [--functions a,b,...]
-//                               [--no-mesh3]
+//                               [--no-mesh3] [--no-error-target]
 //
 // Isosurface meshing by CGAL::Advancing_front_meshing::mesh_isosurface() against two peers, in
 // one run on the same machine:
 //  (1) this package at rho (default 0.5), eta (default 1.25);
+//  (1') unless --no-error-target: this package with the absolute error target max_error = the
+//      bound of (1) (Guidance_field::set_max_error()) and rho = 2pi/3, so that the sizes
+//      follow the error as Mesh_3's facet_distance makes them; Mesh_3 is then also searched
+//      down to (1')'s measured distance;
 //  (2) Marching Cubes at the resolution of the grid (the volume's own grid; N^3 samples of the
 //      domain of a function, --grid, default 64), table-free version in marching_cubes.h;
 //  (3) CGAL Mesh_3 surface meshing of the same data (Labeled_mesh_domain_3: gray-level image
 //      with trilinear interpolation, or the implicit function), facet criteria only:
 //      facet_angle 25, facet_distance = the error bound this package reports for (1)
-//      (the a-priori bound e_max xi(rho) of eq. 4.14), manifold output.
+//      (the a-priori bound e_max xi(rho) of eq. 4.14), manifold output; then facet_distance
+//      decreased (up to 5 trials) until its measured distance is at most (1)'s. For the volume
+//      also on the Catmull-Rom reconstruction that (1) meshes, given as an implicit function
+//      (the trilinear image is another surface, up to about 0.4% of the diagonal away, so its
+//      distance to the reference cannot reach (1)'s).
+// Times: wall-clock seconds and CPU seconds of the process (all threads: (1)'s octree runs in
+// parallel with TBB, Mesh_3 sequentially; on a shared machine compare the CPU seconds).
 // Models: DATA_DIR/images/skull_2.9.inr at isovalue 2.9 (DATA_DIR is the directory holding
 // meshes/ and images/, e.g. <build>/data), and the built-in functions of implicit_functions.h.
 //
@@ -51,6 +61,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -71,9 +82,17 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// CPU seconds of the whole process (all threads: this package's sampling may run in parallel
+// with TBB, Mesh_3 runs sequentially), the fair measure on a shared machine
+double cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 struct Row {
   std::string model, method, params;
-  double seconds = 0;
+  double seconds = 0, cpu = 0;
   std::string phases;
   AFM::Quality_report q;
   double distance = 0; // relative to the domain diagonal
@@ -132,21 +151,26 @@ std::string fmt(double x, int digits = 3) {
 template <class Field>
 Row run_afm(const std::string& model, const Field& field, double iso, bool inside, double rho,
             double eta, const Reference& ref, double diag, double& error_bound,
-            double min_edge = 0) {
+            double min_edge = 0, double max_error = 0) {
   Row r;
   r.model = model;
-  r.method = "advancing front";
+  r.method = max_error > 0 ? "advancing front, error target" : "advancing front";
   r.params = "rho " + fmt(rho, 2) + ", eta " + fmt(eta, 2);
   if (min_edge > 0)
     r.params += ", min edge " + fmt(min_edge, 2);
+  if (max_error > 0)
+    r.params += ", max_error " + fmt(100 * max_error / diag, 3) + "%";
   Mesh out;
   try {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     const AFM::Isosurface_statistics st = AFM::mesh_isosurface(
         field, iso, out,
         AFMP::rho(rho, AFMP::eta(eta, AFMP::positive_inside(
-                                          inside, AFMP::minimum_edge_length(min_edge)))));
+                                          inside, AFMP::minimum_edge_length(
+                                                      min_edge, AFMP::max_error(max_error))))));
     r.seconds = seconds_since(t0);
+    r.cpu = cpu_seconds() - c0;
     std::ostringstream ph;
     ph << "sampling " << fmt(st.time_sampling) << ", boundaries " << fmt(st.time_boundaries)
        << ", seeds " << fmt(st.time_seeds) << ", field " << fmt(st.time_guidance_field)
@@ -156,7 +180,7 @@ Row run_afm(const std::string& model, const Field& field, double iso, bool insid
        << st.samples_trimmed;
     r.phases = ph.str();
     error_bound = st.error_bound;
-    r.note = "bound " + fmt(100 * st.error_bound / diag, 3) + "%";
+    r.note = max_error > 0 ? "" : "bound " + fmt(100 * st.error_bound / diag, 3) + "%";
   } catch (const std::exception& e) {
     r.failed = true;
     r.note = e.what();
@@ -178,10 +202,12 @@ Row run_mc(const std::string& model, const std::array<std::size_t, 3>& n,
   r.method = "Marching Cubes";
   r.params = std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" + std::to_string(n[2]);
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_seconds();
   const afm_benchmark::Marching_cubes_soup soup = afm_benchmark::marching_cubes(
       n, [&](std::size_t i, std::size_t j, std::size_t k) { return value(i, j, k) - iso; }, pos,
       inside);
   r.seconds = seconds_since(t0);
+  r.cpu = cpu_seconds() - c0;
   Mesh m = soup_to_mesh(soup);
   r.q = AFM::compute_quality(m);
   r.distance = max_distance(m, ref, iso, diag);
@@ -192,14 +218,15 @@ Row run_mc(const std::string& model, const std::array<std::size_t, 3>& n,
 // distance scaled by the ratio of the errors) until its measured distance error is at most (1)'s
 template <class Domain>
 Row run_mesh3_once(const std::string& model, const Domain& domain, double facet_distance,
-              const Reference& ref, double iso, double diag) {
+                   const Reference& ref, double iso, double diag,
+                   const std::string& method = "Mesh_3") {
   typedef typename CGAL::Mesh_triangulation_3<Domain, CGAL::Default,
                                               CGAL::Sequential_tag>::type Tr;
   typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
   typedef CGAL::Mesh_criteria_3<Tr> Criteria;
   Row r;
   r.model = model;
-  r.method = "Mesh_3";
+  r.method = method;
   r.params = "facet_angle 25, facet_distance " + fmt(100 * facet_distance / diag, 3) + "%";
   if (!(facet_distance > 0)) {
     r.failed = true;
@@ -209,9 +236,11 @@ Row run_mesh3_once(const std::string& model, const Domain& domain, double facet_
   namespace P = CGAL::parameters;
   Criteria criteria(P::facet_angle = 25, P::facet_distance = facet_distance);
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_seconds();
   C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude(),
                                       P::manifold());
   r.seconds = seconds_since(t0);
+  r.cpu = cpu_seconds() - c0;
   Mesh m;
   CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, m);
   r.q = AFM::compute_quality(m);
@@ -219,18 +248,45 @@ Row run_mesh3_once(const std::string& model, const Domain& domain, double facet_
   return r;
 }
 
+// the search for a measured distance at most target_distance, from facet_distance down; the row
+// found is appended, its note naming the row of (1) it is compared with (`what`)
 template <class Domain>
-void run_mesh3(std::vector<Row>& rows, const std::string& model, const Domain& domain,
-               double facet_distance, const Reference& ref, double iso, double diag,
-               double target_distance) {
-  Row r = run_mesh3_once(model, domain, facet_distance, ref, iso, diag);
-  rows.push_back(r);
-  if (r.failed || !(target_distance > 0))
+void run_mesh3_search(std::vector<Row>& rows, const std::string& model, const Domain& domain,
+                      double facet_distance, const Reference& ref, double iso, double diag,
+                      double target_distance, const std::string& method,
+                      const std::string& what) {
+  Row r = run_mesh3_once(model, domain, facet_distance, ref, iso, diag, method);
+  if (r.failed)
     return;
   double fd = facet_distance;
   for (int trial = 0; trial < 5 && r.distance > target_distance; ++trial) {
     fd *= std::max(0.1, 0.9 * target_distance / r.distance);
-    r = run_mesh3_once(model, domain, fd, ref, iso, diag);
+    r = run_mesh3_once(model, domain, fd, ref, iso, diag, method);
+    if (r.failed)
+      return;
+  }
+  r.note = r.distance <= target_distance ? "error <= advancing front's (" + what + ")"
+                                         : "error still above the advancing front's (" + what +
+                                               ")";
+  rows.push_back(r);
+}
+
+template <class Domain>
+void run_mesh3(std::vector<Row>& rows, const std::string& model, const Domain& domain,
+               double facet_distance, const Reference& ref, double iso, double diag,
+               double target_distance, const std::string& method = "Mesh_3") {
+  Row r = run_mesh3_once(model, domain, facet_distance, ref, iso, diag, method);
+  rows.push_back(r);
+  if (r.failed || !(target_distance > 0))
+    return;
+  if (r.distance <= target_distance) { // the first trial is the row at equal or better error
+    rows.back().note = "error <= advancing front's";
+    return;
+  }
+  double fd = facet_distance;
+  for (int trial = 0; trial < 5 && r.distance > target_distance; ++trial) {
+    fd *= std::max(0.1, 0.9 * target_distance / r.distance);
+    r = run_mesh3_once(model, domain, fd, ref, iso, diag, method);
     if (r.failed)
       return;
   }
@@ -240,16 +296,17 @@ void run_mesh3(std::vector<Row>& rows, const std::string& model, const Domain& d
 }
 
 void print(const std::vector<Row>& rows) {
-  std::cout << "\n| model | method | parameters | faces | seconds | min angle | q(0.5%) | "
+  std::cout << "\n| model | method | parameters | faces | seconds | CPU s | min angle | q(0.5%) | "
                "q median | q<0.5 | distance (% diag) | notes |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     std::cout << "| " << r.model << " | " << r.method << " | " << r.params << " | ";
     if (r.failed) {
-      std::cout << "failed | | | | | | | " << r.note << " |\n";
+      std::cout << "failed | | | | | | | | " << r.note << " |\n";
       continue;
     }
-    std::cout << r.q.faces << " | " << fmt(r.seconds) << " | " << fmt(r.q.min_angle_deg, 1)
+    std::cout << r.q.faces << " | " << fmt(r.seconds) << " | " << fmt(r.cpu) << " | "
+              << fmt(r.q.min_angle_deg, 1)
               << " | " << fmt(r.q.q_p05) << " | " << fmt(r.q.q_median) << " | "
               << fmt(100 * r.q.fraction_q_below_half, 2) << "% | " << fmt(100 * r.distance, 4)
               << " | " << r.note << " |\n";
@@ -257,7 +314,8 @@ void print(const std::vector<Row>& rows) {
   std::cout << "\nPhases of the advancing front (seconds):\n\n";
   for (const Row& r : rows)
     if (!r.phases.empty())
-      std::cout << "- " << r.model << ": " << r.phases << " (total " << fmt(r.seconds) << ")\n";
+      std::cout << "- " << r.model << ": " << r.phases << " (total " << fmt(r.seconds)
+                << " s, CPU " << fmt(r.cpu) << " s)\n";
 }
 
 } // namespace
@@ -265,13 +323,13 @@ void print(const std::vector<Row>& rows) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << "usage: benchmark_isosurface DATA_DIR [--rho R] [--eta E] [--grid N] "
-                 "[--functions a,b,...] [--no-mesh3]\n";
+                 "[--functions a,b,...] [--no-mesh3] [--no-error-target]\n";
     return 2;
   }
   const std::string data = argv[1];
   double rho = 0.5, eta = 1.25;
   std::size_t grid = 64;
-  bool mesh3 = true;
+  bool mesh3 = true, error_target = true;
   std::vector<std::string> functions;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -283,6 +341,8 @@ int main(int argc, char** argv) {
       grid = static_cast<std::size_t>(std::atol(argv[++i]));
     else if (a == "--no-mesh3")
       mesh3 = false;
+    else if (a == "--no-error-target")
+      error_target = false;
     else if (a == "--functions" && i + 1 < argc) {
       std::stringstream ss(argv[++i]);
       std::string f;
@@ -296,6 +356,8 @@ int main(int argc, char** argv) {
   if (functions.empty())
     AFM::implicit_functions::for_each_function([&](const auto& f) { functions.push_back(f.name()); });
 
+  // the error-target rows use the largest rho: the error target decides the sizes
+  const double max_rho = 2.0 * std::acos(-1.0) / 3.0 * (1 - 1e-12);
   std::vector<Row> rows;
   // ------------------------------------------------------------------ the volume
   {
@@ -331,6 +393,16 @@ int main(int argc, char** argv) {
       // coarse CT data has many tiny high-curvature spots; see the user manual)
       rows.push_back(run_afm(model, volume, iso, true, std::max(rho, 1.0), eta, ref, diag, bound,
                              std::min(s[0], std::min(s[1], s[2]))));
+      const double afm_distance = rows.back().distance;
+      // the same with the absolute error target max_error = that bound (the facet_distance
+      // Mesh_3 gets first) and the largest rho, so that sizes follow the error, as Mesh_3's do
+      double target_distance = 0;
+      if (error_target && bound > 0) {
+        double unused = 0;
+        rows.push_back(run_afm(model, volume, iso, true, max_rho, eta, ref, diag, unused,
+                               std::min(s[0], std::min(s[1], s[2])), bound));
+        target_distance = rows.back().failed ? 0. : rows.back().distance;
+      }
       rows.push_back(run_mc(
           model, n, [&](std::size_t i, std::size_t j, std::size_t k) {
             return double(samples[i + n[0] * (j + n[1] * k)]);
@@ -344,7 +416,27 @@ int main(int argc, char** argv) {
         namespace P = CGAL::parameters;
         Domain domain = Domain::create_gray_image_mesh_domain(
             image, P::iso_value = float(iso), P::value_outside = 0.f);
-        run_mesh3(rows, model, domain, bound, ref, iso, diag, rows[rows.size() - 2].distance);
+        run_mesh3(rows, model, domain, bound, ref, iso, diag, afm_distance,
+                  "Mesh_3 (gray image, trilinear)");
+        // The gray-image domain meshes the trilinear interpolation, another surface than the
+        // Catmull-Rom reconstruction that (1) meshes and the distance is measured to (they
+        // differ by up to about 0.4% of the diagonal here), so the same function is also given
+        // to Mesh_3 as an implicit domain: {f > iso} inside the volume's box.
+        auto F = [&volume, iso, b](const Point& p) {
+          if (!(p.x() >= b.xmin() && p.x() <= b.xmax() && p.y() >= b.ymin() &&
+                p.y() <= b.ymax() && p.z() >= b.zmin() && p.z() <= b.zmax()))
+            return 1.0;
+          return iso - volume.value({{p.x(), p.y(), p.z()}});
+        };
+        const Point c(0.5 * (b.xmin() + b.xmax()), 0.5 * (b.ymin() + b.ymax()),
+                      0.5 * (b.zmin() + b.zmax()));
+        Domain cr_domain = Domain::create_implicit_mesh_domain(
+            F, K::Sphere_3(c, 0.25 * diag * diag), P::relative_error_bound = 1e-6);
+        run_mesh3(rows, model, cr_domain, bound, ref, iso, diag, afm_distance,
+                  "Mesh_3 (Catmull-Rom function)");
+        if (target_distance > 0)
+          run_mesh3_search(rows, model, cr_domain, bound, ref, iso, diag, target_distance,
+                           "Mesh_3 (Catmull-Rom function)", "error-target");
       }
     }
   }
@@ -365,6 +457,13 @@ int main(int argc, char** argv) {
     std::cerr << "benchmark_isosurface: " << name << "\n";
     double bound = 0;
     rows.push_back(run_afm(name, field, iso, inside, rho, eta, ref, diag, bound));
+    const double afm_distance = rows.back().distance;
+    double target_distance = 0;
+    if (error_target && bound > 0) {
+      double unused = 0;
+      rows.push_back(run_afm(name, field, iso, inside, max_rho, eta, ref, diag, unused, 0, bound));
+      target_distance = rows.back().failed ? 0. : rows.back().distance;
+    }
     const std::array<std::size_t, 3> n{{grid, grid, grid}};
     auto pos = [&](std::size_t i, std::size_t j, std::size_t k) {
       return std::array<double, 3>{{b.xmin() + (b.xmax() - b.xmin()) * double(i) / double(grid - 1),
@@ -395,7 +494,10 @@ int main(int argc, char** argv) {
       namespace P = CGAL::parameters;
       Domain domain = Domain::create_implicit_mesh_domain(
           F, K::Sphere_3(c, 0.25 * diag * diag), P::relative_error_bound = 1e-6);
-      run_mesh3(rows, name, domain, bound, ref, iso, diag, rows[rows.size() - 2].distance);
+      run_mesh3(rows, name, domain, bound, ref, iso, diag, afm_distance);
+      if (target_distance > 0)
+        run_mesh3_search(rows, name, domain, bound, ref, iso, diag, target_distance, "Mesh_3",
+                         "error-target");
     }
   }
   print(rows);

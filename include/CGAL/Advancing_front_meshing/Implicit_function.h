@@ -239,6 +239,213 @@ inline int hessian_index(int i, int j) {
   return idx[i][j];
 }
 
+// ----------------------------------------------------------------------------------------------
+// Truncated Taylor arithmetic (forward-mode automatic differentiation of order N in x, y, z at
+// once): a Taylor_jet holds the Taylor coefficients f_abc = d^(a+b+c) f / (dx^a dy^b dz^c) /
+// (a! b! c!) for a + b + c <= N, by degree, then (a, b, c) in decreasing lexicographic order
+// (for N = 3: 1; x, y, z; xx, xy, xz, yy, yz, zz; xxx, xxy, xxz, xyy, xyz, xzz, yyy, yyz, yzz,
+// zzz). The product is the truncated Cauchy product; 1/b and sqrt(b) are the truncated series
+// about the value of b. Over intervals every coefficient is computed by interval operations, so
+// each one encloses the range of its derivative (divided by a! b! c!) over the box the variables
+// range over, like nested first-order differentiation, which computes the same sums but keeps
+// every mixed derivative once per ordering of its indices: here the order-3 product takes 84
+// products of coefficients instead of 343 for three nested levels of 3 derivatives (5 times
+// faster on the built-in functions, see the documentation of Implicit_function).
+// ----------------------------------------------------------------------------------------------
+template <int N>
+struct Taylor_jet_layout {
+  static constexpr int size = (N + 1) * (N + 2) * (N + 3) / 6;
+  static constexpr int terms = N == 1 ? 7 : N == 2 ? 28 : 84; // pairs with degree sum <= N
+  std::array<std::array<int, 3>, size> exponent{};
+  std::array<std::array<unsigned char, 3>, terms> product{}; // (i, j, k): c_k += a_i b_j
+
+  constexpr Taylor_jet_layout() {
+    int n = 0;
+    for (int d = 0; d <= N; ++d)
+      for (int a = d; a >= 0; --a)
+        for (int b = d - a; b >= 0; --b) {
+          exponent[n][0] = a;
+          exponent[n][1] = b;
+          exponent[n][2] = d - a - b;
+          ++n;
+        }
+    int t = 0;
+    for (int i = 0; i < size; ++i)
+      for (int j = 0; j < size; ++j) {
+        const int e0 = exponent[i][0] + exponent[j][0], e1 = exponent[i][1] + exponent[j][1],
+                  e2 = exponent[i][2] + exponent[j][2];
+        if (e0 + e1 + e2 > N)
+          continue;
+        product[t][0] = static_cast<unsigned char>(i);
+        product[t][1] = static_cast<unsigned char>(j);
+        product[t][2] = static_cast<unsigned char>(index(e0, e1, e2));
+        ++t;
+      }
+  }
+  constexpr int index(int a, int b, int c) const {
+    for (int n = 0; n < size; ++n)
+      if (exponent[n][0] == a && exponent[n][1] == b && exponent[n][2] == c)
+        return n;
+    return -1;
+  }
+};
+
+template <class T, int N>
+class Taylor_jet {
+  static_assert(N >= 1 && N <= 3, "Taylor_jet: order 1 to 3");
+
+public:
+  static constexpr Taylor_jet_layout<N> layout{};
+  static constexpr int size = Taylor_jet_layout<N>::size;
+
+  Taylor_jet() : c_() {
+    for (T& x : c_)
+      x = T(0);
+  }
+  Taylor_jet(double v) : Taylor_jet() { c_[0] = T(v); }
+  Taylor_jet(int v) : Taylor_jet(double(v)) {}
+  template <class X, class = std::enable_if_t<std::is_same<X, T>::value &&
+                                              !std::is_arithmetic<X>::value>>
+  Taylor_jet(const X& v) : Taylor_jet() {
+    c_[0] = v;
+  }
+
+  // the variable number k (0: x, 1: y, 2: z) of value v
+  static Taylor_jet variable(const T& v, int k) {
+    Taylor_jet r;
+    r.c_[0] = v;
+    r.c_[1 + k] = T(1);
+    return r;
+  }
+
+  const T& value() const { return c_[0]; }
+  const T& coefficient(int n) const { return c_[n]; }
+  // the partial derivative d^(a+b+c) / dx^a dy^b dz^c (a + b + c <= N)
+  T derivative(int a, int b, int c) const {
+    static const double factorial[4] = {1, 1, 2, 6};
+    const double m = factorial[a] * factorial[b] * factorial[c];
+    const T& x = c_[layout.index(a, b, c)];
+    return m == 1 ? x : x * m;
+  }
+
+  friend Taylor_jet operator+(const Taylor_jet& x, const Taylor_jet& y) {
+    Taylor_jet r(x);
+    return r += y;
+  }
+  friend Taylor_jet operator-(const Taylor_jet& x, const Taylor_jet& y) {
+    Taylor_jet r(x);
+    return r -= y;
+  }
+  friend Taylor_jet operator*(const Taylor_jet& x, const Taylor_jet& y) {
+    Taylor_jet r;
+    for (const auto& t : layout.product)
+      r.c_[t[2]] += x.c_[t[0]] * y.c_[t[1]];
+    return r;
+  }
+  friend Taylor_jet operator/(const Taylor_jet& x, const Taylor_jet& y) { return x * inverse(y); }
+  friend Taylor_jet operator-(const Taylor_jet& x) {
+    Taylor_jet r;
+    for (int n = 0; n < size; ++n)
+      r.c_[n] = -x.c_[n];
+    return r;
+  }
+  friend Taylor_jet operator+(const Taylor_jet& x) { return x; }
+
+  friend Taylor_jet operator+(const Taylor_jet& x, double c) {
+    Taylor_jet r(x);
+    r.c_[0] += c;
+    return r;
+  }
+  friend Taylor_jet operator+(double c, const Taylor_jet& x) { return x + c; }
+  friend Taylor_jet operator-(const Taylor_jet& x, double c) {
+    Taylor_jet r(x);
+    r.c_[0] -= c;
+    return r;
+  }
+  friend Taylor_jet operator-(double c, const Taylor_jet& x) {
+    Taylor_jet r = -x;
+    r.c_[0] += c;
+    return r;
+  }
+  friend Taylor_jet operator*(const Taylor_jet& x, double c) {
+    Taylor_jet r;
+    for (int n = 0; n < size; ++n)
+      r.c_[n] = x.c_[n] * c;
+    return r;
+  }
+  friend Taylor_jet operator*(double c, const Taylor_jet& x) { return x * c; }
+  friend Taylor_jet operator/(const Taylor_jet& x, double c) {
+    Taylor_jet r;
+    for (int n = 0; n < size; ++n)
+      r.c_[n] = x.c_[n] / c;
+    return r;
+  }
+  friend Taylor_jet operator/(double c, const Taylor_jet& x) { return inverse(x) * c; }
+
+  Taylor_jet& operator+=(const Taylor_jet& y) {
+    for (int n = 0; n < size; ++n)
+      c_[n] += y.c_[n];
+    return *this;
+  }
+  Taylor_jet& operator-=(const Taylor_jet& y) {
+    for (int n = 0; n < size; ++n)
+      c_[n] -= y.c_[n];
+    return *this;
+  }
+  Taylor_jet& operator*=(const Taylor_jet& y) { return *this = *this * y; }
+  Taylor_jet& operator/=(const Taylor_jet& y) { return *this = *this / y; }
+
+  // sqrt(b) = sqrt(b0) (1 + w/2 - w^2/8 + w^3/16 - ...), w = (b - b0) / b0
+  friend Taylor_jet sqrt(const Taylor_jet& x) {
+    using std::sqrt;
+    const T s0 = sqrt(x.c_[0]);
+    static const double series[4] = {1, 0.5, -0.125, 0.0625};
+    return composed(x, series).scaled(s0);
+  }
+
+  // Comparisons compare the values (`bool`, or `CGAL::Uncertain<bool>` over intervals).
+  friend auto operator<(const Taylor_jet& x, const Taylor_jet& y) { return x.value() < y.value(); }
+  friend auto operator>(const Taylor_jet& x, const Taylor_jet& y) { return x.value() > y.value(); }
+  friend auto operator<=(const Taylor_jet& x, const Taylor_jet& y) {
+    return x.value() <= y.value();
+  }
+  friend auto operator>=(const Taylor_jet& x, const Taylor_jet& y) {
+    return x.value() >= y.value();
+  }
+  friend auto operator==(const Taylor_jet& x, const Taylor_jet& y) {
+    return x.value() == y.value();
+  }
+  friend auto operator!=(const Taylor_jet& x, const Taylor_jet& y) {
+    return x.value() != y.value();
+  }
+
+private:
+  Taylor_jet scaled(const T& c) const {
+    Taylor_jet r;
+    for (int n = 0; n < size; ++n)
+      r.c_[n] = c_[n] * c;
+    return r;
+  }
+  // sum_k series[k] w^k (k <= N) with w = (x - x0) / x0, by Horner's rule
+  static Taylor_jet composed(const Taylor_jet& x, const double* series) {
+    const T inv0 = T(1) / x.c_[0];
+    Taylor_jet w;
+    for (int n = 1; n < size; ++n)
+      w.c_[n] = x.c_[n] * inv0;
+    Taylor_jet r(series[N]);
+    for (int k = N - 1; k >= 0; --k)
+      r = r * w + series[k];
+    return r;
+  }
+  // 1/b = (1/b0) (1 - w + w^2 - w^3 + ...)
+  static Taylor_jet inverse(const Taylor_jet& x) {
+    static const double series[4] = {1, -1, 1, -1};
+    return composed(x, series).scaled(T(1) / x.c_[0]);
+  }
+
+  std::array<T, size> c_;
+};
+
 } // namespace internal
 
 /*!
@@ -253,7 +460,8 @@ interval enclosures of all three over boxes.
   template <class T> T operator()(const T& x, const T& y, const T& z) const;
   \endcode
   that is called with `T` = `double`, `CGAL::Interval_nt_advanced` and internal automatic-
-  differentiation types nesting three levels of `Eigen::AutoDiffScalar`. Its body may use
+  differentiation types (first order: `Eigen::AutoDiffScalar`; second and third order:
+  truncated Taylor arithmetic in x, y, z, over `double` or intervals). Its body may use
   `+`, `-`, `*`, `/` between `T` values and with `int` or `double` constants, unary minus,
   compound assignments, and `sqrt` through argument-dependent lookup
   (`using std::sqrt; sqrt(t)`). Other functions (`exp`, `sin`, `pow`, ...) are not available for
@@ -268,8 +476,13 @@ interval enclosures of all three over boxes.
   (detected at compile time) for every `T` they accept; if `hessian` accepts the first-level
   differentiation type, the third derivatives come from differentiating it once.
 
-<b>Derivatives.</b> `evaluate()` differentiates the functor twice with nested
-`Eigen::AutoDiffScalar` (forward mode, exact up to rounding: no finite differences).
+<b>Derivatives.</b> `evaluate()` differentiates the functor twice by truncated Taylor
+arithmetic (forward-mode automatic differentiation of all the second-order Taylor coefficients at
+once; exact up to rounding: no finite differences). Two or three nested levels of
+`Eigen::AutoDiffScalar` compute the same derivatives, but every mixed derivative once per
+order of its indices: on the built-in functions the third-order interval evaluation is 5 times
+faster this way (3.5 instead of 18 microseconds for the genus-2 function; over intervals the
+enclosures are those of the same sums, up to rounding).
 
 <b>Enclosures.</b> `bound()` evaluates the functor over the box with intervals, differentiated
 three times, which gives natural enclosures of \f$ f \f$, \f$ \nabla f \f$, \f$ H \f$ and of the
@@ -306,11 +519,10 @@ public:
   /// @}
 
 private:
-  typedef internal::Autodiff_number<double> D1;
-  typedef internal::Autodiff_number<D1> D2;
+  typedef internal::Taylor_jet<double, 2> D2;
   typedef internal::Autodiff_number<Interval> I1;
-  typedef internal::Autodiff_number<I1> I2;
-  typedef internal::Autodiff_number<I2> I3;
+  typedef internal::Taylor_jet<Interval, 2> I2;
+  typedef internal::Taylor_jet<Interval, 3> I3;
 
 public:
   /// \name Creation
@@ -372,12 +584,12 @@ public:
         hessian[i] = double(h[i]);
     } else {
       const D2 r = f_(D2::variable(p[0], 0), D2::variable(p[1], 1), D2::variable(p[2], 2));
-      value = r.value().value();
-      for (int i = 0; i < 3; ++i) {
-        gradient[i] = r.derivative(i).value();
-        for (int j = i; j < 3; ++j)
-          hessian[internal::hessian_index(i, j)] = r.derivative(i).derivative(j);
-      }
+      value = r.value();
+      for (int i = 0; i < 3; ++i)
+        gradient[i] = r.coefficient(1 + i);
+      // coefficients 4..9: xx, xy, xz, yy, yz, zz, the Hessian order; diagonal ones are halved
+      for (int i = 0; i < 6; ++i)
+        hessian[i] = (i == 0 || i == 3 || i == 5 ? 2 : 1) * r.coefficient(4 + i);
       if constexpr (user_g) {
         const auto g = f_.gradient(p[0], p[1], p[2]);
         for (int i = 0; i < 3; ++i)
@@ -583,14 +795,21 @@ private:
         G[i] = internal::sanitize(r.derivative(i));
     } else {
       const I3 r = f_(I3::variable(X[0], 0), I3::variable(X[1], 1), I3::variable(X[2], 2));
-      F = internal::sanitize(r.value().value().value());
+      F = internal::sanitize(r.value());
       for (int i = 0; i < 3; ++i) {
-        G[i] = internal::sanitize(r.derivative(i).value().value());
+        int e[3] = {0, 0, 0};
+        ++e[i];
+        G[i] = internal::sanitize(r.derivative(e[0], e[1], e[2]));
         for (int j = i; j < 3; ++j) {
           const int ij = internal::hessian_index(i, j);
-          H[ij] = internal::sanitize(r.derivative(i).derivative(j).value());
-          for (int k = 0; k < 3; ++k)
-            T[ij][k] = internal::sanitize(r.derivative(i).derivative(j).derivative(k));
+          ++e[j];
+          H[ij] = internal::sanitize(r.derivative(e[0], e[1], e[2]));
+          for (int k = 0; k < 3; ++k) {
+            ++e[k];
+            T[ij][k] = internal::sanitize(r.derivative(e[0], e[1], e[2]));
+            --e[k];
+          }
+          --e[j];
         }
       }
     }
@@ -601,11 +820,16 @@ private:
   void second_order(const Box& X, Interval& F, std::array<Interval, 3>& G,
                     std::array<Interval, 6>& H) const {
     const I2 r = f_(I2::variable(X[0], 0), I2::variable(X[1], 1), I2::variable(X[2], 2));
-    F = internal::sanitize(r.value().value());
+    F = internal::sanitize(r.value());
     for (int i = 0; i < 3; ++i) {
-      G[i] = internal::sanitize(r.derivative(i).value());
-      for (int j = i; j < 3; ++j)
-        H[internal::hessian_index(i, j)] = internal::sanitize(r.derivative(i).derivative(j));
+      int e[3] = {0, 0, 0};
+      ++e[i];
+      G[i] = internal::sanitize(r.derivative(e[0], e[1], e[2]));
+      for (int j = i; j < 3; ++j) {
+        ++e[j];
+        H[internal::hessian_index(i, j)] = internal::sanitize(r.derivative(e[0], e[1], e[2]));
+        --e[j];
+      }
     }
     user_derivatives(X, G, H);
   }

@@ -68,9 +68,10 @@ inline double geometry_tensor_radius(const Iso_point& g, const std::array<double
 }
 
 // Brent's method on [a, b] with h(a) h(b) <= 0: inverse quadratic interpolation and secant steps,
-// safeguarded by bisection; converges to the precision of double.
+// safeguarded by bisection; converges to the precision of double, or stops at the first estimate
+// with |h| <= ftol.
 template <class Function>
-double brent_root(Function&& h, double a, double b, double fa, double fb) {
+double brent_root(Function&& h, double a, double b, double fa, double fb, double ftol = 0) {
   if (fa == 0)
     return a;
   if (fb == 0)
@@ -92,7 +93,7 @@ double brent_root(Function&& h, double a, double b, double fa, double fb) {
     }
     const double tol = 2 * std::numeric_limits<double>::epsilon() * std::abs(b) + 1e-300;
     const double m = 0.5 * (c - b);
-    if (std::abs(m) <= tol || fb == 0)
+    if (std::abs(m) <= tol || std::abs(fb) <= ftol)
       return b;
     if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
       double p, q;
@@ -231,21 +232,29 @@ public:
   \param max_depth the maximum subdivision depth of the octree in each root cell (and of the
          boundary quadtrees), in [0, 30]; leaves at that depth that could not be certified are
          counted in `sampling_statistics().uncertified`
+  \param max_error the absolute error target of the guidance field the samples are meant for
+         (`Guidance_field::set_max_error()`, >= 0, 0: none): a leaf is certified against the
+         smaller ideal size that field then gives
 
   \throws Meshing_error with `Error_code::INVALID_PARAMETER` if a parameter is out of range
-          or not finite (`isovalue`, `rho` in (0, 2pi/3], the sizes, the depth);
+          or not finite (`isovalue`, `rho` in (0, 2pi/3], the sizes, the depth, `max_error`);
           with `Error_code::INVALID_INPUT` if the field's domain or root cells are invalid,
           or if there is no surface at `isovalue` (outside the range of the field on the
           domain, or no part of the level set found).
   */
   Isosurface_surface(const Field& field, double isovalue, bool positive_inside, double rho,
-                     double min_size, double max_size, int max_depth)
+                     double min_size, double max_size, int max_depth, double max_error = 0)
       : field_(&field), a_(isovalue), s_(positive_inside ? -1.0 : 1.0),
         positive_inside_(positive_inside) {
     validate(rho, min_size, max_size, max_depth);
+    if (!(max_error >= 0 && max_error < std::numeric_limits<double>::infinity())) {
+      std::ostringstream s;
+      s << "max_error must be finite and >= 0, got " << max_error;
+      throw Meshing_error(Error_code::INVALID_PARAMETER, s.str());
+    }
     check_range();
     auto t0 = std::chrono::steady_clock::now();
-    sample(rho, min_size, max_size, max_depth);
+    sample(rho, min_size, max_size, max_depth, max_error);
     time_sampling_ = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     extract_boundaries(max_depth);
@@ -348,8 +357,11 @@ public:
   from the tentative point `t` (\f$ \theta = 0 \f$). The sign of \f$ f(r(\theta)) - a \f$ is
   sampled outwards in both directions up to a quarter turn, with steps of at most
   \f$ \pi/32 \f$ and at most a fifth of the local feature size \f$ 1/\kappa \f$ at `t` along the
-  ring, stopping where the ring leaves the domain. Each sign change is refined to full
-  precision with Brent's method; the root nearest to `t` whose normal has a positive dot product
+  ring, stopping where the ring leaves the domain; the first direction is that of the Newton
+  step at `t`, whose first sample lies just beyond the predicted root, and the other direction
+  is sampled only up to the angle of a root found in the first one. Each sign change is refined
+  with Brent's method (until \f$ |f - a| \le 10^{-15} \f$ times the domain diagonal times
+  \f$ |\nabla f(t)| \f$); the root nearest to `t` whose normal has a positive dot product
   with `n_hint` is returned. Returns `false` if there is none (the triangulator then calls
   `project()`).
   */
@@ -509,10 +521,10 @@ private:
     return CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
   }
 
-  void sample(double rho, double min_size, double max_size, int max_depth) {
+  void sample(double rho, double min_size, double max_size, int max_depth, double max_error) {
     std::vector<Leaf> leaves;
     sampling_ = internal::certified_octree(
-        *field_, a_, rho, min_size, max_size, max_depth, [&leaves](const auto& leaf) {
+        *field_, a_, rho, min_size, max_size, max_depth, max_error, [&leaves](const auto& leaf) {
           Leaf l;
           l.box = leaf.box;
           for (int d = 0; d < 3; ++d)
@@ -782,6 +794,12 @@ private:
     return gn > 0 && std::isfinite(r) && std::abs(r) <= 1e-10 * diag_ * gn;
   }
 
+  // The scan starts in the direction of the Newton step of h(theta) = f(r(theta)) - a at the
+  // tentative point (h'(0) from the gradient there), with a first step just beyond the predicted
+  // root, so that the usual case (t close to the surface) brackets the nearest root with one
+  // evaluation; the other direction is then only scanned up to that root's angle (its end
+  // included), since a farther root is never taken. Otherwise the steps are those described in
+  // project_on_ring().
   bool ring_root(const P3& p1, const P3& p2, double d1, double d2, const P3& t, const P3& nh, P3& x,
                  P3& g) const {
     const P3 ax = {{p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]}};
@@ -815,37 +833,55 @@ private:
     // step: at most pi/32, and a fifth of the local feature size at the tentative point
     const double pi = 3.14159265358979323846;
     double dth = pi / 32;
+    const P3 x0 = ring(0);
+    double f0;
+    P3 g0;
+    std::array<double, 6> H0;
+    evaluate(x0, f0, g0, H0);
     {
-      double f;
-      P3 gt;
-      std::array<double, 6> H;
-      evaluate(ring(0), f, gt, H);
-      const double k = internal::geometry_tensor_radius(gt, H);
+      const double k = internal::geometry_tensor_radius(g0, H0);
       if (std::isfinite(k) && k > 0)
         dth = (std::min)(dth, 0.2 / (k * R));
       dth = (std::max)(dth, (pi / 2) / 512);
     }
-    const double h0 = h(0);
+    const double h0 = f0 - a_;
     if (!std::isfinite(h0))
       return false;
-    if (h0 == 0 && in_domain(ring(0), slack)) {
-      double f;
-      std::array<double, 6> H;
-      x = ring(0);
-      evaluate(x, f, g, H);
+    if (h0 == 0 && in_domain(x0, slack)) {
+      x = x0;
+      g = g0;
       if (internal::iso_dot(unit_normal(g), nh) > 0)
         return true;
     }
-    // scan both directions, alternately
+    // The Newton step on h at 0: h'(0) = R grad f . e2
+    int first_dir = 1;
+    double first_step = dth;
+    {
+      const double hp = R * internal::iso_dot(g0, e2);
+      const double tn = hp != 0 ? -h0 / hp : 0.;
+      if (std::isfinite(tn) && tn != 0) {
+        first_dir = tn > 0 ? 1 : -1;
+        first_step = (std::min)(dth, 1.25 * std::abs(tn) + 1e-9 * dth);
+      }
+    }
+    // Brent stops once |h| is far below what the distance tolerances of the surface need
+    const double ftol = 1e-15 * diag_ * internal::iso_norm(g0);
     double best = std::numeric_limits<double>::infinity();
     P3 best_x{}, best_g{};
-    for (int dir : {1, -1}) {
+    for (int dir : {first_dir, -first_dir}) {
       double prev_th = 0, prev_h = h0;
-      for (int k = 1;; ++k) {
-        double th = (std::min)(k * dth, pi / 2);
-        if (th >= best)
-          break; // the other direction has a nearer root
-        bool outside = !in_domain(ring(dir * th), slack);
+      // the angles k dth (k = 1, 2, ...), preceded by first_step in the first direction
+      const bool shifted = dir == first_dir && first_step < dth;
+      for (int k = shifted ? 0 : 1;; ++k) {
+        double th = k == 0 ? first_step : k * dth;
+        th = (std::min)(th, pi / 2);
+        if (th >= best) {
+          if (prev_th >= best)
+            break; // the other direction has a nearer root
+          th = best; // the last angle that may hold a nearer root
+        }
+        P3 y = ring(dir * th);
+        bool outside = !in_domain(y, slack);
         if (outside) {
           // the last angle inside the domain, by bisection
           double lo = prev_th, hi = th;
@@ -856,28 +892,29 @@ private:
           th = lo;
           if (!(th > prev_th))
             break;
+          y = ring(dir * th);
         }
-        const double hk = h(dir * th);
+        const double hk = value(y);
         if (!std::isfinite(hk))
           break;
         if ((prev_h <= 0) != (hk <= 0) || hk == 0) {
-          const double root =
-              internal::brent_root([&](double s) { return h(dir * s); }, prev_th, th, prev_h, hk);
-          const P3 y = ring(dir * root);
+          const double root = internal::brent_root([&](double s) { return h(dir * s); }, prev_th,
+                                                   th, prev_h, hk, ftol);
+          const P3 z = ring(dir * root);
           double f;
-          P3 gy;
+          P3 gz;
           std::array<double, 6> H;
-          evaluate(y, f, gy, H);
-          if (internal::iso_dot(unit_normal(gy), nh) > 0 && in_domain(y, slack)) {
+          evaluate(z, f, gz, H);
+          if (internal::iso_dot(unit_normal(gz), nh) > 0 && in_domain(z, slack)) {
             if (root < best) {
               best = root;
-              best_x = y;
-              best_g = gy;
+              best_x = z;
+              best_g = gz;
             }
             break;
           }
         }
-        if (outside || th >= pi / 2)
+        if (outside || th >= pi / 2 || th >= best)
           break;
         prev_th = th;
         prev_h = hk;

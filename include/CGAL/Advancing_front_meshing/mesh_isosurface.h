@@ -57,7 +57,10 @@ Isosurface_surface<Field> make_isosurface_surface(const Field& f, double isovalu
                                        std::numeric_limits<double>::infinity());
   const bool inside = choose_parameter(get_parameter(np, internal_np::positive_inside_v), false);
   const int depth = choose_parameter(get_parameter(np, internal_np::subdivision_depth_v), 10);
-  return Isosurface_surface<Field>(f, isovalue, inside, rho, lmin, lmax, depth);
+  // the error target of the guidance field (mesh_surface() sets it): the leaves are certified
+  // against the ideal sizes it gives
+  const double max_error = choose_parameter(get_parameter(np, internal_np::max_error_v), 0.);
+  return Isosurface_surface<Field>(f, isovalue, inside, rho, lmin, lmax, depth, max_error);
 }
 
 template <class Field>

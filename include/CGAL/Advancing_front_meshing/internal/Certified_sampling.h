@@ -144,9 +144,11 @@ class Certified_octree_builder {
 public:
   typedef Interval_nt_advanced Interval;
 
+  // max_error: the absolute error target of Guidance_field::set_max_error() (0: none)
   Certified_octree_builder(const Field& f, double isovalue, double rho, double min_size,
-                           double max_size, int max_depth)
-      : f_(f), a_(isovalue), min_size_(min_size), max_size_(max_size), max_depth_(max_depth),
+                           double max_size, int max_depth, double max_error = 0)
+      : f_(f), a_(isovalue), min_size_(min_size), max_size_(max_size), max_error_(max_error),
+        max_depth_(max_depth),
         size_factor_(2. * std::sin(rho / 2.)), // as Guidance_field computes it (nearest mode)
         bounds_(root_cell_boundaries(f.domain(), f.root_cells())) {}
 
@@ -245,13 +247,25 @@ private:
     return sqrt_up(s) + 4 * std::numeric_limits<double>::epsilon() * m;
   }
 
-  // a lower bound of l(K) = clamp(2 sin(rho/2) / K) (round-upward mode)
+  // a lower bound of l(K) = clamp(2 sin(rho/2) / K), or with an error target delta of
+  // clamp(min(2 sin(rho/2) / K, sqrt(3 delta (2 - min(1, delta K)) / K))), the ideal size the
+  // guidance field gives a sample of curvature K (round-upward mode; both terms decrease with K)
   double lower_ideal_size(double K) const {
     if (K == 0)
       return max_size_;
     if (!(K < std::numeric_limits<double>::infinity()))
       return min_size_;
-    const double q = (Interval(size_factor_) / Interval(K)).inf();
+    double q = (Interval(size_factor_) / Interval(K)).inf();
+    if (max_error_ > 0) {
+      const Interval d(max_error_), k(K);
+      const double dk = (std::min)(1., (d * k).sup());
+      const double r = (3 * d * (2 - Interval(dk)) / k).inf();
+      // the field computes the same expression rounded to nearest: a few ulps of margin
+      const double l = r > 0 ? CGAL::sqrt(Interval(r)).inf() *
+                                   (1 - 8 * std::numeric_limits<double>::epsilon())
+                             : 0.;
+      q = (std::min)(q, l);
+    }
     return (std::max)(min_size_, (std::min)(q, max_size_));
   }
 
@@ -303,7 +317,7 @@ private:
   }
 
   const Field& f_;
-  double a_, min_size_, max_size_;
+  double a_, min_size_, max_size_, max_error_;
   int max_depth_;
   double size_factor_;
   std::array<std::vector<double>, 3> bounds_;
@@ -317,7 +331,10 @@ recursively; a node
  - is dropped (no leaf) when the certified enclosure of f excludes the isovalue,
  - is a certified leaf when its half-diagonal d <= max(min_size, min(2 sin(rho/2)/K, max_size)),
    K = r(H)_upper / |grad f|_lower (eq. 4.18, 4.27, tightened by the projected bound of
-   max_curvature_upper_bound()),
+   max_curvature_upper_bound()); with an error target max_error = delta > 0 (the
+   Guidance_field::set_max_error() of the field the samples go to), 2 sin(rho/2)/K is replaced
+   by its minimum with sqrt(3 delta (2 - min(1, delta K)) / K), the ideal size that field gives,
+   so that the proof at the top of this file holds unchanged,
  - is an uncertified leaf at depth `max_depth` (root cells have depth 0): `kappa` is then an
    estimate, the larger of twice the largest curvature at the points of the level set reached by
    Newton steps from its centre and corners and of 2 sin(rho/2)/d (the curvature whose ideal
@@ -336,7 +353,7 @@ isovalue.
 template <class Field, class LeafFn>
 Certified_sampling_statistics certified_octree(const Field& f, double isovalue, double rho,
                                                double min_size, double max_size, int max_depth,
-                                               LeafFn&& leaf) {
+                                               double max_error, LeafFn&& leaf) {
   if (!(rho > 0 && rho <= 2. * std::acos(-1.) / 3.))
     throw Meshing_error(Error_code::INVALID_PARAMETER,
                         "certified_octree: rho must be in (0, 2 pi/3], got " + std::to_string(rho));
@@ -350,11 +367,15 @@ Certified_sampling_statistics certified_octree(const Field& f, double isovalue, 
   if (!std::isfinite(isovalue))
     throw Meshing_error(Error_code::INVALID_PARAMETER,
                         "certified_octree: the isovalue must be finite");
+  if (!(max_error >= 0 && max_error < std::numeric_limits<double>::infinity()))
+    throw Meshing_error(Error_code::INVALID_PARAMETER,
+                        "certified_octree: max_error must be finite and >= 0");
   const std::array<std::size_t, 3> n = f.root_cells();
   if (n[0] < 1 || n[1] < 1 || n[2] < 1)
     throw Meshing_error(Error_code::INVALID_INPUT, "certified_octree: no root cell");
 
-  const Certified_octree_builder<Field> builder(f, isovalue, rho, min_size, max_size, max_depth);
+  const Certified_octree_builder<Field> builder(f, isovalue, rho, min_size, max_size, max_depth,
+                                                max_error);
   const std::size_t total = n[0] * n[1] * n[2];
   // Blocks of root cells are the parallel tasks. Their size depends on the number of root cells
   // only (small blocks balance the load: few root cells meet the surface), so the order of the
@@ -400,6 +421,15 @@ Certified_sampling_statistics certified_octree(const Field& f, double isovalue, 
     }
   }
   return st;
+}
+
+/// certified_octree() without an error target (max_error 0)
+template <class Field, class LeafFn>
+Certified_sampling_statistics certified_octree(const Field& f, double isovalue, double rho,
+                                               double min_size, double max_size, int max_depth,
+                                               LeafFn&& leaf) {
+  return certified_octree(f, isovalue, rho, min_size, max_size, max_depth, 0.,
+                          std::forward<LeafFn>(leaf));
 }
 
 } // namespace internal
