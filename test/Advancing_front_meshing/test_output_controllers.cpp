@@ -819,6 +819,102 @@ void test_relocation(const std::string& name, const Stream& s, bool expect_moves
             << before * 180 / CGAL_PI << " -> " << after * 180 / CGAL_PI << " deg\n";
 }
 
+// The merge of the apexes of a cap pair (set_vertex_removal(), Edge_flip_band::merge_apexes()):
+// a vertex V of an equilateral lattice (edge 1) is split into C = V + (0, e) and D = V - (0, e),
+// joined by the caps (C, A, B) and (D, B, A) over the long edge AB of its left and right
+// neighbors (smallest angle atan(e) = 2.9 degrees). The flips of AB only make needles, so the
+// repair is to merge C and D into one vertex at the projection of their midpoint: V again, and
+// the lattice is restored exactly (two triangles and one vertex less, smallest angle 60
+// degrees). Projection: onto the plane z = 0. The order of the stream (rows, the lattice
+// triangles first) makes the band process C or D before A and B.
+void test_apex_merge(double e, unsigned delay) {
+  current_case = "apex merge, e = " + std::to_string(e) + ", delay " + std::to_string(delay);
+  const int ni = 9, nj = 7, vi = 4, vj = 3;
+  const double h = std::sqrt(3.) / 2;
+  std::vector<Point> pts;
+  auto id = [&](int i, int j) { return std::size_t(j * ni + i); };
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i)
+      pts.push_back(Point(i + 0.5 * (j % 2), j * h, 0));
+  std::vector<Tri> lattice;
+  for (int j = 0; j + 1 < nj; ++j)
+    for (int i = 0; i + 1 < ni; ++i) {
+      if (j % 2 == 0) {
+        lattice.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        lattice.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        lattice.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        lattice.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      }
+    }
+  const std::size_t V = id(vi, vj), A = id(vi - 1, vj), B = id(vi + 1, vj);
+  const std::size_t C = V, D = pts.size(); // C takes V's index
+  const Point pv = pts[V];
+  pts[C] = Point(pv.x(), pv.y() + e, 0);
+  pts.push_back(Point(pv.x(), pv.y() - e, 0));
+  std::vector<Tri> tris, around;
+  for (Tri t : lattice) {
+    if (t[0] != V && t[1] != V && t[2] != V) {
+      tris.push_back(t);
+      continue;
+    }
+    const double cy = (pts[t[0]].y() + pts[t[1]].y() + pts[t[2]].y()) / 3;
+    for (std::size_t& x : t)
+      if (x == V && cy < pv.y())
+        x = D;
+    around.push_back(t);
+  }
+  tris.insert(tris.end(), around.begin(), around.end());
+  tris.push_back({C, A, B});
+  tris.push_back({D, B, A});
+  // the vertex normals at C and D disagree with the plane (as across a thin fold): no flip or
+  // relocation may create a triangle at C or D, the merge must rely on the surface normal
+  std::vector<Vector> nrm(pts.size(), Vector(0, 0, 1));
+  nrm[C] = Vector(0, 0.6, -0.8);
+  nrm[D] = Vector(0, -0.6, -0.8);
+  const Stream s = make_stream(pts, nrm, tris, delay, 11, 1);
+  Contract_checker checker;
+  typedef AFM::Edge_flip_band<Contract_checker, K> Band;
+  Band band(checker, Band::Projection([](const std::array<double, 3>& p, std::array<double, 3>& q,
+                                         std::array<double, 3>& n) {
+              q = {p[0], p[1], 0.};
+              n = {0., 0., 1.};
+              return true;
+            }));
+  band.set_vertex_removal(true);
+  drive(s, band);
+  for (const std::string& err : checker.errors) {
+    CHECK(false, "downstream contract: " << err);
+    break;
+  }
+  CHECK(checker.finished && band.band_size() == 0, "not finished or band not empty");
+  CHECK(band.number_of_merges() == 1, band.number_of_merges() << " merges");
+  CHECK(checker.points.size() == s.points.size() - 1,
+        checker.points.size() << " vertices passed on, " << s.points.size() - 1 << " expected");
+  CHECK(checker.triangles.size() == s.triangles.size() - 2,
+        checker.triangles.size() << " triangles passed on, " << s.triangles.size() - 2
+                                 << " expected");
+  // the lattice again: every triangle counterclockwise, the vertex V back (to rounding)
+  std::size_t cw = 0;
+  for (const Tri& t : checker.triangles) {
+    const Vector n = CGAL::cross_product(checker.points[t[1]] - checker.points[t[0]],
+                                         checker.points[t[2]] - checker.points[t[0]]);
+    cw += n.z() > 0 ? 0 : 1;
+  }
+  CHECK(cw == 0, cw << " triangles clockwise");
+  double dv = 1e9;
+  for (const Point& p : checker.points)
+    dv = std::min(dv, std::sqrt(CGAL::squared_distance(p, pv)));
+  CHECK(dv < 1e-12, "no vertex at V (closest at " << dv << ")");
+  const double before = soup_min_angle(s.points, s.triangles) * 180 / CGAL_PI;
+  const double after = soup_min_angle(checker.points, checker.triangles) * 180 / CGAL_PI;
+  CHECK(after > 60 - 1e-6, "min angle " << before << " -> " << after << " deg, 60 expected");
+  std::cout << "  " << current_case << ": " << band.number_of_merges() << " merge, "
+            << band.number_of_flips() << " flips, " << band.number_of_relocations()
+            << " relocations, " << band.number_of_collapses() << " collapses, min angle " << before
+            << " -> " << after << " deg\n";
+}
+
 void test_non_manifold() {
   current_case = "non-manifold";
   // a bowtie: two triangles sharing only a vertex
@@ -1028,6 +1124,8 @@ int main(int argc, char** argv) {
   test_band_memory();
   test_relocation("icosphere", icosphere(3, 0, 0, 7), false);
   test_relocation("icosphere jittered, bad flips", icosphere(3, 200, 4, 9), true);
+  test_apex_merge(0.05, 0);
+  test_apex_merge(0.2, 0);
   if (argc > 1) { // the directory of CGAL's meshes (data/meshes)
     const std::string dir = argv[1];
     for (const char* name :

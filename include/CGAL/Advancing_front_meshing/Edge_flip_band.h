@@ -6,6 +6,7 @@
 #define CGAL_ADVANCING_FRONT_MESHING_EDGE_FLIP_BAND_H
 
 #include <CGAL/Advancing_front_meshing/Meshing_error.h>
+#include <CGAL/Advancing_front_meshing/predicates.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/number_type_config.h>
@@ -243,6 +244,8 @@ public:
   std::size_t number_of_removals() const { return number_of_removals_; }
   /// number of edges collapsed so far (a vertex merged into a neighbor)
   std::size_t number_of_collapses() const { return number_of_collapses_; }
+  /// number of cap pairs removed so far by merging their two apexes (see `set_vertex_removal()`)
+  std::size_t number_of_merges() const { return number_of_merges_; }
   /// number of triangles held in the band now
   std::size_t band_size() const { return band_size_; }
   /// largest number of triangles held in the band at once
@@ -364,14 +367,29 @@ private:
 
   // --- the band -------------------------------------------------------------------------------
   void process(Index s) {
-    if (vertices_[s].processed)
+    // a vertex merged away by merge_apexes() while waiting in the ready list is not finalized
+    if (vertices_[s].processed || !vertices_[s].finalized)
       return;
     created_.clear();
     vertices_[s].processed = true;
     flip_from(s);
     if (relocate_ && relocate(s))
       flip_from(s);
-    if (remove_or_collapse(s)) {
+    // a cap pair is merged first (the collapse onto an existing neighbor would leave the other
+    // cap of the pair), then a poor umbrella is removed or collapsed
+    int merged = merge_apexes(s);
+    if (merged == 0 && remove_or_collapse(s))
+      merged = 2;
+    if (merged == 1) { // s stays (maybe moved): improve around the changed triangles
+      ++stamp_;
+      work_.clear();
+      for (std::size_t k = 0; k < created_.size(); ++k)
+        for (Index u : triangles_[created_[k]].v)
+          enqueue(u);
+      for (std::size_t k = 0; k < work_.size() && k < 64; ++k)
+        flip_around(work_[k]);
+    }
+    if (merged == 2) {
       // s is gone: improve around the vertices of the changed triangles, then emit them
       ++stamp_;
       work_.clear();
@@ -564,6 +582,10 @@ private:
       return false;
     if (contains(vertices_[a].nbrs, b))
       return false; // the new edge exists already
+    // after merge_apexes() a processed vertex may have neighbors that are not finalized: the
+    // fronts could still create an edge between them, so a flip never does
+    if (!vertices_[x].finalized || !vertices_[a].finalized || !vertices_[b].finalized)
+      return false;
     // normal consistency: the new triangles (w, b, a) and (b, x, a)
     const Vec o1 = normal(pw, px, pa), o2 = normal(px, pw, pb);
     const Vec m1 = normal(pw, pb, pa), m2 = normal(pb, px, pa);
@@ -607,14 +629,23 @@ private:
   // farthest centroid of the triangles `old` it replaces (so the fidelity does not suffer).
   // Only with a projection.
   template <class Range>
-  bool surface_agrees(const Vec& m, Index a, Index b, Index c, const Range& old) const {
-    double d_old;
-    return project_ && max_surface_distance(old, d_old) && surface_agrees(m, a, b, c, d_old);
+  bool surface_agrees(const Vec& m, Index a, Index b, Index c, const Range& old,
+                      bool no_worse = false) const {
+    double d_old, cos_old = 1;
+    return project_ && max_surface_distance(old, d_old, &cos_old) &&
+           surface_agrees(m, a, b, c, d_old,
+                          no_worse ? (std::min)(cos_max_normal_angle_, cos_old)
+                                   : cos_max_normal_angle_);
   }
   // the same with the largest distance of the old centroids to the surface, `d_old`; the new
   // centroid may be farther by `fidelity_slack` times the new triangle's longest edge (a flip
   // across a fold, or a larger triangle on a curved surface, has a larger chordal error)
   bool surface_agrees(const Vec& m, Index a, Index b, Index c, double d_old) const {
+    return surface_agrees(m, a, b, c, d_old, cos_max_normal_angle_);
+  }
+  // the same, with the normal deviation allowed given by its cosine `cos_min`
+  bool surface_agrees(const Vec& m, Index a, Index b, Index c, double d_old,
+                      double cos_min) const {
     if (!project_ || !(dot(m, m) > 0))
       return false;
     const Vec &pa = vertices_[a].p, &pb = vertices_[b].p, &pc = vertices_[c].p;
@@ -626,17 +657,23 @@ private:
       return false;
     const double l2 = (std::max)({dot(sub(pa, pb), sub(pa, pb)), dot(sub(pb, pc), sub(pb, pc)),
                                   dot(sub(pc, pa), sub(pc, pa))});
-    return dot(m, n) > cos_max_normal_angle_ && d <= d_old + fidelity_slack * std::sqrt(l2);
+    return dot(m, n) > cos_min && d <= d_old + fidelity_slack * std::sqrt(l2);
   }
-  template <class Range> bool max_surface_distance(const Range& old, double& d_old) const {
+  // the largest distance of the centroids of `old` to the surface and, in `cos_old` if given,
+  // the smallest cosine of the angle between their normals and the surface normals there
+  template <class Range>
+  bool max_surface_distance(const Range& old, double& d_old, double* cos_old = nullptr) const {
     d_old = 0;
     for (Index t : old) {
       const auto& v = triangles_[t].v;
+      const Vec &p0 = vertices_[v[0]].p, &p1 = vertices_[v[1]].p, &p2 = vertices_[v[2]].p;
       double d;
       Vec n;
-      if (!surface_distance(vertices_[v[0]].p, vertices_[v[1]].p, vertices_[v[2]].p, d, n))
+      if (!surface_distance(p0, p1, p2, d, n))
         return false;
       d_old = (std::max)(d_old, d);
+      if (cos_old)
+        *cos_old = (std::min)(*cos_old, dot(normal(p0, p1, p2), n));
     }
     return true;
   }
@@ -831,6 +868,249 @@ private:
     ++number_of_collapses_;
     return true;
   }
+  // Merge of the two apexes of a cap pair. `s` (being processed, not passed on yet) is the apex
+  // of a poor triangle (s, A, B) whose longest edge is AB, and d the apex of the triangle
+  // (B, A, d) on the other side: as at thin folds, sharp creases and claw tips where the caps'
+  // apexes lie close to the line AB on both sides of it, and where no flip helps (the flip of AB
+  // makes two needles, or is refused by the normal tests). The two triangles are removed and s
+  // and d become one vertex: the flip of AB followed by the collapse of the new edge sd, done at
+  // once. The vertex is placed at the projection of the midpoint of sd, at s or at d (only at d
+  // if d was passed on already), whichever gives the largest smallest angle, if
+  // - the link condition holds (the common neighbors of s and d are A and B, which keep three),
+  //   s and, if it is not passed on, d are interior vertices with closed umbrellas, d is
+  //   finalized,
+  // - the smallest angle of the triangles involved rises by the margin,
+  // - every new triangle keeps the orientation of the triangle it replaces (exact predicate:
+  //   its normal has a positive component along the old normal), and passes the normal test of
+  //   the flips against its vertex normals, or else deviates from the surface normal at the
+  //   projection of its centroid by less than `max_normal_angle` or than the worst old
+  //   triangle (the repair never makes a fold worse), with its centroid at most 5% of its
+  //   longest edge farther from the surface than the farthest old centroid.
+  // Returns 0 if nothing was done, 1 if s stays (d was merged into it), 2 if s is gone.
+  int merge_apexes(Index s) {
+    if (!remove_)
+      return 0;
+    const std::size_t m = vertices_[s].tris.size();
+    if (m < 3 || vertices_[s].nbrs.size() != m)
+      return 0;
+    double old_q = 1;
+    for (Index t : vertices_[s].tris)
+      old_q = (std::min)(old_q, triangles_[t].quality);
+    if (!(angle_of_quality(old_q) < repair_angle) || !closed_umbrella(s))
+      return 0;
+    const std::vector<Corner> us = umbrella_; // sorted
+    struct Best {
+      double q = -1;
+      Index t = 0, t2 = 0, d = 0;
+      Vec p{}, n{};
+      bool at_d = false;
+    } best;
+    std::vector<Index> dt; // triangles of d
+    for (const Corner& k : us) {
+      const Index A = k.next, B = k.prev, t = k.t;
+      if (!(angle_of_quality(triangles_[t].quality) < repair_angle))
+        continue;
+      const Vec &ps = vertices_[s].p, &pa = vertices_[A].p, &pb = vertices_[B].p;
+      const double lab = dot(sub(pa, pb), sub(pa, pb));
+      if (lab < dot(sub(ps, pa), sub(ps, pa)) || lab < dot(sub(ps, pb), sub(ps, pb)))
+        continue; // AB is not the longest edge
+      // the other triangle (B, A, d) of AB, in the band
+      Index t2 = 0, d = 0;
+      int found = 0;
+      for (Index u : vertices_[A].tris) {
+        const auto& v = triangles_[u].v;
+        if (u == t || std::find(v.begin(), v.end(), B) == v.end())
+          continue;
+        ++found;
+        t2 = u;
+        for (Index x : v)
+          if (x != A && x != B)
+            d = x;
+      }
+      if (found != 1 || d == s)
+        continue;
+      const Vertex& vd = vertices_[d];
+      if (!vd.finalized || contains(vertices_[s].nbrs, d) || vertices_[A].nbrs.size() < 5 ||
+          vertices_[B].nbrs.size() < 5)
+        continue;
+      bool link_ok = true;
+      for (Index u : vertices_[s].nbrs)
+        if (u != A && u != B && contains(vd.nbrs, u))
+          link_ok = false;
+      if (!link_ok)
+        continue;
+      const bool d_passed = vd.processed;
+      if (!d_passed) {
+        if (vd.tris.size() < 3 || vd.tris.size() != vd.nbrs.size() || !closed_umbrella(d))
+          continue;
+      }
+      dt.assign(vd.tris.begin(), vd.tris.end());
+      // the old triangles: those of s and d (in the band)
+      double q_old = (std::min)(old_q, triangles_[t2].quality);
+      for (Index u : dt)
+        q_old = (std::min)(q_old, triangles_[u].quality);
+      double d_old = 0, cos_dev_old = 1;
+      bool surface_ok = true;
+      auto old_fidelity = [&](Index u) {
+        const auto& v = triangles_[u].v;
+        const Vec &p0 = vertices_[v[0]].p, &p1 = vertices_[v[1]].p, &p2 = vertices_[v[2]].p;
+        double dist;
+        Vec n;
+        if (!surface_distance(p0, p1, p2, dist, n)) {
+          surface_ok = false;
+          return;
+        }
+        d_old = (std::max)(d_old, dist);
+        cos_dev_old = (std::min)(cos_dev_old, dot(normal(p0, p1, p2), n));
+      };
+      for (const Corner& c : us)
+        old_fidelity(c.t);
+      for (Index u : dt)
+        old_fidelity(u);
+      if (!surface_ok)
+        continue;
+      const double cos_allowed = (std::min)(cos_max_normal_angle_, cos_dev_old);
+      // candidate positions
+      Vec cp[3], cn[3];
+      int nc = 0;
+      cp[nc] = vd.p;
+      cn[nc++] = vd.n;
+      if (!d_passed) {
+        cp[nc] = ps;
+        cn[nc++] = vertices_[s].n;
+        const Vec mid{0.5 * (ps[0] + vd.p[0]), 0.5 * (ps[1] + vd.p[1]), 0.5 * (ps[2] + vd.p[2])};
+        Vec q, n;
+        if (project_(mid, q, n) && dot(n, n) > 0) {
+          cp[nc] = q;
+          cn[nc++] = unit(n);
+        }
+      }
+      for (int c = 0; c < nc; ++c) {
+        const Vec &p = cp[c], &pn = cn[c];
+        double q_new = 1;
+        bool ok = true;
+        // the new triangle (P, u1, u2) replacing the old (x, u1, u2)
+        auto check = [&](Index u, Index x) {
+          const auto& v = triangles_[u].v;
+          const int i = v[0] == x ? 0 : v[1] == x ? 1 : 2;
+          const Index u1 = v[(i + 1) % 3], u2 = v[(i + 2) % 3];
+          const Vec &p1 = vertices_[u1].p, &p2 = vertices_[u2].p;
+          const double q = min_angle_quality(p, p1, p2);
+          q_new = (std::min)(q_new, q);
+          if (!(q_new > best.q) || !(angle_of_quality(q_new) > angle_of_quality(q_old) + angle_margin))
+            return false;
+          const Vec o = normal(vertices_[x].p, p1, p2), mk = normal(p, p1, p2);
+          if (!(dot(o, o) > 0) || !(dot(mk, mk) > 0))
+            return false;
+          const Point_3 P(p[0], p[1], p[2]);
+          if (!exact_.positive_triangle(P, Point_3(p1[0], p1[1], p1[2]), Point_3(p2[0], p2[1], p2[2]),
+                                        Point_3(p[0] + o[0], p[1] + o[1], p[2] + o[2])))
+            return false;
+          const double cm = cos_max_normal_angle_;
+          if (dot(mk, pn) > cm && dot(mk, vertices_[u1].n) > cm && dot(mk, vertices_[u2].n) > cm)
+            return true;
+          double dist;
+          Vec n;
+          if (!surface_distance(p, p1, p2, dist, n))
+            return false;
+          const double l2 = (std::max)({dot(sub(p, p1), sub(p, p1)), dot(sub(p1, p2), sub(p1, p2)),
+                                        dot(sub(p2, p), sub(p2, p))});
+          return dot(mk, n) > cos_allowed && dist <= d_old + fidelity_slack * std::sqrt(l2);
+        };
+        for (const Corner& c2 : us)
+          if (ok && c2.t != t)
+            ok = check(c2.t, s);
+        if (!d_passed || c != 0) // d moves: its triangles change too
+          for (Index u : dt)
+            if (ok && u != t2)
+              ok = check(u, d);
+        if (!ok)
+          continue;
+        best.q = q_new;
+        best.t = t;
+        best.t2 = t2;
+        best.d = d;
+        best.p = p;
+        best.n = pn;
+        best.at_d = d_passed;
+      }
+    }
+    if (best.q < 0)
+      return 0;
+    // apply: the survivor is d if it was passed on, else s
+    const Index d = best.d;
+    Index A = 0, B = 0;
+    for (const Corner& k : us)
+      if (k.t == best.t) {
+        A = k.next;
+        B = k.prev;
+      }
+    const Index keep = best.at_d ? d : s, gone = best.at_d ? s : d;
+    for (Index x : {s, A, B})
+      erase_value(vertices_[x].tris, best.t);
+    for (Index x : {d, A, B})
+      erase_value(vertices_[x].tris, best.t2);
+    kill_triangle(best.t);
+    kill_triangle(best.t2);
+    Vertex& vk = vertices_[keep];
+    Vertex& vg = vertices_[gone];
+    vk.p = best.p;
+    vk.n = best.n;
+    for (Index u : vg.tris) {
+      auto& v = triangles_[u].v;
+      for (Index& x : v)
+        if (x == gone)
+          x = keep;
+      vk.tris.push_back(u);
+    }
+    vg.tris.clear();
+    for (Index u : vk.tris) {
+      const auto& v = triangles_[u].v;
+      triangles_[u].quality =
+          min_angle_quality(vertices_[v[0]].p, vertices_[v[1]].p, vertices_[v[2]].p);
+      created_.push_back(u);
+    }
+    // adjacency: A and B lose each other and `gone`; the neighbors of `gone` become `keep`'s
+    erase_value(vertices_[A].nbrs, B);
+    erase_value(vertices_[B].nbrs, A);
+    for (Index u : vg.nbrs) {
+      erase_value(vertices_[u].nbrs, gone);
+      if (u == A || u == B)
+        continue;
+      vertices_[u].nbrs.push_back(keep);
+      vk.nbrs.push_back(u);
+      if (!vertices_[u].finalized)
+        ++vk.unfinalized_neighbors;
+    }
+    vg.nbrs.clear();
+    slot_of_.erase(vg.id);
+    vg.finalized = vg.processed = false;
+    vg.unfinalized_neighbors = 0;
+    free_vertices_.push_back(gone);
+    ++number_of_merges_;
+    return best.at_d ? 2 : 1;
+  }
+  // whether the band's triangles around `s` form a closed umbrella; sorts umbrella_ so that
+  // umbrella_[k + 1].next == umbrella_[k].prev
+  bool closed_umbrella(Index s) {
+    build_umbrella(s);
+    const std::size_t m = umbrella_.size();
+    for (std::size_t k = 0; k + 1 < m; ++k) {
+      std::size_t j = k + 1;
+      for (; j < m; ++j)
+        if (umbrella_[j].next == umbrella_[k].prev)
+          break;
+      if (j == m)
+        return false;
+      std::swap(umbrella_[k + 1], umbrella_[j]);
+    }
+    if (m < 3 || umbrella_[0].next != umbrella_[m - 1].prev)
+      return false;
+    for (std::size_t k = 0; k < m; ++k)
+      if (!contains(vertices_[s].nbrs, umbrella_[k].next))
+        return false;
+    return true;
+  }
   void kill_triangle(Index t) {
     triangles_[t].alive = false;
     free_triangles_.push_back(t);
@@ -916,7 +1196,9 @@ private:
   std::size_t number_of_relocations_ = 0;
   std::size_t number_of_removals_ = 0;
   std::size_t number_of_collapses_ = 0;
+  std::size_t number_of_merges_ = 0;
   std::vector<Corner> umbrella_;
+  predicates::Exact_predicates<GeomTraits> exact_;
   std::size_t number_of_vertices_ = 0;
   std::size_t number_of_flips_ = 0;
   std::size_t band_size_ = 0;
