@@ -86,8 +86,13 @@ int main(int argc, char** argv) {
     // vertices); the larger pairs (cow vs triceratops, bear vs bear_bis) are run by the tool
     if (!read_off(data + "/cactus.off", a) || !read_off(data + "/hand.off", b))
       CHECK(false, "cannot read cactus.off or hand.off in " << data);
-    else
+    else {
       run_pair("cactus vs hand, 6 landmarks", a, b, extreme_landmarks(a, b, 6), false);
+      // regression (keep_landmarks): a vertex split next to a fixed landmark used to place the
+      // new vertex within rounding (1e-17) of an edge of the other mesh, and a later split of
+      // that star could then not be rebuilt ("the map could not be updated after a vertex split")
+      run_pair("cactus vs hand, 6 landmarks kept", a, b, extreme_landmarks(a, b, 6), true);
+    }
   }
 
   std::cout << "(c) errors and parameters" << std::endl;

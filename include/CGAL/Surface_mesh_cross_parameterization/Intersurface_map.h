@@ -16,6 +16,10 @@
 #include <cstddef>
 #include <memory>
 #include <vector>
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+#include <iostream>
+#include <set>
+#endif
 
 namespace CGAL {
 namespace Surface_mesh_cross_parameterization {
@@ -101,6 +105,10 @@ public:
     }
     const bool moved = optimizer().optimize(i, v);
     last[std::size_t(v)] = moved ? 0 : mm_->change_clock() + 1;
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+    if (moved)
+      debug_scan("optimize", i, v);
+#endif
     return moved;
   }
   /// optimizations skipped because the neighbourhood did not change since the last attempt
@@ -122,8 +130,32 @@ public:
   /// refined mesh) if the region could not be rebuilt; the new vertex is then not optimized.
   bool split_vertex(int i, vertex_descriptor target, vertex_descriptor new_vertex) {
     fixed_[i].resize(num_vertices(mm_->mesh(i)), false);
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+    const bool ok = optimizer().split_vertex(i, target, new_vertex, fixed_[i][std::size_t(target)]);
+    debug_scan("split", i, new_vertex);
+    return ok;
+#else
     return optimizer().split_vertex(i, target, new_vertex, fixed_[i][std::size_t(target)]);
+#endif
   }
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+  void debug_scan(const char* what, int i, vertex_descriptor v) const {
+    static std::set<std::pair<int, int>> seen;
+    for (std::size_t m = 0; m < mm_->vertex_capacity(); ++m) {
+      const auto& V = mm_->vertex(int(m));
+      if (!V.alive)
+        continue;
+      for (int s = 0; s < 2; ++s)
+        for (int j = 0; j < 3; ++j) {
+          const double c = V.loc[s].second[j];
+          if (c != 0 && std::abs(c) < 1e-12 && seen.insert({int(m), s}).second)
+            std::cerr << "NEAR-DEGENERATE after " << what << " of mesh " << i << " vertex " << int(v)
+                      << ": meta " << m << " kind " << int(mm_->kind(int(m))) << " on mesh " << s
+                      << " coef " << c << std::endl;
+        }
+    }
+  }
+#endif
 
   /// the internal representation
   const Meta_mesh& meta_mesh() const { return *mm_; }

@@ -56,7 +56,10 @@ public:
 
   struct Options {
     int line_search_rounds = 2;  // each round: two orthogonal line searches
-    int golden_iterations = 14;  // evaluations per line search
+    int golden_iterations = 0; // > 0: golden-section line searches of this many steps, else Brent
+    int max_line_evaluations = 16;      // Brent's method: evaluations per line search at most
+    double line_search_tolerance = 3e-4; // Brent's method: tolerance, relative to the interval
+    bool skip_rebuild_without_gain = true; // no exact rebuild when the chart energy does not improve
     bool remove_unneeded_kinks = true; // remove kink / Steiner points when the polygon around
                                        // them can be triangulated validly on both meshes
     bool try_current_layout = false;   // also try the other mesh's vertices where they are
@@ -70,6 +73,7 @@ public:
     mutable std::size_t split_fail[40] = {};
     mutable std::size_t rebuild_fail[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     mutable std::size_t check_outside = 0, check_orientation = 0, check_boundary = 0, check_area = 0; // |chart estimate - exact| / exact at the rebuilt point
+    mutable std::size_t energy_evaluations = 0, rebuilds = 0; // work counters
   };
 
 private:
@@ -95,7 +99,7 @@ public:
     // positions (when these give a valid chart) and the mean-value relaxation of 3.4.1
     Patch best;
     double e_best = std::numeric_limits<double>::infinity();
-    int reason = 0; // why no candidate: 1 folded, 2 degenerate, 3 check
+    int reason = 0; // why no candidate: 1 folded, 2 degenerate, 3 check, 4 no gain in the chart
     for (int mode = opt_.try_current_layout ? 0 : 1; mode < 2; ++mode) {
       bool ok = false;
       C.set_chart(false);
@@ -126,7 +130,9 @@ public:
       }
     }
     if (!std::isfinite(e_best)) {
-      if (reason == 1)
+      if (reason == 4)
+        ++stats_.no_gain;
+      else if (reason == 1)
         ++stats_.folded;
       else if (reason == 2)
         ++stats_.degenerate;
@@ -147,8 +153,12 @@ private:
   // line search and exact rebuild on the current layout of chart C; 0 on success
   int candidate(const Chart& C, double e_old, Patch& P, double& e_new) {
     prepare(C);
-    Pt p = search(C);
-    double e_est = energy(C, p);
+    double e_est = 0;
+    Pt p = search(C, e_est);
+    // the chart energy at the best point is the distortion of the rebuilt map (up to rounding and
+    // the kink removal below): when it does not improve on the current map, stop here
+    if (opt_.skip_rebuild_without_gain && !(e_est < e_old * (1 - 1e-12) * (1 + 1e-6)))
+      return 4;
     // a degenerate or sliver-producing optimum: retry closer to the start point
     bool built = rebuild(C, p, P);
     for (double f : {0.999, 0.99, 0.9, 0.5}) {
@@ -237,8 +247,13 @@ private:
     Form G; // chart -> B
     double u[3], w[3]; // sqrt(det G) G and G / det G (see energy())
     bool valid;        // det G > 0
-    double xmin, xmax, ymin, ymax;
+    int m[3];    // corners in tau_nodes_
+    double area; // of the triangle in the chart
   };
+  std::vector<Pt> tau_nodes_;              // the chart nodes that are corners of a tau
+  mutable std::vector<double> node_d_;     // per tau node and spoke j: cross2(p, W_j, node)
+  mutable std::vector<int> node_wedge_;    // per tau node: the star triangle holding it, or -1
+  mutable std::vector<double> acc_;        // per star triangle: U[3], V[3]
   std::vector<Tau_data> td_;
   std::vector<Form> FA_; // per star triangle: Gram matrix of the A edge vectors (w_i - v, w_i+1 - v)
 
@@ -267,11 +282,18 @@ private:
 
   void prepare(const Chart& C) {
     td_.clear();
+    tau_nodes_.clear();
+    std::vector<int> compact(C.nodes.size(), -1);
     for (const auto& T : C.taus) {
       Tau_data d;
       Point_3 q[3];
       for (int j = 0; j < 3; ++j) {
         d.c[j] = C.nodes[T.n[j]].c;
+        if (compact[T.n[j]] < 0) {
+          compact[T.n[j]] = int(tau_nodes_.size());
+          tau_nodes_.push_back(d.c[j]);
+        }
+        d.m[j] = compact[T.n[j]];
         q[j] = mm_.position(C.o, Location(C.pieces[T.piece].g, T.bb[j]));
       }
       d.G = Form{0, 0, 0};
@@ -285,10 +307,7 @@ private:
       d.w[0] = id * d.G.a;
       d.w[1] = id * d.G.b;
       d.w[2] = id * d.G.c;
-      d.xmin = std::min({d.c[0].x, d.c[1].x, d.c[2].x});
-      d.xmax = std::max({d.c[0].x, d.c[1].x, d.c[2].x});
-      d.ymin = std::min({d.c[0].y, d.c[1].y, d.c[2].y});
-      d.ymax = std::max({d.c[0].y, d.c[1].y, d.c[2].y});
+      d.area = cross2(d.c[0], d.c[1], d.c[2]) / 2;
       td_.push_back(d);
     }
     FA_.clear();
@@ -297,40 +316,24 @@ private:
       FA_.push_back(gram(pv, mm_.point(C.s, C.w[i]), mm_.point(C.s, C.w[C.next_w(i)])));
   }
 
-  static double clip_area(const Pt* tri, const Pt& t0, const Pt& t1, const Pt& t2) {
-    // the signed distances of tri's corners to the edges of t: tri entirely outside one edge
-    // (area 0), entirely inside t (its area), or clipped by the edges it crosses only
-    const Pt* E[3][2] = {{&t0, &t1}, {&t1, &t2}, {&t2, &t0}};
-    double d[3][3];
-    bool crosses[3];
-    bool inside = true;
-    for (int e = 0; e < 3; ++e) {
-      const Pt &a = *E[e][0], &b = *E[e][1];
-      const double ex = b.x - a.x, ey = b.y - a.y;
-      for (int j = 0; j < 3; ++j)
-        d[e][j] = ex * (tri[j].y - a.y) - ey * (tri[j].x - a.x);
-      if (d[e][0] <= 0 && d[e][1] <= 0 && d[e][2] <= 0)
-        return 0;
-      crosses[e] = d[e][0] < 0 || d[e][1] < 0 || d[e][2] < 0;
-      inside = inside && !crosses[e];
-    }
-    if (inside)
+  // tri n wedge(p; w0, w1) = {x: cross2(p, w0, x) >= 0, cross2(p, w1, x) <= 0} (an angle < pi),
+  // with d0 / d1 the values of these two at tri's corners
+  static double clip_wedge(const Pt* tri, const double* d0, const double* d1, const Pt& p,
+                           const Pt& w1) {
+    if (d0[0] <= 0 && d0[1] <= 0 && d0[2] <= 0)
+      return 0;
+    if (d1[0] >= 0 && d1[1] >= 0 && d1[2] >= 0)
+      return 0;
+    const bool in0 = d0[0] >= 0 && d0[1] >= 0 && d0[2] >= 0;
+    const bool in1 = d1[0] <= 0 && d1[1] <= 0 && d1[2] <= 0;
+    if (in0 && in1)
       return cross2(tri[0], tri[1], tri[2]) / 2;
-    Pt buf[2][12];
-    int n = 3;
+    Pt buf[2][8];
+    double dist[8];
+    int n = 3, cur = 0;
     for (int j = 0; j < 3; ++j)
       buf[0][j] = tri[j];
-    int cur = 0;
-    bool first = true;
-    for (int e = 0; e < 3 && n > 0; ++e) {
-      if (!crosses[e])
-        continue;
-      const Pt &a = *E[e][0], &b = *E[e][1];
-      const double ex = b.x - a.x, ey = b.y - a.y;
-      double dist[12];
-      for (int j = 0; j < n; ++j)
-        dist[j] = first ? d[e][j] : ex * (buf[cur][j].y - a.y) - ey * (buf[cur][j].x - a.x);
-      first = false;
+    auto clip = [&]() {
       int m = 0;
       for (int j = 0; j < n; ++j) {
         const int jn = j + 1 == n ? 0 : j + 1;
@@ -345,6 +348,20 @@ private:
       }
       n = m;
       cur = 1 - cur;
+    };
+    if (!in0) {
+      for (int j = 0; j < 3; ++j)
+        dist[j] = d0[j];
+      clip();
+    }
+    if (!in1 && n > 0) {
+      if (in0)
+        for (int j = 0; j < 3; ++j)
+          dist[j] = -d1[j];
+      else
+        for (int j = 0; j < n; ++j)
+          dist[j] = -cross2(p, w1, buf[cur][j]);
+      clip();
     }
     double area = 0;
     for (int j = 1; j + 1 < n; ++j)
@@ -352,53 +369,189 @@ private:
     return area / 2;
   }
 
+  // energy() by wedges: for v^ = p strictly inside the kernel, every ray from p leaves the chart
+  // polygon once, so tau n t_i = tau n wedge_i (the taus tile the polygon); a tau whose three
+  // corners lie in one wedge (the usual case) is inside it, the others are clipped by the two
+  // spokes of each wedge they meet
+  //
   // The energy of the neighbourhood for v^ = p. For a star triangle t_i (form GA of chart -> A)
   // and a piece tau (form Gt of chart -> B) overlapping on an area a, the term of eq. 3.2 is
   // a n / 2 (sqrt(det Gt) / det GA KA + sqrt(det GA) / det Gt Kt), n = n(GA, Gt) the bilinear
   // form det1 tr(G1^-1 G2); n is linear in Gt, so each star triangle needs only the sums of
   // a sqrt(det Gt) Gt and of a Gt / det Gt over its pieces (KA, Kt: the mesh-area factors).
   double energy(const Chart& C, const Pt& p) const {
+    ++stats_.energy_evaluations;
     const double inf = std::numeric_limits<double>::infinity();
     const double A1 = mm_.mesh_area(0), A2 = mm_.mesh_area(1);
     const double K12 = A1 / (A2 * A2), K21 = A2 / (A1 * A1);
     const double KA = C.s == 0 ? K12 : K21, Kt = C.s == 0 ? K21 : K12;
-    double e = 0;
-    for (int i = 0; i < C.k; ++i) {
-      const Pt &wa = C.W[i], &wb = C.W[C.next_w(i)];
-      Form GA;
-      if (!pull_back(p, wa, wb, FA_[i], GA))
-        return inf;
-      const double detA = GA.a * GA.c - GA.b * GA.b;
-      if (!(detA > 0))
-        return inf;
-      const double xmin = std::min({p.x, wa.x, wb.x}), xmax = std::max({p.x, wa.x, wb.x});
-      const double ymin = std::min({p.y, wa.y, wb.y}), ymax = std::max({p.y, wa.y, wb.y});
-      double U[3] = {0, 0, 0}, V[3] = {0, 0, 0};
-      for (const Tau_data& d : td_) {
-        if (d.xmax <= xmin || d.xmin >= xmax || d.ymax <= ymin || d.ymin >= ymax)
+    const int k = C.k, nw = C.nw;
+    const std::size_t nn = tau_nodes_.size();
+    node_d_.resize(nn * nw);
+    node_wedge_.resize(nn);
+    for (std::size_t u = 0; u < nn; ++u) {
+      const Pt& c = tau_nodes_[u];
+      double* D = &node_d_[u * nw];
+      for (int j = 0; j < nw; ++j)
+        D[j] = (C.W[j].x - p.x) * (c.y - p.y) - (C.W[j].y - p.y) * (c.x - p.x);
+      int wi = -1;
+      for (int i = 0; i < k; ++i)
+        if (D[i] >= 0 && D[C.next_w(i)] < 0) {
+          wi = i;
+          break;
+        }
+      node_wedge_[u] = wi;
+    }
+    acc_.assign(6 * k, 0.);
+    auto add = [&](int i, const Tau_data& d, double a) {
+      double* U = &acc_[6 * i];
+      U[0] += a * d.u[0];
+      U[1] += a * d.u[1];
+      U[2] += a * d.u[2];
+      U[3] += a * d.w[0];
+      U[4] += a * d.w[1];
+      U[5] += a * d.w[2];
+    };
+    for (const Tau_data& d : td_) {
+      const int w0 = node_wedge_[d.m[0]];
+      if (w0 >= 0 && w0 == node_wedge_[d.m[1]] && w0 == node_wedge_[d.m[2]]) {
+        if (!(d.area > 0))
           continue;
-        const double a = clip_area(d.c, p, wa, wb);
+        if (!d.valid)
+          return inf;
+        add(w0, d, d.area);
+        continue;
+      }
+      for (int i = 0; i < k; ++i) {
+        const int i1 = C.next_w(i);
+        const double d0[3] = {node_d_[d.m[0] * nw + i], node_d_[d.m[1] * nw + i],
+                              node_d_[d.m[2] * nw + i]};
+        const double d1[3] = {node_d_[d.m[0] * nw + i1], node_d_[d.m[1] * nw + i1],
+                              node_d_[d.m[2] * nw + i1]};
+        const double a = clip_wedge(d.c, d0, d1, p, C.W[i1]);
         if (!(a > 0))
           continue;
         if (!d.valid)
           return inf;
-        U[0] += a * d.u[0];
-        U[1] += a * d.u[1];
-        U[2] += a * d.u[2];
-        V[0] += a * d.w[0];
-        V[1] += a * d.w[1];
-        V[2] += a * d.w[2];
+        add(i, d, a);
       }
+    }
+    double e = 0;
+    for (int i = 0; i < k; ++i) {
+      Form GA;
+      if (!pull_back(p, C.W[i], C.W[C.next_w(i)], FA_[i], GA))
+        return inf;
+      const double detA = GA.a * GA.c - GA.b * GA.b;
+      if (!(detA > 0))
+        return inf;
+      const double* U = &acc_[6 * i];
       auto n = [&](const double* G) { return GA.a * G[2] + GA.c * G[0] - 2 * GA.b * G[1]; };
-      e += (n(U) / detA * KA + std::sqrt(detA) * n(V) * Kt) / 2;
+      e += (n(U) / detA * KA + std::sqrt(detA) * n(U + 3) * Kt) / 2;
     }
     return e;
   }
 
-  Pt search(const Chart& C) const {
+  // golden-section search on [a, b] (iterations + 2 evaluations); x, fx: the best point found if
+  // it improves on the given fx
+  template <class F>
+  static void golden_section(double lo, double hi, double& x, double& fx, int iterations,
+                             const F& f) {
+    const double golden = (std::sqrt(5.) - 1) / 2;
+    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    double f1 = f(x1), f2 = f(x2);
+    for (int it = 0; it < iterations; ++it) {
+      if (f1 < f2) {
+        hi = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = hi - golden * (hi - lo);
+        f1 = f(x1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = lo + golden * (hi - lo);
+        f2 = f(x2);
+      }
+    }
+    const double tb = f1 < f2 ? x1 : x2, fb = std::min(f1, f2);
+    if (fb < fx) {
+      fx = fb;
+      x = tb;
+    }
+  }
+  // Brent's minimization of f on [a, b] from the point x (value fx, a < x < b): parabolic steps
+  // through the three best points when they stay inside the bracket and shrink it, golden-section
+  // steps otherwise; stops when the bracket is below ~4 tol or after max_evals evaluations. x and
+  // fx return the best point found (never worse than the start).
+  template <class F>
+  static void brent(double a, double b, double& x, double& fx, double tol, int max_evals,
+                    const F& f) {
+    const double cg = 0.3819660112501051;
+    double w = x, v = x, fw = fx, fv = fx, d = 0, e = 0;
+    for (int it = 0; it < max_evals; ++it) {
+      const double xm = (a + b) / 2, tol2 = 2 * tol;
+      if (std::abs(x - xm) <= tol2 - (b - a) / 2)
+        break;
+      bool golden_step = true;
+      if (std::abs(e) > tol && std::isfinite(fw) && std::isfinite(fv)) {
+        const double r = (x - w) * (fx - fv);
+        double q = (x - v) * (fx - fw);
+        double pp = (x - v) * q - (x - w) * r;
+        q = 2 * (q - r);
+        if (q > 0)
+          pp = -pp;
+        q = std::abs(q);
+        const double etemp = e;
+        if (!(std::abs(pp) >= std::abs(0.5 * q * etemp) || pp <= q * (a - x) || pp >= q * (b - x))) {
+          e = d;
+          d = pp / q;
+          const double u = x + d;
+          if (u - a < tol2 || b - u < tol2)
+            d = xm >= x ? tol : -tol;
+          golden_step = false;
+        }
+      }
+      if (golden_step) {
+        e = x >= xm ? a - x : b - x;
+        d = cg * e;
+      }
+      const double u = std::abs(d) >= tol ? x + d : x + (d >= 0 ? tol : -tol);
+      const double fu = f(u);
+      if (fu <= fx) {
+        if (u >= x)
+          a = x;
+        else
+          b = x;
+        v = w;
+        fv = fw;
+        w = x;
+        fw = fx;
+        x = u;
+        fx = fu;
+      } else {
+        if (u < x)
+          a = u;
+        else
+          b = u;
+        if (fu <= fw || w == x) {
+          v = w;
+          fv = fw;
+          w = u;
+          fw = fu;
+        } else if (fu <= fv || v == x || v == w) {
+          v = u;
+          fv = fu;
+        }
+      }
+    }
+  }
+
+  // line searches from the current position p = 0 inside the kernel; returns the best point and
+  // its energy e_p
+  Pt search(const Chart& C, double& e_p) const {
     Pt p{0, 0};
     double ep = energy(C, p);
-    const double golden = (std::sqrt(5.) - 1) / 2;
     // v on a boundary of A: one line search along the boundary line (Section 3.4.2)
     const int rounds = C.open ? 1 : opt_.line_search_rounds, dirs = C.open ? 1 : 2;
     for (int r = 0; r < rounds; ++r)
@@ -420,29 +573,19 @@ private:
         lo *= 0.98;
         hi *= 0.98;
         auto at = [&](double t) { return Pt{p.x + t * d.x, p.y + t * d.y}; };
-        double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-        double f1 = energy(C, at(x1)), f2 = energy(C, at(x2));
-        for (int it = 0; it < opt_.golden_iterations; ++it) {
-          if (f1 < f2) {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - golden * (hi - lo);
-            f1 = energy(C, at(x1));
-          } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + golden * (hi - lo);
-            f2 = energy(C, at(x2));
-          }
-        }
-        const double tb = f1 < f2 ? x1 : x2, fb = std::min(f1, f2);
+        double tb = 0, fb = ep;
+        if (opt_.golden_iterations > 0)
+          golden_section(lo, hi, tb, fb, opt_.golden_iterations,
+                         [&](double t) { return energy(C, at(t)); });
+        else
+          brent(lo, hi, tb, fb, opt_.line_search_tolerance * (hi - lo), opt_.max_line_evaluations,
+                [&](double t) { return energy(C, at(t)); });
         if (fb < ep) {
           ep = fb;
           p = at(tb);
         }
       }
+    e_p = ep;
     return p;
   }
 
@@ -524,6 +667,7 @@ private:
   }
 
   bool rebuild(const Chart& C, const Pt& p, Patch& P) const {
+    ++stats_.rebuilds;
     auto fail = [&](int r) {
       ++stats_.rebuild_fail[std::min(r, 9)];
       return false;

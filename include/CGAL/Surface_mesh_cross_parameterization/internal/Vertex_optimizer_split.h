@@ -637,6 +637,23 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     if (found < 0)
       return split_fail(12);
     const auto& T = taus[found];
+    if (!(on_line && ear)) {
+      // strictly inside its tau by a margin (as the optimizer's v^): a vertex within rounding of
+      // an edge of B would be rounded onto it by every later chart of its neighbourhood (and its
+      // spokes would cross that edge at rounding distance from it), so that a later split or
+      // optimization there could not be rebuilt; a perturbed placement is tried instead
+      double scale = 0;
+      for (vertex_descriptor y : w)
+        scale = std::max(scale, std::abs(chart[y].x) + std::abs(chart[y].y));
+      for (int j = 0; j < 3; ++j) {
+        if (j == zero_edge)
+          continue;
+        const Pt &a = nodes[T.n[j]].c, &b = nodes[T.n[(j + 1) % 3]].c;
+        const double l = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+        if (!(cross2(a, b, X) >= 1e-10 * l * scale))
+          return split_fail(34);
+      }
+    }
     const double l0 = lw[0], l1 = lw[1], l2 = lw[2];
     typename MM::Vertex nv;
     nv.loc[s] = mm_.vertex_location(s, x);
