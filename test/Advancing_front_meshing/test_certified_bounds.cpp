@@ -641,9 +641,9 @@ void test_octree() {
       check(bad_err == 0, "torus/err: certified leaves satisfy d <= l(kappa) with max_error (" +
                               std::to_string(bad_err) + " do not)");
       const auto plain = run_octree(f, rho_e, 0, inf, 10);
-      check(err.st.leaves > plain.st.leaves,
-            "torus/err: the error target refines the octree (" + std::to_string(err.st.leaves) +
-                " vs " + std::to_string(plain.st.leaves) + " leaves)");
+      check(err.st.leaves > plain.st.leaves, "torus/err: the error target refines the octree (" +
+                                                 std::to_string(err.st.leaves) + " vs " +
+                                                 std::to_string(plain.st.leaves) + " leaves)");
       bool threw = false;
       try {
         run_octree(f, rho_e, 0, inf, 10, -1.);

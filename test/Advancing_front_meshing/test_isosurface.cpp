@@ -421,10 +421,10 @@ static void check_isosurface(const std::string& name, const Field& field, double
   Mesh m;
   AFM::Isosurface_statistics st;
   try {
-    st = AFM::mesh_isosurface(
-        field, isovalue, m,
-        P::combine(P::rho(rho), P::eta(eta), P::positive_inside(positive_inside),
-                   P::max_error(ex.max_error)));
+    st = AFM::mesh_isosurface(field, isovalue, m,
+                              P::combine(P::rho(rho), P::eta(eta),
+                                         P::positive_inside(positive_inside),
+                                         P::max_error(ex.max_error)));
   } catch (const std::exception& e) {
     ++failures;
     std::cerr << "FAIL " << tag << ": " << e.what() << "\n";
@@ -496,9 +496,9 @@ static void check_isosurface(const std::string& name, const Field& field, double
   CHECK(worst_error <= st.error_bound * (1 + 1e-6),
         tag << ": error " << worst_error << " above the bound " << st.error_bound);
   if (ex.max_error > 0)
-    CHECK(worst_error <= eta * eta * ex.max_error,
-          tag << ": error " << worst_error << " above eta^2 times the error target "
-              << ex.max_error);
+    CHECK(worst_error <= eta * eta * ex.max_error, tag << ": error " << worst_error
+                                                       << " above eta^2 times the error target "
+                                                       << ex.max_error);
   // quality
   CHECK(q.min_angle_deg >= ex.min_angle, tag << ": min angle " << q.min_angle_deg);
   CHECK(q.fraction_q_below_half <= ex.max_below_half,
@@ -551,9 +551,9 @@ static void test_builtins() {
     const IF::Builtin_field<K> field(name);
     const CGAL::Bbox_3 b = field.domain();
     Expect ex;
-    ex.max_error = 0.003 * std::sqrt(CGAL::square(b.xmax() - b.xmin()) +
-                                     CGAL::square(b.ymax() - b.ymin()) +
-                                     CGAL::square(b.zmax() - b.zmin()));
+    ex.max_error =
+        0.003 * std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                          CGAL::square(b.zmax() - b.zmin()));
     check_isosurface(std::string(name) + " (max_error 0.3%)", field, field.isovalue(),
                      field.positive_inside(), field.topology(), 2.0943951, 1.25, ex);
   }

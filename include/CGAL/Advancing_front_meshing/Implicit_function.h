@@ -304,8 +304,8 @@ public:
   }
   Taylor_jet(double v) : Taylor_jet() { c_[0] = T(v); }
   Taylor_jet(int v) : Taylor_jet(double(v)) {}
-  template <class X, class = std::enable_if_t<std::is_same<X, T>::value &&
-                                              !std::is_arithmetic<X>::value>>
+  template <class X,
+            class = std::enable_if_t<std::is_same<X, T>::value && !std::is_arithmetic<X>::value>>
   Taylor_jet(const X& v) : Taylor_jet() {
     c_[0] = v;
   }

@@ -580,11 +580,14 @@ private:
   }
 
   // The triangulator places the boundary vertices on the chords of the loops: the loops are
-  // refined until no chord is farther than 1e-7 times the domain diagonal from the curve
+  // refined until no chord is farther than 4e-7 times the domain diagonal from the curve
   // (midpoint projected in the plane of the face, recursively), so that the boundary vertices
-  // are as close to the level set. The curvature of the curve then also comes out right.
+  // are as close to the level set. The curvature of the curve then also comes out right. Every
+  // loop vertex becomes a guidance-field sample that trimming keeps (equal sizes along a
+  // circle), so the tolerance sets the cost of the trimming on surfaces with boundaries: 1e-7
+  // gave 25K samples on clipped_sphere and twice its CPU time (0.105 s against 0.052 s).
   void refine_boundary_segment(const P3& a, const P3& b, int depth, std::vector<P3>& out) const {
-    const double tol = 1e-7 * diag_;
+    const double tol = 4e-7 * diag_;
     if (depth > 24)
       return;
     int face = -1;
@@ -877,7 +880,7 @@ private:
         th = (std::min)(th, pi / 2);
         if (th >= best) {
           if (prev_th >= best)
-            break; // the other direction has a nearer root
+            break;   // the other direction has a nearer root
           th = best; // the last angle that may hold a nearer root
         }
         P3 y = ring(dir * th);

@@ -261,9 +261,9 @@ private:
       const double dk = (std::min)(1., (d * k).sup());
       const double r = (3 * d * (2 - Interval(dk)) / k).inf();
       // the field computes the same expression rounded to nearest: a few ulps of margin
-      const double l = r > 0 ? CGAL::sqrt(Interval(r)).inf() *
-                                   (1 - 8 * std::numeric_limits<double>::epsilon())
-                             : 0.;
+      const double l =
+          r > 0 ? CGAL::sqrt(Interval(r)).inf() * (1 - 8 * std::numeric_limits<double>::epsilon())
+                : 0.;
       q = (std::min)(q, l);
     }
     return (std::max)(min_size_, (std::min)(q, max_size_));
