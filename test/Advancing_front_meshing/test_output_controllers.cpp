@@ -915,6 +915,41 @@ void test_apex_merge(double e, unsigned delay) {
             << " -> " << after << " deg\n";
 }
 
+// A repair flip of a flat cap pair whose vertex normal at B disagrees with both old triangles
+// (as at a claw tip): with a projection the flip is done (the new normals are those of the old
+// triangles, the surface agrees), without it the vertex-normal test refuses it.
+void test_flat_repair_flip() {
+  current_case = "flat repair flip";
+  const std::vector<Point> pts = {{-1, 0, 0}, {1, 0, 0}, {0, 0.2, 0}, {0, -1.5, 0}}; // A B C D
+  std::vector<Vector> nrm(4, Vector(0, 0, 1));
+  nrm[1] = Vector(1, 0, -0.2) / std::sqrt(1.04);
+  const Stream s = make_stream(pts, nrm, {{0, 1, 2}, {1, 0, 3}}, 0, 1, 1);
+  for (int with_projection = 0; with_projection < 2; ++with_projection) {
+    Contract_checker checker;
+    typedef AFM::Edge_flip_band<Contract_checker, K> Band;
+    Band band = with_projection
+                    ? Band(checker, Band::Projection([](const std::array<double, 3>& p,
+                                                        std::array<double, 3>& q,
+                                                        std::array<double, 3>& n) {
+                             q = {p[0], p[1], 0.};
+                             n = {0., 0., 1.};
+                             return true;
+                           }))
+                    : Band(checker);
+    drive(s, band);
+    CHECK(checker.errors.empty() && checker.finished, "downstream contract");
+    CHECK(band.number_of_flips() == std::size_t(with_projection),
+          band.number_of_flips() << " flips with_projection=" << with_projection);
+    const double after = soup_min_angle(checker.points, checker.triangles) * 180 / CGAL_PI;
+    const double expected = with_projection ? std::atan(1 / 1.5) * 180 / CGAL_PI - 1e-9
+                                            : std::atan(0.2) * 180 / CGAL_PI - 1e-9;
+    CHECK(after >= expected && after < expected + 1e-6,
+          "min angle " << after << " expected " << expected);
+    std::cout << "  " << current_case << (with_projection ? " (projection)" : " (none)") << ": "
+              << band.number_of_flips() << " flips, min angle " << after << " deg\n";
+  }
+}
+
 void test_non_manifold() {
   current_case = "non-manifold";
   // a bowtie: two triangles sharing only a vertex
@@ -1125,7 +1160,10 @@ int main(int argc, char** argv) {
   test_relocation("icosphere", icosphere(3, 0, 0, 7), false);
   test_relocation("icosphere jittered, bad flips", icosphere(3, 200, 4, 9), true);
   test_apex_merge(0.05, 0);
-  test_apex_merge(0.2, 0);
+  test_apex_merge(0.1, 0); // (at e = 0.2 the flip of AB lifts the pair to 22.6 degrees first)
+  test_apex_merge(0.05, 4); // finalizations postponed: an apex may wait for the other
+  test_apex_merge(0.05, 9);
+  test_flat_repair_flip();
   if (argc > 1) { // the directory of CGAL's meshes (data/meshes)
     const std::string dir = argv[1];
     for (const char* name :

@@ -52,6 +52,8 @@ int main() {
   AP::Triangle_fence_intersection<QK> tf_q;
   AP::Segment_fence_intersection<QK> sf_q;
   AP::Segment_triangle_intersection<QK> st_q;
+  AP::Triangle_triangle_intersection<QK> tt_q;
+  AP::Triangle_triangle_intersection<DK> tt_d;
   AP::Sector_contains<DK> sector_d;
   AP::Positive_triangle<DK> positive_d;
   AP::Triangle_fence_intersection<DK> tf_d;
@@ -120,6 +122,19 @@ int main() {
     const P e2(u.x() + nx, u.y() + ny, tiny());
     expect("segment/triangle", fast.segment_triangle_intersection(p0, p1, e0, e1, e2),
            st_q(q(p0), q(p1), q(e0), q(e1), q(e2)), true);
+    // two triangles grazing each other (the flip band's fold test): a vertex of the second
+    // almost on the first, the second crossing its plane there
+    const P g0(e0.x() + 0.3 * (e1.x() - e0.x()) + 0.3 * (e2.x() - e0.x()) + tiny(),
+               e0.y() + 0.3 * (e1.y() - e0.y()) + 0.3 * (e2.y() - e0.y()) + tiny(), tiny());
+    const P g1(g0.x() + 0.5 * U(rng), g0.y() + 0.5 * U(rng), 0.5 + std::abs(U(rng)));
+    const P g2(g0.x() + 0.5 * U(rng), g0.y() + 0.5 * U(rng), 0.5 + std::abs(U(rng)));
+    expect("triangle/triangle", fast.triangle_triangle_intersection(e0, e1, e2, g0, g1, g2),
+           tt_q(q(e0), q(e1), q(e2), q(g0), q(g1), q(g2)),
+           tt_d(d(e0), d(e1), d(e2), d(g0), d(g1), d(g2)));
+    expect("triangle/triangle/wrap",
+           wrap.triangle_triangle_intersection(d(e0), d(e1), d(e2), d(g0), d(g1), d(g2)),
+           tt_q(q(e0), q(e1), q(e2), q(g0), q(g1), q(g2)),
+           tt_d(d(e0), d(e1), d(e2), d(g0), d(g1), d(g2)));
   }
 
   // exact answers on exactly representable configurations
@@ -141,6 +156,15 @@ int main() {
       !fast.triangle_fence_intersection(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0.5, 0.5, -1),
                                         P(2, 2, -1), P(2, 2, 1), P(0.5, 0.5, 1))) { // touching
     std::cerr << "FAIL exact fence answers\n";
+    ++failures;
+  }
+  if (!fast.triangle_triangle_intersection(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0.25, 0.25, -1),
+                                           P(0.25, 0.25, 1), P(2, 2, 0)) || // pierced
+      fast.triangle_triangle_intersection(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0.6, 0.6, -1),
+                                          P(0.6, 0.6, 1), P(2, 2, 0)) || // beyond the edge
+      !fast.triangle_triangle_intersection(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0.5, 0.5, 0),
+                                           P(1, 1, 1), P(1, 1, -1))) { // touching the edge
+    std::cerr << "FAIL exact triangle/triangle answers\n";
     ++failures;
   }
 

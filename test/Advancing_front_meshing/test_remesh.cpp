@@ -625,16 +625,16 @@ int main(int argc, char** argv) {
   Expect bordered; // mesh_with_border (30.1 / 30.4 degrees), bear (30.0 / 28.1)
   Expect noisy;    // bunny00: min angle 26.3 / 23.0; vertex ratio up to 3.87 eta
   noisy.vertex_ratio_tolerance = 4.1;
-  Expect holes = noisy; // elephant-with-holes, 106 jagged holes: min angle 14.87 / 19.8 (a thin
-  holes.min_angle = 14.5; // fold at rho 0.5 whose flip and collapse the band's guards reject)
+  Expect holes = noisy; // elephant-with-holes, 106 jagged holes: min angle 20.4 / 23.2 (the
+  // band's apex merge, session 5; 14.87 / 19.8 before): the 15 degrees
   holes.vertex_ratio_tolerance = 4.6; // measured 5.42 = 4.34 eta at rho 0.5
   holes.hausdorff_within_bound = false;
   Expect sharp = noisy; // fandisk: sharp edges are not features yet (min angle 22.6 / 22.8)
   sharp.min_angle = 15;
   sharp.vertex_ratio_tolerance = 4.4;
   sharp.hausdorff_within_bound = false;
-  Expect folds = sharp; // armadillo: caps at thin folds and tips (15.8 / 5.26 degrees: at rho 1
-  folds.min_angle = 5.0; // a claw tip is a real fold at the edge length, no repair is valid)
+  Expect folds = sharp; // armadillo: caps at thin folds and tips, min angle 16.8 / 16.0 (the
+  // band's apex merge and flat repair flip, session 5; 15.8 / 5.26 before): the 15
   folds.vertex_ratio_tolerance = 5.0;
   const Case cases[] = {
       {"eight", 0.5, coarse},

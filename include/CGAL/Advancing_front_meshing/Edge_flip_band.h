@@ -140,6 +140,15 @@ public:
   /// of its longest edge farther from the surface than the farthest old centroid. No vertex is
   /// moved or created: the vertices and triangles passed on are fewer than those received (see
   /// `number_of_removals()` and `number_of_collapses()`).
+  /// Before that, a cap pair is repaired: if the vertex is the apex of a poor triangle whose
+  /// longest edge `AB` has the triangle `(B, A, d)` on its other side (as at thin folds, sharp
+  /// creases and claw tips, where no flip helps), both triangles are removed and the two apexes
+  /// become one vertex, at the projection of their midpoint or at one of them (link condition,
+  /// exact orientation of every new triangle against the one it replaces, the normal tests
+  /// above, where the surface-normal test allows no more deviation than the worst old triangle;
+  /// see `number_of_merges()`). The processing of an apex whose other apex is not finalized yet
+  /// waits for it once. Flips, relocations and merges are refused when a new triangle would meet
+  /// a triangle of the band around it (exact predicates), as the other sheet of a thin fold.
   void set_vertex_removal(bool b) { remove_ = b && relocate_; }
   /// @}
 
@@ -157,6 +166,8 @@ public:
       Index s = new_vertex_slot();
       Vertex& v = vertices_[s];
       v.id = i;
+      v.deferred = false;
+      v.waiters.clear();
       v.p = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
       v.n = unit({CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())});
       slot_of_.emplace(i, s);
@@ -212,6 +223,13 @@ public:
       if (--nu.unfinalized_neighbors == 0 && nu.finalized)
         ready_.push_back(u);
     }
+    // the vertices whose processing waited for this one (see process())
+    for (const auto& wt : v.waiters) {
+      const Vertex& x = vertices_[wt.first];
+      if (x.id == wt.second && x.finalized && !x.processed && x.unfinalized_neighbors == 0)
+        ready_.push_back(wt.first);
+    }
+    v.waiters.clear();
     for (Index r : ready_)
       process(r);
   }
@@ -266,6 +284,9 @@ private:
     Index unfinalized_neighbors = 0;
     std::size_t out = 0; // index given to `next`
     unsigned queued = 0; // stamp of the flip work list
+    // vertices (slot, stream index) whose processing waits for this one to be finalized
+    boost::container::small_vector<std::pair<Index, std::size_t>, 1> waiters;
+    bool deferred = false; // the processing of this vertex waited once
     bool finalized = false;
     bool processed = false;
   };
@@ -370,6 +391,14 @@ private:
     // a vertex merged away by merge_apexes() while waiting in the ready list is not finalized
     if (vertices_[s].processed || !vertices_[s].finalized)
       return;
+    // the apex of a cap whose other apex is not finalized yet: wait for it (once), so that
+    // merge_apexes() may move either
+    Index d;
+    if (remove_ && !vertices_[s].deferred && pending_apex(s, d)) {
+      vertices_[s].deferred = true;
+      vertices_[d].waiters.push_back({s, vertices_[s].id});
+      return;
+    }
     created_.clear();
     vertices_[s].processed = true;
     flip_from(s);
@@ -493,6 +522,9 @@ private:
       }
       if (!ok || !(angle_of_quality(new_q) > old_angle + angle_margin))
         continue;
+      // at thin folds the other sheet may be within reach
+      if (crosses_band(q, s, s, no_index, no_index, false))
+        continue;
       w.p = q;
       w.n = n;
       for (const Corner& k : umbrella_)
@@ -604,8 +636,17 @@ private:
          dot(m1, vertices_[a].n) <= c || dot(m2, vertices_[b].n) <= c ||
          dot(m2, vertices_[x].n) <= c || dot(m2, vertices_[a].n) <= c) &&
         !(old_angle < repair_angle &&
-          surface_agrees(m1, w, b, a, std::array<Index, 2>{t1, t2}) &&
-          surface_agrees(m2, b, x, a, std::array<Index, 2>{t1, t2})))
+          ((surface_agrees(m1, w, b, a, std::array<Index, 2>{t1, t2}) &&
+            surface_agrees(m2, b, x, a, std::array<Index, 2>{t1, t2})) ||
+           // a nearly planar quadrilateral: the new normals are within the guard of both old
+           // ones, so the flip cannot fold the mesh; a vertex normal that disagrees with the old
+           // triangles as well (at a claw tip) is then no reference, the surface normal is.
+           // Only for flips that lift the pair above the repair angle (else the needles it
+           // makes would stand in the way of better repairs, merge_apexes())
+           (angle_of_quality((std::min)(q1, q2)) >= repair_angle &&
+            flat_quad_agrees(m1, m2, o1, o2, w, x, a, b, t1, t2)))))
+      return false;
+    if (triangle_crosses_band(w, pw, b, a, x, x) || triangle_crosses_band(b, pb, x, a, w, w))
       return false;
     cand = Candidate{t1, t2, x, a, b, old_angle, q1, q2};
     return true;
@@ -687,6 +728,29 @@ private:
     const Vec e = sub(x, c);
     d = std::sqrt(dot(e, e));
     return dot(n, n) > 0 && std::isfinite(d);
+  }
+  // the test of a flat repair flip (see evaluate()): new normals m1, m2 within the guard of the
+  // old normals o1, o2, and the surface test of both new triangles without the vertex normals
+  bool flat_quad_agrees(const Vec& m1, const Vec& m2, const Vec& o1, const Vec& o2, Index w,
+                        Index x, Index a, Index b, Index t1, Index t2) const {
+    const double c = cos_max_normal_angle_;
+    if (!(dot(o1, o1) > 0 && dot(o2, o2) > 0 && dot(m1, o1) > c && dot(m1, o2) > c &&
+          dot(m2, o1) > c && dot(m2, o2) > c))
+      return false;
+    double d_old;
+    if (!project_ || !max_surface_distance(std::array<Index, 2>{t1, t2}, d_old))
+      return false;
+    auto agrees = [&](const Vec& m, Index i, Index j, Index k) {
+      const Vec &pi = vertices_[i].p, &pj = vertices_[j].p, &pk = vertices_[k].p;
+      double d;
+      Vec n;
+      if (!surface_distance(pi, pj, pk, d, n))
+        return false;
+      const double l2 = (std::max)({dot(sub(pi, pj), sub(pi, pj)), dot(sub(pj, pk), sub(pj, pk)),
+                                    dot(sub(pk, pi), sub(pk, pi))});
+      return dot(m, n) > c && d <= d_old + fidelity_slack * std::sqrt(l2);
+    };
+    return agrees(m1, w, b, a) && agrees(m2, b, x, a);
   }
   // whether the triangle (a, b, c) with unit normal `m` passes the normal tests of a flip
   // against the triangles `old` it replaces: not opposed to a reference old triangle, close to
@@ -1024,7 +1088,7 @@ private:
           for (Index u : dt)
             if (ok && u != t2)
               ok = check(u, d);
-        if (!ok)
+        if (!ok || crosses_band(p, s, d, t, t2, !d_passed || c != 0))
           continue;
         best.q = q_new;
         best.t = t;
@@ -1089,6 +1153,100 @@ private:
     free_vertices_.push_back(gone);
     ++number_of_merges_;
     return best.at_d ? 2 : 1;
+  }
+  // whether a triangle of the merge of `s` and `d` at `p` (those of s but `t`, and of d but
+  // `t2` if `move_d`) meets a triangle of the band around them (see triangle_crosses_band()).
+  // With d == s and t == no_index: the triangles of s moved to p (a relocation).
+  bool crosses_band(const Vec& p, Index s, Index d, Index t, Index t2, bool move_d) const {
+    for (int k = 0; k < (move_d && d != s ? 2 : 1); ++k) {
+      const Index x = k == 0 ? s : d;
+      for (Index u : vertices_[x].tris) {
+        if (u == t || u == t2)
+          continue;
+        const auto& v = triangles_[u].v;
+        const int i = v[0] == x ? 0 : v[1] == x ? 1 : 2;
+        if (triangle_crosses_band(x, p, v[(i + 1) % 3], v[(i + 2) % 3], s, d))
+          return true;
+      }
+    }
+    return false;
+  }
+  // whether the new triangle (i0 at p0, i1, i2) meets a triangle of the band incident to a
+  // neighbor of i0, i1 or i2 that does not contain `skip1` or `skip2` (those are replaced) other
+  // than at their common vertex, if they have one (exact predicates; triangles with a common
+  // edge are left to the orientation tests). At thin folds and tips the other sheet of the
+  // surface may be within reach of a flip, relocation or merge.
+  bool triangle_crosses_band(Index i0, const Vec& p0, Index i1, Index i2, Index skip1,
+                             Index skip2) const {
+    auto to_point = [](const Vec& a) { return Point_3(a[0], a[1], a[2]); };
+    const Vec &p1 = vertices_[i1].p, &p2 = vertices_[i2].p;
+    const Vec nn = cross(sub(p1, p0), sub(p2, p0));
+    if (!(dot(nn, nn) > 0))
+      return true; // degenerate: refuse
+    const Point_3 P0 = to_point(p0), P1 = to_point(p1), P2 = to_point(p2);
+    for (Index x : {i0, i1, i2})
+      for (Index u : vertices_[x].nbrs)
+        for (Index o : vertices_[u].tris) {
+          if (contains_vertex(o, skip1) || contains_vertex(o, skip2))
+            continue;
+          const int shared = int(contains_vertex(o, i0)) + int(contains_vertex(o, i1)) +
+                             int(contains_vertex(o, i2));
+          if (shared > 1)
+            continue;
+          const auto& w = triangles_[o].v;
+          const Vec &q0 = vertices_[w[0]].p, &q1 = vertices_[w[1]].p, &q2 = vertices_[w[2]].p;
+          const Vec no = cross(sub(q1, q0), sub(q2, q0));
+          if (!(dot(no, no) > 0))
+            continue;
+          const Point_3 Q0 = to_point(q0), Q1 = to_point(q1), Q2 = to_point(q2);
+          if (shared == 0) {
+            if (exact_.triangle_triangle_intersection(P0, P1, P2, Q0, Q1, Q2))
+              return true;
+            continue;
+          }
+          // one common vertex: the edge of each opposite to it must miss the other triangle
+          const Index iv[3] = {i0, i1, i2};
+          const Point_3 pv[3] = {P0, P1, P2}, qv[3] = {Q0, Q1, Q2};
+          int a = 0, b = 0;
+          while (!contains_vertex(o, iv[a]))
+            ++a;
+          while (w[b] != iv[a])
+            ++b;
+          if (exact_.segment_triangle_intersection(pv[(a + 1) % 3], pv[(a + 2) % 3], Q0, Q1, Q2) ||
+              exact_.segment_triangle_intersection(qv[(b + 1) % 3], qv[(b + 2) % 3], P0, P1, P2))
+            return true;
+        }
+    return false;
+  }
+  bool contains_vertex(Index t, Index x) const {
+    const auto& v = triangles_[t].v;
+    return v[0] == x || v[1] == x || v[2] == x;
+  }
+  // whether `s` is the apex of a poor triangle (s, A, B) with AB its longest edge, whose other
+  // triangle (B, A, d) in the band has an apex `d` that is not finalized
+  bool pending_apex(Index s, Index& d) const {
+    for (Index t : vertices_[s].tris) {
+      if (!(angle_of_quality(triangles_[t].quality) < repair_angle))
+        continue;
+      const auto& v = triangles_[t].v;
+      const int c = v[0] == s ? 0 : v[1] == s ? 1 : 2;
+      const Index A = v[(c + 1) % 3], B = v[(c + 2) % 3];
+      const Vec &ps = vertices_[s].p, &pa = vertices_[A].p, &pb = vertices_[B].p;
+      const double lab = dot(sub(pa, pb), sub(pa, pb));
+      if (lab < dot(sub(ps, pa), sub(ps, pa)) || lab < dot(sub(ps, pb), sub(ps, pb)))
+        continue;
+      for (Index u : vertices_[A].tris) {
+        const auto& w = triangles_[u].v;
+        if (u == t || std::find(w.begin(), w.end(), B) == w.end())
+          continue;
+        for (Index x : w)
+          if (x != A && x != B && x != s && !vertices_[x].finalized) {
+            d = x;
+            return true;
+          }
+      }
+    }
+    return false;
   }
   // whether the band's triangles around `s` form a closed umbrella; sorts umbrella_ so that
   // umbrella_[k + 1].next == umbrella_[k].prev
@@ -1172,6 +1330,7 @@ private:
   }
 
   static constexpr double angle_margin = 1e-3;
+  static constexpr Index no_index = Index(-1);
   static constexpr double relocation_threshold = 0.25; // sin^2(30 degrees)
   static constexpr double repair_angle = 20 * CGAL_PI / 180; // poor triangles, for the repairs
   // how much farther from the surface than the old ones a repaired triangle's centroid may be, in

@@ -65,6 +65,18 @@ struct Segment_triangle_intersection {
   }
 };
 
+/// Do the closed triangles `(a,b,c)` and `(p,q,r)` meet? Both must be non-degenerate.
+template <class K>
+struct Triangle_triangle_intersection {
+  typedef bool result_type;
+  typedef typename K::Point_3 Point_3;
+  bool operator()(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& p,
+                  const Point_3& q, const Point_3& r) const {
+    return K().do_intersect_3_object()(typename K::Triangle_3(a, b, c),
+                                       typename K::Triangle_3(p, q, r));
+  }
+};
+
 /// Is the direction `x - a` strictly inside the sector swept counterclockwise (seen from
 /// `axis - a`, the normal direction at `a`) from `b1 - a` to `b2 - a`? Angles are measured
 /// after projection along the axis. A sector whose two sides have the same direction is a full
@@ -126,6 +138,8 @@ struct Exact_predicates {
   typename internal::Filtered<K, Triangle_fence_intersection>::type triangle_fence_intersection;
   typename internal::Filtered<K, Segment_fence_intersection>::type segment_fence_intersection;
   typename internal::Filtered<K, Segment_triangle_intersection>::type segment_triangle_intersection;
+  typename internal::Filtered<K, Triangle_triangle_intersection>::type
+      triangle_triangle_intersection;
   typename internal::Filtered<K, Sector_contains>::type sector_contains;
   typename internal::Filtered<K, Positive_triangle>::type positive_triangle;
 };
@@ -135,6 +149,7 @@ struct Exact_predicates<K, true> {
   Triangle_fence_intersection<K> triangle_fence_intersection;
   Segment_fence_intersection<K> segment_fence_intersection;
   Segment_triangle_intersection<K> segment_triangle_intersection;
+  Triangle_triangle_intersection<K> triangle_triangle_intersection;
   Sector_contains<K> sector_contains;
   Positive_triangle<K> positive_triangle;
 };
