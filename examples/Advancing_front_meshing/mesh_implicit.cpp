@@ -108,6 +108,9 @@ const char* usage_text =
     "                  while they are created instead of building the mesh in memory\n"
     "  --min-edge L    minimum edge length (>= 0)\n"
     "  --max-edge L    maximum edge length (>= 0)\n"
+    "  --max-error E   absolute error target (> 0, in the coordinates of the output): ideal\n"
+    "                  edges deviate at most E from the surface; with a large --rho (up to\n"
+    "                  2.0944) the sizes follow the absolute error only\n"
     "  --quiet         no progress on standard error\n"
     "  -h, --help      print this help and exit\n"
     "\n"
@@ -126,6 +129,7 @@ struct Options {
   bool quiet = false;
   bool list = false;
   bool has_min_edge = false, has_max_edge = false, has_isovalue = false;
+  double max_error = 0; // 0: no absolute error target
   double min_edge = 0, max_edge = 0, isovalue = 0;
   int depth = 10;
 };
@@ -185,6 +189,10 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
     } else if (a == "--min-edge") {
       opt.min_edge = parse_number(a, value());
       opt.has_min_edge = true;
+    } else if (a == "--max-error") {
+      opt.max_error = parse_number(a, value());
+      if (!(opt.max_error > 0))
+        throw Usage_error{"--max-error must be > 0, got '" + std::string(argv[i]) + "'"};
     } else if (a == "--max-edge") {
       opt.max_edge = parse_number(a, value());
       opt.has_max_edge = true;
@@ -273,7 +281,7 @@ int tool_main(int argc, char** argv) {
   auto np = P::combine(P::rho(opt.rho), P::eta(opt.eta), P::edge_flips(opt.flips),
                        P::minimum_edge_length(min_edge), P::maximum_edge_length(max_edge),
                        P::positive_inside(field.positive_inside()), P::subdivision_depth(opt.depth),
-                       P::visitor(visitor));
+                       P::max_error(opt.max_error), P::visitor(visitor));
 
   Temporary_output tmp(opt.output);
   const Result r = run(opt, field, isovalue, np, visitor, tmp.path());

@@ -506,9 +506,15 @@ static void check_isosurface(const std::string& name, const Field& field, double
   CHECK(q.q_median >= ex.min_median, tag << ": median q " << q.q_median);
   // statistics
   CHECK(st.faces == num_faces(m) && st.vertices == num_vertices(m), tag << ": counts");
-  CHECK(std::abs(st.error_bound - st.max_edge_length * AFM::Guidance_field<K>::xi(rho)) <
-            1e-12 * diag,
-        tag << ": error bound = e_max xi(rho)");
+  // the text's bound e_max xi(rho); with max_error, the per-triangle bound when it is tighter
+  // (the sampled error is checked against it above)
+  const double text_bound = st.max_edge_length * AFM::Guidance_field<K>::xi(rho);
+  if (ex.max_error > 0)
+    CHECK(st.error_bound <= text_bound * (1 + 1e-12) && st.error_bound > 0,
+          tag << ": error bound " << st.error_bound << " <= e_max xi(rho) " << text_bound);
+  else
+    CHECK(std::abs(st.error_bound - text_bound) < 1e-12 * diag,
+          tag << ": error bound = e_max xi(rho)");
   CHECK(st.octree_leaves > 0 && st.samples >= st.octree_leaves,
         tag << ": samples (octree leaves and boundary-curve samples)");
   CHECK(st.seeds >= (expected.boundary_loops == 0 ? 1u : 0u), tag << ": seeds");

@@ -148,6 +148,7 @@ expect_error(depth_fraction 2 "${_o}" sphere "${_o}" --depth 2.5)
 expect_error(isovalue_nan 2 "${_o}" sphere "${_o}" --isovalue nan)
 expect_error(min_edge_negative 2 "${_o}" sphere "${_o}" --min-edge -1)
 expect_error(max_edge_negative 2 "${_o}" sphere "${_o}" --max-edge -1)
+expect_error(max_error_zero 2 "${_o}" sphere "${_o}" --max-error 0)
 expect_error(min_above_max 2 "${_o}" sphere "${_o}" --min-edge 1 --max-edge 0.5)
 expect_error(option_without_value 2 "${_o}" sphere "${_o}" --rho)
 expect_error(unknown_option 2 "${_o}" sphere "${_o}" --bogus)
@@ -168,7 +169,7 @@ if(NOT _rc STREQUAL "0")
 elseif(NOT _out MATCHES "^usage: mesh_implicit FUNCTION OUTPUT")
   fail(help "stdout does not start with the usage:\n${_out}")
 else()
-  foreach(_opt --list --rho --eta --isovalue --depth --no-flips --stream --min-edge --max-edge
+  foreach(_opt --list --rho --eta --isovalue --depth --no-flips --stream --min-edge --max-edge --max-error
           --quiet --help max_distance)
     if(NOT _out MATCHES "${_opt}")
       fail(help "the usage does not mention ${_opt}")
@@ -222,6 +223,8 @@ expect_success(good_obj_no_flips "${WORK_DIR}/out.obj" TRUE
                torus "${WORK_DIR}/out.obj" --no-flips --quiet --rho 1.0 --depth 8)
 expect_success(good_ply_isovalue "${WORK_DIR}/out.ply" TRUE
                sphere "${WORK_DIR}/out.ply" --quiet --isovalue -0.75 --max-edge 0.2)
+expect_success(good_max_error "${WORK_DIR}/out.off" TRUE
+               genus2 "${WORK_DIR}/out.off" --quiet --rho 2 --max-error 0.01)
 
 message(STATUS "${_checks} checks, ${_failures} failures")
 if(_failures GREATER 0)

@@ -211,6 +211,7 @@ expect_error(eta_one 2 "${_o}" ${_raw_ball} 80 "${_o}" --eta 1)
 expect_error(eta_two 2 "${_o}" ${_raw_ball} 80 "${_o}" --eta 2)
 expect_error(min_edge_negative 2 "${_o}" ${_raw_ball} 80 "${_o}" --min-edge -1)
 expect_error(max_edge_negative 2 "${_o}" ${_raw_ball} 80 "${_o}" --max-edge -1)
+expect_error(max_error_negative 2 "${_o}" ${_raw_ball} 80 "${_o}" --max-error -1)
 expect_error(min_edge_above_max_edge 2 "${_o}" ${_raw_ball} 80 "${_o}" --min-edge 2
              --max-edge 1)
 expect_error(depth_negative 2 "${_o}" ${_raw_ball} 80 "${_o}" --depth -1)
@@ -246,6 +247,7 @@ elseif(NOT _out MATCHES "^usage: mesh_isosurface VOLUME ISOVALUE OUTPUT")
   fail(help "stdout does not start with the usage:\n${_out}")
 else()
   foreach(_opt --spline --rho --eta --dims --type --spacing --inside --depth --min-edge --max-edge
+               --max-error
                --no-flips --stream --quiet --help)
     if(NOT _out MATCHES "${_opt}")
       fail(help "the usage does not mention ${_opt}")
@@ -291,6 +293,8 @@ expect_success(nrrd_ball_stream "${WORK_DIR}/ball.sma" TRUE "${WORK_DIR}/ball.nr
                "${WORK_DIR}/ball.sma" --quiet --stream --rho 1.0 --eta 1.25)
 expect_success(nhdr_ball_inside_below "${WORK_DIR}/ball_nhdr.off" TRUE "${WORK_DIR}/ball.nhdr" 85
                "${WORK_DIR}/ball_nhdr.off" --quiet --inside below --max-edge 2)
+expect_success(raw_ball_max_error "${WORK_DIR}/ball_err.off" TRUE ${_raw_ball} 85
+               "${WORK_DIR}/ball_err.off" --quiet --rho 2 --max-error 0.5)
 expect_success(raw_ball_crossing_the_domain "${WORK_DIR}/ball_open.off" TRUE ${_raw_ball} 80
                "${WORK_DIR}/ball_open.off" --quiet)
 if(_last_line MATCHES " boundary_loops=([0-9]+) " AND CMAKE_MATCH_1 EQUAL 0)

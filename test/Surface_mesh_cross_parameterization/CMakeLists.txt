@@ -90,9 +90,7 @@ endif()
 # lead: the issue's pairs of CGAL demo meshes mapped end to end, one CTest test per pair
 add_executable(test_demo_pairs test_demo_pairs.cpp)
 target_link_libraries(test_demo_pairs PRIVATE CGAL::Surface_mesh_cross_parameterization)
-# (lion-mannequin is not registered yet: its map stops at a vertex split that cannot be updated,
-# the same defect as keep_landmarks on cactus/hand; run it by hand: test_demo_pairs DIR lion-mannequin)
-foreach(pair bear cow-triceratops knot eight-joint)
+foreach(pair bear cow-triceratops knot eight-joint lion-mannequin)
   add_test(NAME test_demo_pair_${pair} COMMAND test_demo_pairs ${SMCP_MESH_DIR} ${pair})
   set_tests_properties(test_demo_pair_${pair} PROPERTIES
     LABELS "Surface_mesh_cross_parameterization;demo"

@@ -57,8 +57,8 @@ struct Demo_pair {
   std::size_t landmarks; // extreme vertices along the axes (then diagonals), none on a border
   int genus;
   // regression floor of the final stretch efficiency: about 80% of the value measured in
-  // session 5 (bear 0.644, cow-triceratops 0.245, knot 0.667, eight-joint 0.385; lion 0.659 in
-  // session 4)
+  // session 5 before the optimizer speed-up (bear 0.644, cow-triceratops 0.245, knot 0.667,
+  // eight-joint 0.385) and after it (lion-mannequin 0.760)
   double floor;
 };
 
@@ -67,7 +67,7 @@ const Demo_pair demo_pairs[] = {
     {"cow-triceratops", "cow.off", "triceratops.off", 6, 0, 0.19},
     {"knot", "knot1.off", "knot.off", 6, 1, 0.53},
     {"eight-joint", "eight.off", "joint.off", 6, 2, 0.30},
-    {"lion-mannequin", "lion-head.off", "mannequin-devil.off", 6, 0, 0.52}};
+    {"lion-mannequin", "lion-head.off", "mannequin-devil.off", 6, 0, 0.60}};
 
 // `count` landmarks at the extremities of both meshes (bounding boxes mapped to [-1, 1]^3),
 // never on a border (a border vertex would be a boundary landmark)
@@ -131,9 +131,10 @@ int main(int argc, char** argv) {
     const SMCP::Mapping_statistics& st = r.statistics;
     CHECK(st.stretch_efficiency >= p.floor,
           name << ": efficiency " << st.stretch_efficiency << " below the floor " << p.floor);
-    // (base meshes without double edges need at least 7 vertices at genus 1, 10 at genus 2)
+    // (base meshes without double edges need at least 7 vertices at genus 1, 10 at genus 2;
+    // boundary loops get their own automatic landmarks, Section 3.3.4)
     const std::size_t minimum = p.genus == 0 ? 3 : p.genus == 1 ? 7 : 10;
-    CHECK((p.genus > 0 || r.automatic_landmarks == 0) && r.landmarks >= minimum,
+    CHECK((p.genus > 0 || loops > 0 || r.automatic_landmarks == 0) && r.landmarks >= minimum,
           name << ": " << r.landmarks << " landmarks, " << r.automatic_landmarks << " automatic");
     std::cout << "  " << name << ": efficiency " << st.stretch_efficiency << " (floor " << p.floor
               << "), dirichlet " << st.dirichlet_energy << std::endl;

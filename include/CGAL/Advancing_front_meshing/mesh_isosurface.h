@@ -116,7 +116,8 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
 
 \returns the statistics of the run; `error_bound` is \f$ e_{\max}\,\xi(\rho) \f$ with
   \f$ e_{\max} \f$ the longest edge built by the fronts or of `out` (eq. 4.13-4.14), as for
-  `remesh()`.
+  `remesh()`; with a `max_error`, the tighter per-triangle bound of `remesh()` when smaller
+  (with the curvature of the reconstruction at the corners and centroid of each triangle).
 \throws Meshing_error with `Error_code::INVALID_PARAMETER` for parameters out of range,
   `Error_code::INVALID_INPUT` if there is no surface at `isovalue` or the field is invalid,
   `Error_code::MESHING_FAILED` if the triangulation could not be completed.
@@ -157,6 +158,8 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
   stats.time_total += stats.time_curvature;
 
   internal::finish_statistics<K>(stats, out, rho);
+  internal::tighten_error_bound(stats, surface, out,
+                                choose_parameter(get_parameter(np, internal_np::max_error_v), 0.));
   return stats;
 }
 

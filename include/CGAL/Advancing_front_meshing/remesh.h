@@ -18,39 +18,6 @@
 namespace CGAL {
 namespace Advancing_front_meshing {
 
-namespace internal {
-
-// The a-priori error of eq. 4.14 applied per triangle with the curvature estimate of the
-// surface: a triangle whose longest edge e subtends the angle 2 asin(e kappa / 2) on the
-// osculating circle deviates at most e xi(that angle) = (1 - sqrt(1 - e^2 kappa^2 / 3)) / kappa;
-// beyond e kappa = sqrt(3) (angle 2 pi / 3) the bound e xi(2 pi / 3) of the largest rho is used.
-template <class Surface, class TriangleMesh>
-double local_error_bound(const Surface& surface, const TriangleMesh& out) {
-  typedef typename Surface::Geom_traits K;
-  auto vpm = get(CGAL::vertex_point, out);
-  const double xi_max = CGAL::to_double(Guidance_field<K>::xi(typename K::FT(2. * CGAL_PI / 3.)));
-  double bound = 0;
-  for (auto f : faces(out)) {
-    const auto h = halfedge(f, out);
-    const typename K::Point_3 p[3] = {get(vpm, source(h, out)), get(vpm, target(h, out)),
-                                      get(vpm, target(next(h, out), out))};
-    double e2 = 0, kappa = 0;
-    for (int i = 0; i < 3; ++i) {
-      e2 = (std::max)(e2, CGAL::to_double(CGAL::squared_distance(p[i], p[(i + 1) % 3])));
-      kappa = (std::max)(kappa, CGAL::to_double(surface.max_curvature(p[i])));
-    }
-    kappa = (std::max)(kappa, CGAL::to_double(surface.max_curvature(CGAL::centroid(p[0], p[1], p[2]))));
-    const double a = e2 * kappa * kappa / 3.;
-    // 1 - sqrt(1 - a) = a / (1 + sqrt(1 - a)) without cancellation
-    const double b = a < 1 && kappa > 0 ? e2 * kappa / 3. / (1. + std::sqrt(1. - a))
-                                        : std::sqrt(e2) * xi_max;
-    bound = (std::max)(bound, b);
-  }
-  return bound;
-}
-
-} // namespace internal
-
 /// \ingroup PkgAdvancingFrontMeshingRef
 /// \brief remeshes the triangle mesh `in` into `out` with the guidance-field advancing front.
 ///
@@ -131,9 +98,9 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
   stats.time_total += t_curv;
 
   internal::finish_statistics<K>(stats, out, rho);
-  if (CGAL::parameters::choose_parameter(
-          CGAL::parameters::get_parameter(np, internal_np::max_error_v), 0.) > 0)
-    stats.error_bound = (std::min)(stats.error_bound, internal::local_error_bound(surface, out));
+  internal::tighten_error_bound(stats, surface, out,
+                                CGAL::parameters::choose_parameter(
+                                    CGAL::parameters::get_parameter(np, internal_np::max_error_v), 0.));
   return stats;
 }
 
