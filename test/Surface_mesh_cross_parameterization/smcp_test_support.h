@@ -129,6 +129,28 @@ Vertex extreme_vertex(const Mesh& m, const std::array<double, 3>& d, const std::
   }
   return best;
 }
+// `count` landmarks at the extremities of both meshes along the axes (bounding boxes mapped to
+// [-1, 1]^3: +x, -x, +y, -y, +z, -z, then again), never on a border (a border vertex would be a
+// boundary landmark)
+std::vector<std::pair<Vertex, Vertex>> interior_extreme_landmarks(const Mesh& a, const Mesh& b,
+                                                                  std::size_t count) {
+  std::set<Vertex> ua, ub;
+  for (Vertex v : a.vertices())
+    if (a.is_border(v))
+      ua.insert(v);
+  for (Vertex v : b.vertices())
+    if (b.is_border(v))
+      ub.insert(v);
+  std::vector<std::pair<Vertex, Vertex>> lm;
+  for (std::size_t k = 0; k < count; ++k) {
+    std::array<double, 3> d{{0., 0., 0.}};
+    d[(k / 2) % 3] = k % 2 ? -1. : 1.;
+    lm.emplace_back(extreme_vertex(a, d, ua), extreme_vertex(b, d, ub));
+    ua.insert(lm.back().first);
+    ub.insert(lm.back().second);
+  }
+  return lm;
+}
 std::vector<std::pair<Vertex, Vertex>> extreme_landmarks(const Mesh& m1, const Mesh& m2,
                                                          std::size_t count) {
   const std::vector<std::array<double, 3>> dirs = {

@@ -69,28 +69,6 @@ const Demo_pair demo_pairs[] = {
     {"eight-joint", "eight.off", "joint.off", 6, 2, 0.30},
     {"lion-mannequin", "lion-head.off", "mannequin-devil.off", 6, 0, 0.60}};
 
-// `count` landmarks at the extremities of both meshes (bounding boxes mapped to [-1, 1]^3),
-// never on a border (a border vertex would be a boundary landmark)
-std::vector<std::pair<Vertex, Vertex>> interior_extreme_landmarks(const Mesh& a, const Mesh& b,
-                                                                  std::size_t count) {
-  std::set<Vertex> ua, ub;
-  for (Vertex v : a.vertices())
-    if (a.is_border(v))
-      ua.insert(v);
-  for (Vertex v : b.vertices())
-    if (b.is_border(v))
-      ub.insert(v);
-  std::vector<std::pair<Vertex, Vertex>> lm;
-  for (std::size_t k = 0; k < count; ++k) {
-    std::array<double, 3> d{{0., 0., 0.}};
-    d[(k / 2) % 3] = k % 2 ? -1. : 1.;
-    lm.emplace_back(extreme_vertex(a, d, ua), extreme_vertex(b, d, ub));
-    ua.insert(lm.back().first);
-    ub.insert(lm.back().second);
-  }
-  return lm;
-}
-
 long euler_characteristic(const Mesh& m) {
   return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces());
 }

@@ -529,21 +529,7 @@ int main(int argc, char** argv) {
     if (!read_off(data + "/lion-head.off", a) || !read_off(data + "/mannequin-devil.off", b)) {
       CHECK(false, "cannot read lion-head.off or mannequin-devil.off in " << data);
     } else {
-      std::set<Vertex> ua, ub;
-      for (Vertex v : a.vertices())
-        if (a.is_border(v))
-          ua.insert(v);
-      for (Vertex v : b.vertices())
-        if (b.is_border(v))
-          ub.insert(v);
-      std::vector<std::pair<Vertex, Vertex>> lm;
-      for (int k = 0; k < 6; ++k) {
-        std::array<double, 3> d{{0., 0., 0.}};
-        d[k / 2] = k % 2 ? -1. : 1.;
-        lm.emplace_back(extreme_vertex(a, d, ua), extreme_vertex(b, d, ub));
-        ua.insert(lm.back().first);
-        ub.insert(lm.back().second);
-      }
+      const std::vector<std::pair<Vertex, Vertex>> lm = interior_extreme_landmarks(a, b, 6);
       run_pair("lion-head.off vs mannequin-devil.off, 6 interior landmarks", a, b, lm, 2000);
     }
   }
