@@ -196,15 +196,4 @@ Pair_map_result run_pair(const std::string& name, const Mesh& m1, const Mesh& m2
   return result;
 }
 
-template <class F>
-void expect_error(const std::string& what, SMCP::Error_code code, F&& f) {
-  try {
-    f();
-    CHECK(false, what << ": no error");
-  } catch (const SMCP::Cross_parameterization_error& e) {
-    CHECK(e.code() == code, what << ": wrong code (" << e.what() << ")");
-    CHECK(std::string(e.what()).find('\n') == std::string::npos, what << ": one-line message");
-  }
-}
-
 #endif // SMCP_MAP_TEST_SUPPORT_H

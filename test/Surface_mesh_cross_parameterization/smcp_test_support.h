@@ -238,4 +238,18 @@ Mesh bent(const Mesh& in) {
   return m;
 }
 
+// the call must throw the package's error with `code` and a one-line message
+template <class F>
+void expect_error(const std::string& what, SMCP::Error_code code, F&& f) {
+  try {
+    f();
+    CHECK(false, what << ": no exception");
+  } catch (const SMCP::Cross_parameterization_error& e) {
+    CHECK(e.code() == code, what << ": wrong code (" << e.what() << ")");
+    const std::string msg = e.what();
+    CHECK(!msg.empty() && msg.find('\n') == std::string::npos, what << ": one-line message");
+    std::cout << "  " << what << " -> \"" << msg << "\"" << std::endl;
+  }
+}
+
 #endif // SMCP_TEST_SUPPORT_H

@@ -392,19 +392,6 @@ void test_predicates_with() {
 // -------------------------------------------------------------------------------------------
 // errors and parameters
 // -------------------------------------------------------------------------------------------
-template <class F>
-void expect_error(const std::string& what, SMCP::Error_code code, F&& f) {
-  try {
-    f();
-    CHECK(false, what << ": no exception");
-  } catch (const SMCP::Cross_parameterization_error& e) {
-    CHECK(e.code() == code, what << ": wrong code (" << e.what() << ")");
-    const std::string msg = e.what();
-    CHECK(!msg.empty() && msg.find('\n') == std::string::npos, what << ": one-line message");
-    std::cout << "  " << what << " -> \"" << msg << "\"" << std::endl;
-  }
-}
-
 std::vector<std::pair<Vertex, Vertex>> index_landmarks(const std::vector<int>& ids) {
   std::vector<std::pair<Vertex, Vertex>> lm;
   for (int i : ids)

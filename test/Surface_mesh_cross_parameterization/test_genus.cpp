@@ -251,17 +251,6 @@ Pair_result check_partition(const std::string& name, const Mesh& m1, const Mesh&
   return out;
 }
 
-template <class F>
-void genus_test_expect_error(const std::string& what, SMCP::Error_code code, F&& f) {
-  try {
-    f();
-    CHECK(false, what << ": no error");
-  } catch (const SMCP::Cross_parameterization_error& e) {
-    CHECK(e.code() == code, what << ": wrong code (" << e.what() << ")");
-    CHECK(std::string(e.what()).find('\n') == std::string::npos, what << ": one-line message");
-  }
-}
-
 void check_map(const std::string& name, const Mesh& m1, const Mesh& m2,
                const std::vector<std::pair<Vertex, Vertex>>& lm) {
   try {
@@ -452,7 +441,7 @@ int main(int argc, char** argv) {
       std::vector<std::pair<Vertex, Vertex>> lm;
       for (const auto& q : std::vector<std::array<double, 2>>{{0., 0.}, {0.05, 0.}, {0.025, 0.1}})
         lm.emplace_back(at(40, 16, q[0], q[1]), at(34, 14, q[0], q[1]));
-      genus_test_expect_error("tori, automatic_landmarks(false)",
+      expect_error("tori, automatic_landmarks(false)",
                               SMCP::Error_code::INVALID_LANDMARKS, [&] {
                                 SMCP::compute_consistent_partition(
                                     a, b, lm,
@@ -460,7 +449,7 @@ int main(int argc, char** argv) {
                                         false, SMCP::parameters::minimum_number_of_landmarks(3)));
                               });
       const Mesh s = icosphere(2);
-      genus_test_expect_error("sphere vs torus", SMCP::Error_code::TOPOLOGY_MISMATCH, [&] {
+      expect_error("sphere vs torus", SMCP::Error_code::TOPOLOGY_MISMATCH, [&] {
         SMCP::compute_consistent_partition(s, a, std::vector<std::pair<Vertex, Vertex>>());
       });
     }

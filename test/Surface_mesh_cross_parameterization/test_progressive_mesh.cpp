@@ -376,19 +376,6 @@ bool same_splits(const PM& a, const PM& b) {
   return true;
 }
 
-template <class F>
-void expect_error(const std::string& what, SMCP::Error_code code, F&& f) {
-  try {
-    f();
-    CHECK(false, what << ": no exception");
-  } catch (const SMCP::Cross_parameterization_error& e) {
-    CHECK(e.code() == code, what << ": wrong code (" << e.what() << ")");
-    const std::string msg = e.what();
-    CHECK(!msg.empty() && msg.find('\n') == std::string::npos, what << ": one-line message");
-    std::cout << "  " << what << " -> \"" << msg << "\"" << std::endl;
-  }
-}
-
 int main(int argc, char** argv) {
   const std::string data = argc > 1 ? argv[1] : "data/meshes";
   std::cout.precision(4);

@@ -534,9 +534,12 @@ Row run_this_at_error(const Model& model, const Options& opt, double target) {
         best = r;
       break;
     }
-    const bool within = r.hausdorff <= target * 1.02;
-    if (!have || (within && (best.hausdorff > target * 1.02 || r.q.faces < best.q.faces)) ||
-        (!within && best.hausdorff > target * 1.02 && r.hausdorff < best.hausdorff)) {
+    // a trial within the target beats one above it; among those within, fewer faces; among
+    // those above, the smaller error
+    const bool within = r.hausdorff <= target * 1.02, best_within = best.hausdorff <= target * 1.02;
+    if (!have || (within != best_within ? within
+                                        : within ? r.q.faces < best.q.faces
+                                                 : r.hausdorff < best.hausdorff)) {
       best = r;
       have = true;
     }

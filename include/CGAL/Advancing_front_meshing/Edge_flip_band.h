@@ -692,6 +692,13 @@ private:
     const Vec &pa = vertices_[a].p, &pb = vertices_[b].p, &pc = vertices_[c].p;
     if (!(dot(m, vertices_[a].n) > 0 && dot(m, vertices_[b].n) > 0 && dot(m, vertices_[c].n) > 0))
       return false;
+    return surface_fits(m, pa, pb, pc, d_old, cos_min);
+  }
+  // the surface test of a new triangle (pa, pb, pc) with unit normal `m`: its normal within
+  // `cos_min` of the surface normal at its projected centroid, and that centroid at most
+  // `fidelity_slack` times its longest edge farther from the surface than `d_old`
+  bool surface_fits(const Vec& m, const Vec& pa, const Vec& pb, const Vec& pc, double d_old,
+                    double cos_min) const {
     double d;
     Vec n;
     if (!surface_distance(pa, pb, pc, d, n))
@@ -740,17 +747,8 @@ private:
     double d_old;
     if (!project_ || !max_surface_distance(std::array<Index, 2>{t1, t2}, d_old))
       return false;
-    auto agrees = [&](const Vec& m, Index i, Index j, Index k) {
-      const Vec &pi = vertices_[i].p, &pj = vertices_[j].p, &pk = vertices_[k].p;
-      double d;
-      Vec n;
-      if (!surface_distance(pi, pj, pk, d, n))
-        return false;
-      const double l2 = (std::max)({dot(sub(pi, pj), sub(pi, pj)), dot(sub(pj, pk), sub(pj, pk)),
-                                    dot(sub(pk, pi), sub(pk, pi))});
-      return dot(m, n) > c && d <= d_old + fidelity_slack * std::sqrt(l2);
-    };
-    return agrees(m1, w, b, a) && agrees(m2, b, x, a);
+    return surface_fits(m1, vertices_[w].p, vertices_[b].p, vertices_[a].p, d_old, c) &&
+           surface_fits(m2, vertices_[b].p, vertices_[x].p, vertices_[a].p, d_old, c);
   }
   // whether the triangle (a, b, c) with unit normal `m` passes the normal tests of a flip
   // against the triangles `old` it replaces: not opposed to a reference old triangle, close to
@@ -969,7 +967,8 @@ private:
       Vec p{}, n{};
       bool at_d = false;
     } best;
-    std::vector<Index> dt; // triangles of d
+    std::vector<Index> dt;       // triangles of d
+    std::vector<Index> old_tris; // triangles of s and d (the ones a merge replaces)
     for (const Corner& k : us) {
       const Index A = k.next, B = k.prev, t = k.t;
       if (!(angle_of_quality(triangles_[t].quality) < repair_angle))
@@ -1014,24 +1013,11 @@ private:
       for (Index u : dt)
         q_old = (std::min)(q_old, triangles_[u].quality);
       double d_old = 0, cos_dev_old = 1;
-      bool surface_ok = true;
-      auto old_fidelity = [&](Index u) {
-        const auto& v = triangles_[u].v;
-        const Vec &p0 = vertices_[v[0]].p, &p1 = vertices_[v[1]].p, &p2 = vertices_[v[2]].p;
-        double dist;
-        Vec n;
-        if (!surface_distance(p0, p1, p2, dist, n)) {
-          surface_ok = false;
-          return;
-        }
-        d_old = (std::max)(d_old, dist);
-        cos_dev_old = (std::min)(cos_dev_old, dot(normal(p0, p1, p2), n));
-      };
+      old_tris.clear();
       for (const Corner& c : us)
-        old_fidelity(c.t);
-      for (Index u : dt)
-        old_fidelity(u);
-      if (!surface_ok)
+        old_tris.push_back(c.t);
+      old_tris.insert(old_tris.end(), dt.begin(), dt.end());
+      if (!max_surface_distance(old_tris, d_old, &cos_dev_old))
         continue;
       const double cos_allowed = (std::min)(cos_max_normal_angle_, cos_dev_old);
       // candidate positions
@@ -1073,13 +1059,7 @@ private:
           const double cm = cos_max_normal_angle_;
           if (dot(mk, pn) > cm && dot(mk, vertices_[u1].n) > cm && dot(mk, vertices_[u2].n) > cm)
             return true;
-          double dist;
-          Vec n;
-          if (!surface_distance(p, p1, p2, dist, n))
-            return false;
-          const double l2 = (std::max)({dot(sub(p, p1), sub(p, p1)), dot(sub(p1, p2), sub(p1, p2)),
-                                        dot(sub(p2, p), sub(p2, p))});
-          return dot(mk, n) > cos_allowed && dist <= d_old + fidelity_slack * std::sqrt(l2);
+          return surface_fits(mk, p, p1, p2, d_old, cos_allowed);
         };
         for (const Corner& c2 : us)
           if (ok && c2.t != t)

@@ -13,6 +13,7 @@
 #include <CGAL/Advancing_front_meshing/parameters.h>
 
 #include <boost/iterator/function_output_iterator.hpp>
+#include <boost/unordered_map.hpp>
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -120,15 +121,20 @@ double local_error_bound(const Surface& surface, const TriangleMesh& out) {
   typedef typename Surface::Geom_traits K;
   auto vpm = get(CGAL::vertex_point, out);
   const double xi_max = CGAL::to_double(Guidance_field<K>::xi(typename K::FT(2. * CGAL_PI / 3.)));
+  // the curvature at each output vertex once (a vertex has about six triangles)
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  boost::unordered_map<vertex_descriptor, double> vertex_kappa;
+  for (vertex_descriptor v : vertices(out))
+    vertex_kappa[v] = CGAL::to_double(surface.max_curvature(get(vpm, v)));
   double bound = 0;
   for (auto f : faces(out)) {
     const auto h = halfedge(f, out);
-    const typename K::Point_3 p[3] = {get(vpm, source(h, out)), get(vpm, target(h, out)),
-                                      get(vpm, target(next(h, out), out))};
+    const vertex_descriptor c[3] = {source(h, out), target(h, out), target(next(h, out), out)};
+    const typename K::Point_3 p[3] = {get(vpm, c[0]), get(vpm, c[1]), get(vpm, c[2])};
     double e2 = 0, kappa = 0;
     for (int i = 0; i < 3; ++i) {
       e2 = (std::max)(e2, CGAL::to_double(CGAL::squared_distance(p[i], p[(i + 1) % 3])));
-      kappa = (std::max)(kappa, CGAL::to_double(surface.max_curvature(p[i])));
+      kappa = (std::max)(kappa, vertex_kappa[c[i]]);
     }
     kappa = (std::max)(kappa, CGAL::to_double(surface.max_curvature(CGAL::centroid(p[0], p[1], p[2]))));
     const double a = e2 * kappa * kappa / 3.;

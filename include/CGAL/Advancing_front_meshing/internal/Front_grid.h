@@ -5,6 +5,8 @@
 #ifndef CGAL_ADVANCING_FRONT_MESHING_INTERNAL_FRONT_GRID_H
 #define CGAL_ADVANCING_FRONT_MESHING_INTERNAL_FRONT_GRID_H
 
+#include <CGAL/Advancing_front_meshing/internal/float_bounds.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -79,8 +81,8 @@ public:
     std::vector<Item>& items = cells_storage_[slot];
     Item it;
     for (int d = 0; d < 3; ++d) {
-      it.lo[d] = round_down(box[d]);
-      it.hi[d] = round_up(box[d + 3]);
+      it.lo[d] = float_round_down(box[d]);
+      it.hi[d] = float_round_up(box[d + 3]);
     }
     it.id = id;
     if (static_cast<std::size_t>(id) >= where_.size())
@@ -114,8 +116,8 @@ public:
              double max_size = std::numeric_limits<double>::infinity()) const {
     float qlo[3], qhi[3];
     for (int d = 0; d < 3; ++d) {
-      qlo[d] = round_down(q[d]);
-      qhi[d] = round_up(q[d + 3]);
+      qlo[d] = float_round_down(q[d]);
+      qhi[d] = float_round_up(q[d + 3]);
     }
     auto visit = [&](const std::vector<Item>& items) {
       for (const Item& it : items) // (non-short-circuit: one branch per item)
@@ -197,19 +199,6 @@ private:
   struct Where {
     std::uint32_t slot, index, coarse;
   };
-
-  static float round_down(double x) {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) > x)
-      f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-    return f;
-  }
-  static float round_up(double x) {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) < x)
-      f = std::nextafter(f, std::numeric_limits<float>::infinity());
-    return f;
-  }
 
   // Open-addressing hash table (linear probing, Fibonacci hashing) from cell keys to slots of
   // `cells_storage_`: about three times faster than std::unordered_map here, where finds

@@ -24,6 +24,7 @@
 // Boxes are stored in float, rounded outwards (each float box contains the double box of its
 // faces), so pruning is conservative.
 
+#include <CGAL/Advancing_front_meshing/internal/float_bounds.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -195,19 +196,6 @@ private:
     return d2;
   }
 
-  static float round_down(double x) {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) > x)
-      f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-    return f;
-  }
-  static float round_up(double x) {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) < x)
-      f = std::nextafter(f, std::numeric_limits<float>::infinity());
-    return f;
-  }
-
   std::uint32_t build_rec(std::vector<Item>& items, std::uint32_t begin, std::uint32_t end) {
     const std::uint32_t id = static_cast<std::uint32_t>(nodes_.size());
     nodes_.push_back(Node());
@@ -266,8 +254,8 @@ private:
           }
         }
       for (int k = 0; k < 3; ++k) {
-        n.lo[k] = round_down(lo[k]);
-        n.hi[k] = round_up(hi[k]);
+        n.lo[k] = float_round_down(lo[k]);
+        n.hi[k] = float_round_up(hi[k]);
       }
       return;
     }
