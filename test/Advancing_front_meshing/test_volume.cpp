@@ -443,7 +443,8 @@ static void test_reconstruction() {
 // ------------------------------------------------------------------------------------------
 
 struct Enclosure_stats {
-  std::size_t boxes = 0, points = 0, bad = 0, bad_exact = 0, bad_value = 0, empty = 0;
+  std::size_t boxes = 0, points = 0, bad = 0, bad_exact = 0, bad_value = 0, empty = 0,
+              bad_sharp = 0, sharp_narrower = 0;
   std::size_t restricted = 0;            // boxes where monotonicity restricted some hull
   std::size_t narrowed = 0;              // boxes where that narrowed some enclosure
   std::size_t basis_strictly_better = 0; // boxes where the spline basis form narrowed it
@@ -498,7 +499,7 @@ void check_enclosures(const std::string& name, const Vol& v, int n_boxes, int po
     Interval F;
     std::array<Interval, 3> G;
     std::array<Interval, 6> H;
-    Interval BV;
+    Interval BV, BS;
     AFM::internal::Volume_bound_details det;
     {
       CGAL::Protect_FPU_rounding<true> up;
@@ -506,6 +507,33 @@ void check_enclosures(const std::string& name, const Vol& v, int n_boxes, int po
       v.bound_derivatives(box, c, E_plain);
       v.bound_derivatives(box, c, E, &det);
       BV = v.bound_value(box, c);
+      BS = v.bound_value_sharp(box, c);
+    }
+    // bound_value_sharp() is the value enclosure of the Bernstein form (bound() may narrow it
+    // further by monotonicity and by the basis form, never widen it)
+    if (!(BS.inf() <= E_plain[0].inf() && E_plain[0].sup() <= BS.sup()))
+      ++S.bad_sharp;
+    {
+      // on the whole cell (where bound_value() is the cheap hull of the samples), at a random
+      // point of the cell: bound_value_sharp() contains the exact value, and it is narrower
+      const CGAL::Bbox_3 cell_box(
+          v.origin()[0] + c[0] * v.spacing()[0], v.origin()[1] + c[1] * v.spacing()[1],
+          v.origin()[2] + c[2] * v.spacing()[2], v.origin()[0] + (c[0] + 1) * v.spacing()[0],
+          v.origin()[1] + (c[1] + 1) * v.spacing()[1], v.origin()[2] + (c[2] + 1) * v.spacing()[2]);
+      Interval CV, CS;
+      {
+        CGAL::Protect_FPU_rounding<true> up;
+        CV = v.bound_value(cell_box, c);
+        CS = v.bound_value_sharp(cell_box, c);
+      }
+      // (a generator of its own: the boxes and points of the checks below stay those of `rng`)
+      CGAL::Random cell_rng(int(S.boxes) + 1);
+      std::array<double, 3> p;
+      for (int d = 0; d < 3; ++d)
+        p[d] = uniform(cell_rng, cell_box.min(d), cell_box.max(d));
+      if (!contains_exact(CS, exact_value(v, c, p)))
+        ++S.bad_sharp;
+      S.sharp_narrower += CS.sup() - CS.inf() < 0.999 * (CV.sup() - CV.inf());
     }
     ++S.boxes;
     bool narrowed = false, basis_better = false;
@@ -578,6 +606,8 @@ void check_enclosures(const std::string& name, const Vol& v, int n_boxes, int po
           ++S.bad_exact;
         if (!contains_exact(BV, fe))
           ++S.bad_value;
+        if (!contains_exact(BS, fe))
+          ++S.bad_sharp;
       }
       gmin = std::min(gmin, g[0]);
       gmax = std::max(gmax, g[0]);
@@ -594,6 +624,10 @@ static void report_enclosures(const std::string& name, Enclosure_stats& S) {
   CHECK(S.bad_exact == 0, name << ": " << S.bad_exact << " exact values of f outside bound()");
   CHECK(S.bad_value == 0,
         name << ": " << S.bad_value << " exact values of f outside bound_value()");
+  CHECK(S.bad_sharp == 0, name << ": " << S.bad_sharp
+                               << " exact values of f outside bound_value_sharp() or bound()'s"
+                                  " value enclosure not inside it");
+  CHECK(S.sharp_narrower > 0, name << ": bound_value_sharp() never narrower than bound_value()");
   CHECK(S.empty == 0, name << ": " << S.empty << " empty intersections of the two forms");
   // the monotonicity rule is exercised (it seldom narrows the Bernstein hull: a sign of the
   // derivative certified by its Bernstein coefficients makes the coefficients monotone, so the

@@ -252,10 +252,13 @@ public:
       s << "max_error must be finite and >= 0, got " << max_error;
       throw Meshing_error(Error_code::INVALID_PARAMETER, s.str());
     }
-    check_range();
     auto t0 = std::chrono::steady_clock::now();
     sample(rho, min_size, max_size, max_depth, max_error);
     time_sampling_ = seconds_since(t0);
+    // the octree evaluated the same enclosures over every root cell: their union can only
+    // exclude the isovalue if no root cell was kept
+    if (sampling_.root_cells_crossed == 0)
+      check_range();
     t0 = std::chrono::steady_clock::now();
     extract_boundaries(max_depth);
     time_boundaries_ = seconds_since(t0);

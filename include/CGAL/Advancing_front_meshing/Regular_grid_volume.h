@@ -270,6 +270,28 @@ public:
     return c + Interval(-r, r);
   }
 
+  /// A tighter enclosure of f over `box` (in the cell `cell`) than `bound_value()`, at about a
+  /// tenth of the cost of `bound()`: the hull of the 64 Bernstein coefficients of the cell's
+  /// polynomial over the box (the value enclosure of `bound()`). The certified octree calls it
+  /// (when a field has it) on the nodes that `bound_value()` does not reject, before bounding
+  /// the derivatives: on `skull_2.9.inr` (Catmull-Rom) `bound_value()` keeps 63K of the 250K
+  /// root cells and this enclosure rejects 44K of them. Requires the rounding mode upward.
+  Interval bound_value_sharp(const CGAL::Bbox_3& box,
+                             const std::array<std::size_t, 3>& cell) const {
+    check_rounding();
+    internal::Spline_stencil st;
+    fetch(cell, st, true);
+    internal::Volume_axis ax[3];
+    const double lo[3] = {box.xmin(), box.ymin(), box.zmin()};
+    const double hi[3] = {box.xmax(), box.ymax(), box.zmax()};
+    for (int j = 0; j < 3; ++j) {
+      double u0, u1;
+      internal::volume_local_range(lo[j], hi[j], o_[j], s_[j], cell[j], u0, u1);
+      internal::setup_volume_axis(basis_, u0, u1, s_[j], ax[j]);
+    }
+    return internal::volume_value_enclosure(st, ax);
+  }
+
   /// Enclosures of f, its gradient and its Hessian over `box` (in the cell `cell`). Requires
   /// the rounding mode upward.
   void bound(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell, Interval& F,

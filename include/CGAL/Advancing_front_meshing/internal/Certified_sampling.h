@@ -42,6 +42,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -61,7 +62,8 @@ struct Certified_leaf {
   bool certified;
 };
 
-/// counts of certified_octree(): root cells not rejected by bound_value(), octree nodes examined
+/// counts of certified_octree(): root cells not rejected by the value enclosures
+/// (bound_value(), then bound_value_sharp() if the field has it), octree nodes examined
 /// (rejected ones included), leaves reported, uncertified leaves among them, the deepest leaf and
 /// the largest leaf curvature.
 struct Certified_sampling_statistics {
@@ -106,6 +108,32 @@ inline double point_max_curvature(const std::array<double, 3>& g, const std::arr
   const double mean = (gHg - n2 * (hxx + hyy + hzz)) / (2 * n2 * n);
   const double gauss = gAg / (n2 * n2);
   return std::abs(mean) + std::sqrt((std::max)(0., mean * mean - gauss));
+}
+
+template <class Field, class = void>
+struct Has_bound_value_sharp : std::false_type {};
+template <class Field>
+struct Has_bound_value_sharp<
+    Field,
+    std::void_t<decltype(std::declval<const Field&>().bound_value_sharp(
+        std::declval<const CGAL::Bbox_3&>(), std::declval<const std::array<std::size_t, 3>&>()))>>
+    : std::true_type {};
+
+/// `Fv` (an enclosure of f over `box`, from `f.bound_value()`) intersected with the field's
+/// sharper and costlier value enclosure `f.bound_value_sharp()` if it has one (e.g. the Bernstein
+/// hull of `Regular_grid_volume`); round-upward mode
+template <class Field>
+Interval_nt_advanced sharpened_value_bound(const Field& f, const CGAL::Bbox_3& box,
+                                           const std::array<std::size_t, 3>& cell,
+                                           const Interval_nt_advanced& Fv) {
+  if constexpr (Has_bound_value_sharp<Field>::value)
+    return interval_intersection(Fv, Interval_nt_advanced(f.bound_value_sharp(box, cell)));
+  else {
+    (void)f;
+    (void)box;
+    (void)cell;
+    return Fv;
+  }
 }
 
 /// Certified enclosures of f, its gradient and its Hessian over `box` (round-upward mode):
@@ -174,7 +202,10 @@ public:
       const Node node = stack.back();
       stack.pop_back();
       ++st.nodes;
-      const Interval Fv = f_.bound_value(node.box, c);
+      Interval Fv = f_.bound_value(node.box, c);
+      if (!interval_contains(Fv, a_))
+        continue;
+      Fv = sharpened_value_bound(f_, node.box, c, Fv);
       if (!interval_contains(Fv, a_))
         continue;
       if (node.depth == 0)
@@ -188,7 +219,11 @@ public:
       const double K = max_curvature_upper_bound(G, H);
       const double d = certified_half_diagonal(node.box);
       if (d <= lower_ideal_size(K)) {
-        emit(out, st, Certified_leaf{node.box, c, K < inf ? K : kappa_of_min_size(), true},
+        // an ancestor's bound holds on this subset as well: the smaller one is kept
+        emit(out, st,
+             Certified_leaf{node.box, c,
+                            (std::min)(node.ancestor_kappa, K < inf ? K : kappa_of_min_size()),
+                            true},
              node.depth);
         continue;
       }
@@ -326,15 +361,17 @@ private:
 /*
 Calls `leaf(const Certified_leaf&)` for every leaf of the certified octree of the level set
 {f = isovalue} of the `IsosurfaceField` `f`: each root cell (`f.root_cells()` equal boxes splitting
-`f.domain()`) is rejected when `f.bound_value()` excludes the isovalue, else subdivided
-recursively; a node
+`f.domain()`) is rejected when `f.bound_value()` excludes the isovalue (or, for a field with the
+optional member `bound_value_sharp(box, cell)`, that sharper enclosure, asked for only when
+`bound_value()` does not reject), else subdivided recursively; a node
  - is dropped (no leaf) when the certified enclosure of f excludes the isovalue,
  - is a certified leaf when its half-diagonal d <= max(min_size, min(2 sin(rho/2)/K, max_size)),
    K = r(H)_upper / |grad f|_lower (eq. 4.18, 4.27, tightened by the projected bound of
    max_curvature_upper_bound()); with an error target max_error = delta > 0 (the
    Guidance_field::set_max_error() of the field the samples go to), 2 sin(rho/2)/K is replaced
    by its minimum with sqrt(3 delta (2 - min(1, delta K)) / K), the ideal size that field gives,
-   so that the proof at the top of this file holds unchanged,
+   so that the proof at the top of this file holds unchanged; its `kappa` is the smaller of K
+   and the bounds of its ancestors (supersets),
  - is an uncertified leaf at depth `max_depth` (root cells have depth 0): `kappa` is then an
    estimate, the larger of twice the largest curvature at the points of the level set reached by
    Newton steps from its centre and corners and of 2 sin(rho/2)/d (the curvature whose ideal

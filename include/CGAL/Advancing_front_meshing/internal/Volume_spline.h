@@ -363,6 +363,53 @@ inline Volume_interval volume_tensor_hull(const Volume_tensor& t, const int lo[3
   return Volume_interval(mn, mx);
 }
 
+// The coefficients of f in the tensor-product Bernstein (or, along thin axes, Taylor) basis of
+// the box ax[0] x ax[1] x ax[2]: t = Zx (x) Zy (x) Zz . p. Requires the rounding mode upward.
+inline void volume_value_tensor(const Spline_stencil& st, const Volume_axis ax[3],
+                                Volume_tensor& t) {
+  typedef Volume_interval I;
+  I X1[4][4][4]; // [k][b][c]
+  for (int k = 0; k < 4; ++k)
+    for (int b = 0; b < 4; ++b)
+      for (int c = 0; c < 4; ++c) {
+        I acc = ax[0].Z[k][0] * st.p[0][b][c];
+        for (int a = 1; a < 4; ++a)
+          acc += ax[0].Z[k][a] * st.p[a][b][c];
+        X1[k][b][c] = acc;
+      }
+  I X2[4][4][4]; // [k][l][c]
+  for (int k = 0; k < 4; ++k)
+    for (int l = 0; l < 4; ++l)
+      for (int c = 0; c < 4; ++c) {
+        I acc = ax[1].Z[l][0] * X1[k][0][c];
+        for (int b = 1; b < 4; ++b)
+          acc += ax[1].Z[l][b] * X1[k][b][c];
+        X2[k][l][c] = acc;
+      }
+  for (int k = 0; k < 4; ++k)
+    for (int l = 0; l < 4; ++l)
+      for (int m = 0; m < 4; ++m) {
+        I acc = ax[2].Z[m][0] * X2[k][l][0];
+        for (int c = 1; c < 4; ++c)
+          acc += ax[2].Z[m][c] * X2[k][l][c];
+        t.v[k][l][m] = acc;
+      }
+  t.n[0] = t.n[1] = t.n[2] = 4;
+}
+
+// An enclosure of f alone over the box ax[0] x ax[1] x ax[2]: the hull of its 64 Bernstein
+// coefficients (Taylor ranges along thin axes), i.e. the value enclosure of
+// volume_enclosures() without the derivatives (about a tenth of its cost). Rounding mode upward.
+inline Volume_interval volume_value_enclosure(const Spline_stencil& st, const Volume_axis ax[3]) {
+  Volume_tensor t;
+  volume_value_tensor(st, ax, t);
+  for (int j = 0; j < 3; ++j)
+    if (ax[j].thin)
+      reduce_thin_axis(t, j, ax[j].D);
+  const int lo[3] = {0, 0, 0}, hi[3] = {t.n[0] - 1, t.n[1] - 1, t.n[2] - 1};
+  return volume_tensor_hull(t, lo, hi);
+}
+
 // Boxes narrower than this (in cell units) along all axes get a point-like enclosure of f in
 // bound_value().
 constexpr double volume_small_width = 1.0 / 1024;
@@ -434,35 +481,7 @@ inline void volume_enclosures(const Spline_basis& basis, const Spline_stencil& s
 
   // --- power form in the Bernstein basis of the box: T[0] = Zx (x) Zy (x) Zz . p
   Volume_tensor T[20];
-  {
-    I X1[4][4][4]; // [k][b][c]
-    for (int k = 0; k < 4; ++k)
-      for (int b = 0; b < 4; ++b)
-        for (int c = 0; c < 4; ++c) {
-          I acc = ax[0].Z[k][0] * st.p[0][b][c];
-          for (int a = 1; a < 4; ++a)
-            acc += ax[0].Z[k][a] * st.p[a][b][c];
-          X1[k][b][c] = acc;
-        }
-    I X2[4][4][4]; // [k][l][c]
-    for (int k = 0; k < 4; ++k)
-      for (int l = 0; l < 4; ++l)
-        for (int c = 0; c < 4; ++c) {
-          I acc = ax[1].Z[l][0] * X1[k][0][c];
-          for (int b = 1; b < 4; ++b)
-            acc += ax[1].Z[l][b] * X1[k][b][c];
-          X2[k][l][c] = acc;
-        }
-    for (int k = 0; k < 4; ++k)
-      for (int l = 0; l < 4; ++l)
-        for (int m = 0; m < 4; ++m) {
-          I acc = ax[2].Z[m][0] * X2[k][l][0];
-          for (int c = 1; c < 4; ++c)
-            acc += ax[2].Z[m][c] * X2[k][l][c];
-          T[0].v[k][l][m] = acc;
-        }
-    T[0].n[0] = T[0].n[1] = T[0].n[2] = 4;
-  }
+  volume_value_tensor(st, ax, T[0]);
   // derivatives, each from a derivative of one order less
   I scale[20];
   scale[0] = I(1);
