@@ -30,8 +30,8 @@ namespace internal {
 // memory, not an access to the caller's data. Boxes are kept in float, rounded outwards, so the
 // test never rejects a box that overlaps (it may accept one that touches within a float ulp;
 // the caller's exact tests decide). Because the guidance field is Lipschitz, the items near a
-// point have comparable sizes and only a few levels are populated near any query (level counts
-// only grow: a level once used stays visited).
+// point have comparable sizes and only a few levels are populated near any query (only the
+// levels that hold items are visited).
 //
 // Items are small non-negative ids. insert() of an id already present moves it (its old box is
 // removed), remove() deletes it: removal is immediate (swap with the last item of its cell), so
@@ -43,12 +43,14 @@ public:
   explicit Front_grid(double unit = 1.0, double cell_factor = 4.0)
       : unit_(unit), cell_factor_(cell_factor) {
     level_count_.fill(0);
+    compute_level_sizes();
   }
 
   void reset(double unit, const std::array<double, 3>& origin, double cell_factor = 4.0) {
     unit_ = unit;
     origin_ = origin;
     cell_factor_ = cell_factor;
+    compute_level_sizes();
     for (auto& m : cells_)
       m.clear();
     for (auto& m : coarse_)
@@ -86,8 +88,8 @@ public:
     }
     it.id = id;
     if (static_cast<std::size_t>(id) >= where_.size())
-      where_.resize(static_cast<std::size_t>(id) + 1, Where{none, 0, 0});
-    where_[id] = Where{slot, static_cast<std::uint32_t>(items.size()), cslot};
+      where_.resize(static_cast<std::size_t>(id) + 1, Where{none, 0, 0, 0});
+    where_[id] = Where{slot, static_cast<std::uint32_t>(items.size()), cslot, k};
     items.push_back(it);
     ++level_count_[k];
   }
@@ -103,6 +105,7 @@ public:
     }
     items.pop_back();
     --coarse_counts_[w.coarse];
+    --level_count_[w.level];
     where_[id].slot = none;
   }
 
@@ -129,7 +132,7 @@ public:
       if (level_count_[k] == 0)
         continue;
       // level k holds the sizes in (unit 2^(k-1), unit 2^k] (level 0: [0, unit])
-      const double level_max = unit_ * std::ldexp(1.0, k);
+      const double level_max = level_max_[k];
       const double level_min = k == 0 ? 0.0 : 0.5 * level_max;
       if (k < kLevels - 1 && (level_max < min_size || level_min > max_size))
         continue;
@@ -198,6 +201,7 @@ private:
   };
   struct Where {
     std::uint32_t slot, index, coarse;
+    int level;
   };
 
   // Open-addressing hash table (linear probing, Fibonacci hashing) from cell keys to slots of
@@ -296,7 +300,13 @@ private:
   }
   // the coarse cell of a fine cell coordinate (floor division)
   static long coarse(long c) { return c >= 0 ? c / kCoarse : -((-c + kCoarse - 1) / kCoarse); }
-  double cell_size(int k) const { return cell_factor_ * unit_ * std::ldexp(1.0, k); }
+  double cell_size(int k) const { return cell_size_[k]; }
+  void compute_level_sizes() {
+    for (int k = 0; k < kLevels; ++k) {
+      level_max_[k] = unit_ * std::ldexp(1.0, k);
+      cell_size_[k] = cell_factor_ * unit_ * std::ldexp(1.0, k);
+    }
+  }
   long coord(double x, int d, double cs) const {
     return static_cast<long>(std::floor((x - origin_[d]) / cs));
   }
@@ -317,7 +327,8 @@ private:
   std::vector<std::uint32_t> coarse_counts_;
   std::vector<std::vector<Item>> cells_storage_; // the items of the occupied cells
   std::vector<Where> where_;                     // id -> (cell slot, index), slot none if absent
-  std::array<long, kLevels> level_count_;
+  std::array<long, kLevels> level_count_; // the number of items stored at each level
+  std::array<double, kLevels> level_max_, cell_size_; // unit 2^k and cell_factor unit 2^k
 };
 
 } // namespace internal

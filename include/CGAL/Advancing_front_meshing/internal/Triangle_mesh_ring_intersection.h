@@ -32,8 +32,11 @@ struct Triangle_mesh_ring_query {
   double c[3], w[3], u[3], v[3], r;
   double p1[3], p2[3], d1, d2;
   double nh[3];        // normal hint
-  double lo[3], hi[3]; // bounding box of the half ring (padded)
-  double pad;          // absolute tolerance of the box tests
+  double lo[3], hi[3]; // bounding box of the searched arc (padded)
+  double pad;          // absolute tolerance of the face tests
+  double prune_pad;    // absolute tolerance of the box tests (>= pad)
+  double cos_prune;    // boxes are searched for the arc cos(a) >= cos_prune (0: the half ring)
+  double cos_accept;   // intersections with cos(a) < cos_accept are ignored (-1e-12: the half ring)
   static constexpr double bary_tolerance = 1e-10;
 
   static double dot(const double a[3], const double b[3]) {
@@ -77,6 +80,9 @@ struct Triangle_mesh_ring_query {
     v[2] = w[0] * u[1] - w[1] * u[0];
     const double cmax = (std::max)({std::abs(c[0]), std::abs(c[1]), std::abs(c[2]), r});
     pad = 1e-9 * r + 1e-12 * cmax;
+    prune_pad = pad;
+    cos_prune = 0;
+    cos_accept = -1e-12;
     // bounding box of c + r(cos a u + sin a v), |a| <= pi/2 (cos a >= 0): the extremes are the
     // end points c +- r v and, when the stationary point lies in the half, c +- r |(u_i, v_i)|
     for (int i = 0; i < 3; ++i) {
@@ -88,7 +94,31 @@ struct Triangle_mesh_ring_query {
     return true;
   }
 
-  // may the box contain a point of the half ring?
+  // Restricts the search to the arc |a| <= alpha_accept around the tentative direction:
+  // intersections outside it are ignored, boxes are pruned against the wider arc
+  // |a| <= alpha_prune (cos_prune < cos_accept) with the tolerance grown by `extra_pad`. The face
+  // tests (and so the intersections found and their order) are those of the half ring: the best
+  // intersection of the restricted search, when there is one, is the best of the half ring (a
+  // better one lies in the narrow arc too, within its face's box by the barycentric tolerance,
+  // so its face is not pruned: the wider pruning arc and `extra_pad` keep a margin of about
+  // r (cos(alpha_accept) - cos(alpha_prune)) for the tolerance).
+  void restrict_arc(double cos_p, double sin_p, double cos_a, double extra_pad) {
+    cos_prune = cos_p;
+    cos_accept = cos_a;
+    prune_pad = pad + extra_pad;
+    // bounding box of c + r (cos(a) u + sin(a) v), |a| <= alpha_prune: the end points, and the
+    // extreme r |(u_i, v_i)| of coordinate i where its stationary angle lies in the arc
+    for (int i = 0; i < 3; ++i) {
+      const double m = r * std::sqrt(u[i] * u[i] + v[i] * v[i]);
+      const double e0 = r * (cos_p * u[i] + sin_p * v[i]), e1 = r * (cos_p * u[i] - sin_p * v[i]);
+      const double mx = r * u[i] >= m * cos_p ? m : (std::max)(e0, e1);
+      const double mn = -r * u[i] >= m * cos_p ? -m : (std::min)(e0, e1);
+      hi[i] = c[i] + mx + prune_pad;
+      lo[i] = c[i] + mn - prune_pad;
+    }
+  }
+
+  // may the box contain a point of the searched arc?
   bool may_meet(const CGAL::Bbox_3& b) const {
     const double blo[3] = {b.xmin(), b.ymin(), b.zmin()};
     const double bhi[3] = {b.xmax(), b.ymax(), b.zmax()};
@@ -106,11 +136,11 @@ struct Triangle_mesh_ring_query {
     }
     // the ring plane crosses the box
     const double wh = std::abs(w[0]) * h[0] + std::abs(w[1]) * h[1] + std::abs(w[2]) * h[2];
-    if (std::abs(dot(w, m)) > wh + pad)
+    if (std::abs(dot(w, m)) > wh + prune_pad)
       return false;
-    // the half space (x - c).u >= 0 meets the box
+    // the half space (x - c).u >= r cos_prune meets the box
     const double uh = std::abs(u[0]) * h[0] + std::abs(u[1]) * h[1] + std::abs(u[2]) * h[2];
-    if (dot(u, m) + uh < -pad)
+    if (dot(u, m) + uh < r * cos_prune - prune_pad)
       return false;
     // the box meets both spheres |x - p1| = d1 and |x - p2| = d2
     return meets_sphere(blo, bhi, p1, d1) && meets_sphere(blo, bhi, p2, d2);
@@ -125,7 +155,7 @@ struct Triangle_mesh_ring_query {
       const double f = (std::max)(std::abs(a), std::abs(b));
       dmax += f * f;
     }
-    const double dp = d + pad, dm = d - pad;
+    const double dp = d + prune_pad, dm = d - prune_pad;
     return dmin <= dp * dp && (dm <= 0 || dmax >= dm * dm);
   }
 };
@@ -235,7 +265,7 @@ private:
       return;
     cs /= l;
     sn /= l;
-    if (cs < -1e-12 || (found_ && cs <= best_cos_))
+    if (cs < q_.cos_accept || (found_ && cs <= best_cos_))
       return;
     double x[3];
     for (int i = 0; i < 3; ++i)
