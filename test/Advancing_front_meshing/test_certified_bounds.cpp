@@ -15,6 +15,7 @@
 // argv[1] (the data directory) is not used. Timings are printed, never asserted.
 
 #include <CGAL/Advancing_front_meshing/Guidance_field.h>
+#include <CGAL/Advancing_front_meshing/Regular_grid_volume.h>
 #include <CGAL/Advancing_front_meshing/internal/Certified_sampling.h>
 #include <CGAL/Advancing_front_meshing/internal/Interval_bounds.h>
 #include <CGAL/Advancing_front_meshing/internal/Isosurface_boundary.h>
@@ -595,6 +596,55 @@ void test_octree() {
                                    "small leaves");
     std::printf("(b) sphere rho 0.05: %zu leaves, max kappa r %.4f (d/r <= %.4f), %.3f s\n",
                 fine.leaves.size(), worst, dmax, fine.seconds);
+  }
+  // a sampled sphere (Catmull-Rom volume, 24^3 samples of |x - c| - r): the octree asks for
+  // Regular_grid_volume::bound_value_sharp() on the root cells bound_value() keeps; no surface
+  // point may be lost by that rejection, and the leaf bounds hold
+  {
+    const std::size_t n = 24;
+    const double sp = 2.0 / double(n - 1), r = 0.63;
+    const P3 c = {{0.031, -0.017, 0.023}};
+    std::vector<float> data(n * n * n);
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < n; ++i) {
+          const double x = -1 + sp * double(i) - c[0], y = -1 + sp * double(j) - c[1],
+                       z = -1 + sp * double(k) - c[2];
+          data[i + n * (j + n * k)] = float(std::sqrt(x * x + y * y + z * z) - r);
+        }
+    const AFM::Regular_grid_volume<float> v({{n, n, n}}, std::move(data), {{sp, sp, sp}},
+                                            {{-1., -1., -1.}}, AFM::Spline_kind::CATMULL_ROM);
+    // surface samples: points of the exact sphere projected onto the spline's level set
+    std::vector<P3> pts;
+    for (int i = 1; i < 60; ++i)
+      for (int j = 0; j < 120; ++j) {
+        const double t = PI * i / 60, p = 2 * PI * j / 120;
+        P3 x = {{c[0] + r * std::sin(t) * std::cos(p), c[1] + r * std::sin(t) * std::sin(p),
+                 c[2] + r * std::cos(t)}};
+        if (newton_project(v, 0., x) && in_box(v.domain(), x))
+          pts.push_back(x);
+      }
+    const double inf = std::numeric_limits<double>::infinity();
+    const auto res = run_octree(v, 0.5, 0, inf, 6);
+    check_octree("volume", v, res, 0.5, 0, inf, pts);
+    // how many root cells bound_value() alone keeps: bound_value_sharp() must reject some
+    std::size_t kept = 0;
+    {
+      CGAL::Protect_FPU_rounding<true> up;
+      const auto b = AI::root_cell_boundaries(v.domain(), v.root_cells());
+      for (std::size_t k = 0; k + 1 < n; ++k)
+        for (std::size_t j = 0; j + 1 < n; ++j)
+          for (std::size_t i = 0; i + 1 < n; ++i) {
+            const auto bv = v.bound_value(
+                CGAL::Bbox_3(b[0][i], b[1][j], b[2][k], b[0][i + 1], b[1][j + 1], b[2][k + 1]),
+                {{i, j, k}});
+            kept += AI::interval_contains(bv, 0.);
+          }
+    }
+    check(pts.size() > 5000, "volume: surface samples projected");
+    check(res.st.root_cells_crossed < kept,
+          "volume: bound_value_sharp() rejects root cells bound_value() keeps (" +
+              std::to_string(res.st.root_cells_crossed) + " of " + std::to_string(kept) + ")");
   }
   // torus R 0.6, r 0.25 on 3 x 3 x 3 root cells (non-dyadic root boundaries)
   {
