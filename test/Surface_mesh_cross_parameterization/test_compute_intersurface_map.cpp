@@ -26,6 +26,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <queue>
 #include <set>
 #include <string>
 #include <vector>
@@ -42,6 +43,178 @@ typedef PMP::Face_location<Mesh, double> Location;
 #include "smcp_test_support.h"
 
 #include "smcp_map_test_support.h"
+
+// ---------------------------------------------------------------- kept path constraints
+typedef std::vector<std::pair<std::vector<Vertex>, std::vector<Vertex>>> Path_constraints;
+
+// the shortest edge path (Dijkstra on edge lengths) from a to b avoiding the vertices `avoid`
+std::vector<Vertex> shortest_vertex_path(const Mesh& m, Vertex a, Vertex b,
+                                         const std::set<Vertex>& avoid) {
+  std::vector<double> d(m.number_of_vertices(), 1e300);
+  std::vector<Vertex> parent(m.number_of_vertices(), Vertex());
+  typedef std::pair<double, Vertex> Item;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  d[std::size_t(a)] = 0;
+  q.push({0., a});
+  while (!q.empty()) {
+    const Item it = q.top();
+    q.pop();
+    if (it.first > d[std::size_t(it.second)])
+      continue;
+    if (it.second == b)
+      break;
+    for (Vertex w : CGAL::vertices_around_target(m.halfedge(it.second), m)) {
+      if (avoid.count(w) && w != b)
+        continue;
+      const double nd = it.first + std::sqrt(CGAL::squared_distance(m.point(it.second), m.point(w)));
+      if (nd < d[std::size_t(w)]) {
+        d[std::size_t(w)] = nd;
+        parent[std::size_t(w)] = it.second;
+        q.push({nd, w});
+      }
+    }
+  }
+  std::vector<Vertex> path{b};
+  while (path.back() != a)
+    path.push_back(parent[std::size_t(path.back())]);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+double distance_to_polyline(const Mesh& m, const std::vector<Vertex>& poly, const Point& p) {
+  double best = 1e300;
+  for (std::size_t j = 0; j + 1 < poly.size(); ++j)
+    best = std::min(best, std::sqrt(CGAL::squared_distance(
+                              K::Segment_3(m.point(poly[j]), m.point(poly[j + 1])), p)));
+  return best;
+}
+
+double bbox_diagonal(const Mesh& m) {
+  const CGAL::Bbox_3 b = PMP::bbox(m);
+  return std::sqrt(CGAL::squared_distance(Point(b.xmin(), b.ymin(), b.zmin()),
+                                          Point(b.xmax(), b.ymax(), b.zmax())));
+}
+
+// How far the map sends each constraint's path off its partner: the largest distance (relative to
+// the bounding-box diagonal of the target) of image() (preimage()) of points along the path of m1
+// (m2) to the path of m2 (m1); and the number of meta edges that lie on a path on one embedding
+// but not on the other (the meta-edge chains of a kept path are the same on both).
+template <class Map>
+std::pair<double, std::size_t> path_drift(const Map& map, const Mesh& m1, const Mesh& m2,
+                                          const Path_constraints& cs) {
+  double worst = 0;
+  for (int s = 0; s < 2; ++s) {
+    const Mesh &a = s == 0 ? m1 : m2, &b = s == 0 ? m2 : m1;
+    const double diag = bbox_diagonal(b);
+    for (const auto& c : cs) {
+      const std::vector<Vertex>& pa = s == 0 ? c.first : c.second;
+      const std::vector<Vertex>& pb = s == 0 ? c.second : c.first;
+      for (std::size_t j = 0; j + 1 < pa.size(); ++j) {
+        const auto h = a.halfedge(pa[j], pa[j + 1]);
+        const Face f = a.face(h) != Mesh::null_face() ? a.face(h) : a.face(a.opposite(h));
+        // (exact coordinates on the edge: locate_in_face() of a point of a needle's edge may be
+        // 1e-5 off it)
+        const Vertex c[3] = {a.source(a.halfedge(f)), a.target(a.halfedge(f)),
+                             a.target(a.next(a.halfedge(f)))};
+        for (int q = 0; q <= 8; ++q) {
+          const double t = q / 8.;
+          Location l(f, {{0., 0., 0.}});
+          for (int i = 0; i < 3; ++i)
+            l.second[i] = c[i] == pa[j] ? 1 - t : c[i] == pa[j + 1] ? t : 0.;
+          const Location im = s == 0 ? map.image(l) : map.preimage(l);
+          worst = std::max(worst, distance_to_polyline(b, pb, PMP::construct_point(im, b)) / diag);
+        }
+      }
+    }
+  }
+  Mesh on1, on2;
+  map.export_meta_mesh(on1, on2);
+  const double d1 = bbox_diagonal(m1), d2 = bbox_diagonal(m2);
+  std::size_t mismatched = 0;
+  for (auto e : on1.edges()) {
+    const Vertex u = on1.vertex(e, 0), w = on1.vertex(e, 1);
+    auto on_path = [&](const Mesh& emb, const Mesh& m, double diag, bool first) {
+      for (const auto& c : cs) {
+        const std::vector<Vertex>& poly = first ? c.first : c.second;
+        const Point pu = emb.point(u), pw = emb.point(w), mid = CGAL::midpoint(pu, pw);
+        if (distance_to_polyline(m, poly, pu) <= 1e-9 * diag &&
+            distance_to_polyline(m, poly, pw) <= 1e-9 * diag &&
+            distance_to_polyline(m, poly, mid) <= 1e-9 * diag)
+          return true;
+      }
+      return false;
+    };
+    mismatched += on_path(on1, m1, d1, true) != on_path(on2, m2, d2, false);
+  }
+  return {worst, mismatched};
+}
+
+// 6 landmarks of cactus and hand, path constraints between landmarks 0-2 and 1-3 (shortest edge
+// paths on each mesh, disjoint): kept, the map sends each path onto its partner exactly; dropped
+// (the default), they drift
+void test_kept_path_constraints(const Mesh& a, const Mesh& b) {
+  const auto lm = extreme_landmarks(a, b, 6);
+  std::set<Vertex> used_a, used_b;
+  for (const auto& l : lm) {
+    used_a.insert(l.first);
+    used_b.insert(l.second);
+  }
+  Path_constraints cs;
+  for (const auto& ends : std::vector<std::array<int, 2>>{{0, 2}, {1, 3}}) {
+    const std::vector<Vertex> pa =
+        shortest_vertex_path(a, lm[ends[0]].first, lm[ends[1]].first, used_a);
+    const std::vector<Vertex> pb =
+        shortest_vertex_path(b, lm[ends[0]].second, lm[ends[1]].second, used_b);
+    used_a.insert(pa.begin(), pa.end());
+    used_b.insert(pb.begin(), pb.end());
+    for (Vertex v : pa) // (the next path avoids this one and its neighbours)
+      for (Vertex w : CGAL::vertices_around_target(a.halfedge(v), a))
+        used_a.insert(w);
+    for (Vertex v : pb)
+      for (Vertex w : CGAL::vertices_around_target(b.halfedge(v), b))
+        used_b.insert(w);
+    cs.emplace_back(pa, pb);
+  }
+  double efficiency[2] = {0, 0}, seconds[2] = {0, 0}, drift[2] = {0, 0};
+  for (int keep = 1; keep >= 0; --keep) {
+    const std::string name = std::string("cactus vs hand, 2 path constraints ") +
+                             (keep ? "kept" : "dropped");
+    try {
+      const auto map = SMCP::compute_intersurface_map(
+          a, b, lm,
+          SMCP::parameters::keep_path_constraints(
+              keep != 0, SMCP::parameters::path_constraints(cs)));
+      const auto& st = map.statistics();
+      const auto d = path_drift(map, a, b, cs);
+      efficiency[keep] = st.stretch_efficiency;
+      seconds[keep] = st.time_total;
+      drift[keep] = d.first;
+      std::cout << "  " << name << ": landmarks=" << map.landmarks().size()
+                << " efficiency=" << st.stretch_efficiency << " dirichlet=" << st.dirichlet_energy
+                << " time=" << st.time_total << " s, path drift " << d.first
+                << " of the diagonal, meta edges on one path only: " << d.second << std::endl;
+      CHECK(map.certify().is_valid(), name << ": certificate");
+      if (keep) {
+        CHECK(d.first <= 1e-9, name << ": the paths map onto each other (drift " << d.first << ")");
+        CHECK(d.second == 0, name << ": " << d.second << " meta edges on one path only");
+        // the ends of the pieces stay fixed
+        double lw = 0;
+        for (const auto& pr : map.landmarks())
+          for (const auto& c : cs)
+            if (pr.first == c.first.front() || pr.first == c.first.back())
+              lw = std::max(lw, dist(PMP::construct_point(
+                                         map.image(PMP::locate_vertex<double>(pr.first, a)), b),
+                                     b.point(pr.second)));
+        CHECK(lw <= 1e-9 * bbox_diagonal(b), name << ": path ends fixed (worst " << lw << ")");
+      } else
+        CHECK(d.first > 1e-6, name << ": the paths drift (" << d.first << "), the test cannot fail");
+    } catch (const std::exception& e) {
+      CHECK(false, name << ": threw: " << e.what());
+    }
+  }
+  std::cout << "  keeping the paths: efficiency " << efficiency[0] << " -> " << efficiency[1]
+            << ", time " << seconds[0] << " -> " << seconds[1] << " s" << std::endl;
+}
 
 int main(int argc, char** argv) {
   const std::string data = argc > 1 ? argv[1] : "data/meshes";
@@ -92,6 +265,7 @@ int main(int argc, char** argv) {
       // new vertex within rounding (1e-17) of an edge of the other mesh, and a later split of
       // that star could then not be rebuilt ("the map could not be updated after a vertex split")
       run_pair("cactus vs hand, 6 landmarks kept", a, b, extreme_landmarks(a, b, 6), true);
+      test_kept_path_constraints(a, b);
     }
   }
 

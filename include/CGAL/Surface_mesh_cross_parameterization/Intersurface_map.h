@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/locate.h>
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 #ifdef CGAL_SMCP_DEBUG_SPLIT
@@ -88,6 +89,19 @@ public:
 
   /// vertices that are never moved (landmarks): `i` = 0 for M1, 1 for M2
   void set_fixed(int i, vertex_descriptor v, bool fixed = true) { fixed_[i][std::size_t(v)] = fixed; }
+
+  /// the edges of M_{i+1} on path constraints kept by the optimization and the vertex splits:
+  /// `kept(e)` is true for an edge on one (it is called on the current mesh, which may grow by
+  /// `split_vertex()`). The kept paths of M1 and M2 must be mapped onto each other by the
+  /// current map (e.g. the paths of identical base meshes) and their end vertices must be fixed;
+  /// the map then keeps them so: a vertex inside a kept path moves only along the corresponding
+  /// path of the other mesh (its chart is two half-disks, one on each side of the path, and it
+  /// moves by one line search along the path), the other vertices never cross a path, and a
+  /// split along a path places the new vertex on the other mesh's path. A vertex on two kept
+  /// paths, or on a kept path and a boundary, is not moved.
+  void set_kept_path_edges(int i, std::function<bool(typename Meta_mesh::edge_descriptor)> kept) {
+    mm_->set_kept_path_edges(i, std::move(kept));
+  }
 
   /// optimizes the image of vertex `v` of M_{i+1} on the other mesh (Section 3.4.1); returns
   /// true if the map changed (the distortion strictly decreased and the local certificate held)

@@ -194,6 +194,7 @@ namespace internal {
 
 struct Mapping_parameters {
   bool keep_landmarks = false;    // landmarks fixed during the whole optimization
+  bool keep_path_constraints = false; // path constraints (and their ends) kept likewise
   std::size_t final_sweeps = 3;   // sweeps over the fully refined map (stops early if idle)
   double global_factor = 1.5;     // global sweep whenever the vertex count grew by this factor
   double batch_factor = 1.5;      // one mesh is refined until its count grows by this factor
@@ -285,6 +286,28 @@ struct Intersurface_map_builder {
       for (int s = 0; s < 2; ++s)
         for (std::size_t k = 0; k < L; ++k)
           map.set_fixed(s, vertex_descriptor(static_cast<typename vertex_descriptor::size_type>(k)));
+    if (p.keep_path_constraints) {
+      // the paths of the constraints stay mapped onto each other; their ends stay fixed
+      const auto& paths = r.partition_->paths();
+      std::vector<char> kept(paths.size(), 0);
+      bool any = false;
+      for (std::size_t q = 0; q < paths.size(); ++q)
+        if (paths[q].constraint != Result::Partition::npos) {
+          kept[q] = any = 1;
+          for (int s = 0; s < 2; ++s)
+            for (std::size_t k : {paths[q].source, paths[q].target})
+              map.set_fixed(
+                  s, vertex_descriptor(static_cast<typename vertex_descriptor::size_type>(k)));
+        }
+      if (any)
+        for (int s = 0; s < 2; ++s) {
+          const auto* refiner = r.refiner_[s].get();
+          map.set_kept_path_edges(s, [refiner, kept](typename Mesh::Edge_index e) {
+            const std::size_t q = refiner->path(e);
+            return q < kept.size() && kept[q] != 0;
+          });
+        }
+    }
 
     const auto t_refine = Clock::now();
     call_map_start(visitor, Mapping_phase::REFINEMENT, 0);
@@ -362,8 +385,10 @@ struct Intersurface_map_builder {
 /// 3.4.2): the boundary loops are matched by the partition, a boundary vertex of one mesh stays
 /// on the boundary of the other (its chart is a half-disk whose boundary edges lie on a line,
 /// and it moves by one line search along that line) and the vertices of the other mesh on that
-/// boundary stay on it. The result is certified: every meta triangle is strictly positive in
-/// its host face on both meshes (exact predicates), the meta-mesh is manifold, winds once
+/// boundary stay on it; with `keep_path_constraints(true)` the paths of the `path_constraints`
+/// are kept the same way (two half-disks, one on each side of the path). The result is
+/// certified: every meta triangle is strictly positive in its host face on both meshes (exact
+/// predicates), the meta-mesh is manifold, winds once
 /// around every interior vertex (half a turn, or the corner's angle, around a boundary one),
 /// covers both meshes, and its boundary edges lie on boundary edges of both meshes.
 ///
@@ -376,6 +401,18 @@ struct Intersurface_map_builder {
 ///     \cgalParamDescription{keep the landmarks fixed during the whole optimization; by
 ///       default they are fixed only in the base map and optimized like every other vertex
 ///       afterwards, as in Section 3.4.2 of the reference}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{false}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{keep_path_constraints}
+///     \cgalParamDescription{keep the paths of the `path_constraints` (of
+///       `compute_consistent_partition()`) mapped onto each other during the whole optimization,
+///       as the boundaries are (Section 3.4.2): a vertex inside a constraint's path moves only
+///       along the corresponding path of the other mesh, the other vertices never cross it, a
+///       vertex split along it places the new vertex on it, and the landmarks at the ends of its
+///       pieces stay fixed; so the final map sends each constraint's path of `tm1` onto its path
+///       of `tm2`. By default the constraints shape the partition and the base map only and are
+///       optimized freely afterwards, as in the reference}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{false}
 ///   \cgalParamNEnd
@@ -411,6 +448,8 @@ compute_intersurface_map(const TriangleMesh& tm1, const TriangleMesh& tm2,
 
   internal::Mapping_parameters p;
   p.keep_landmarks = choose_parameter(get_parameter(np, internal_np::keep_landmarks_v), false);
+  p.keep_path_constraints =
+      choose_parameter(get_parameter(np, internal_np::keep_path_constraints_v), false);
   const int sweeps = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 3);
   if (sweeps < 0)
     throw Cross_parameterization_error(Error_code::INVALID_PARAMETER,

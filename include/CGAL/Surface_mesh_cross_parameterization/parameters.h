@@ -25,6 +25,7 @@
   X(avoid_swirls_t, avoid_swirls_v, avoid_swirls)                                                  \
   X(visitor_t, visitor_v, visitor)                                                                 \
   X(keep_landmarks_t, keep_landmarks_v, keep_landmarks)                                           \
+  X(keep_path_constraints_t, keep_path_constraints_v, keep_path_constraints)                      \
   X(path_constraints_t, path_constraints_v, path_constraints)
 
 namespace CGAL {

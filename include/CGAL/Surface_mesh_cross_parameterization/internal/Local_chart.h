@@ -106,6 +106,11 @@ public:
   int k = 0;  // star faces f_0 .. f_k-1
   int nw = 0; // link vertices w_0 .. w_nw-1: k (closed star), k + 1 (v on a boundary of A)
   bool open = false; // v on a boundary of A: the chart is a half-disk, v^ on the x-axis
+  // v inside a kept path constraint of A (two kept edges (v, w_0), (v, w_jb)): the two sides of
+  // the path are unfolded as two half-disks, the path on the x-axis, v^ on it (Section 3.4.2)
+  bool on_path = false;
+  bool line = false; // open or on_path: v^ moves along the x-axis
+  int jb = 0;        // the spokes on the x-axis: w_0 (positive side) and w_jb (k if open)
   std::vector<face_descriptor> f;
   std::vector<vertex_descriptor> w;
   std::vector<std::array<int, 3>> cidx;
@@ -137,6 +142,14 @@ public:
     const Mesh& B = mm_.mesh(o);
     halfedge_descriptor h0 = opposite(halfedge(v, A), A), h = h0;
     open = static_cast<bool>(is_border(v, A));
+    const std::vector<vertex_descriptor> kept = mm_.kept_neighbours(s, v);
+    if (!kept.empty()) { // on a kept path: only inside it, away from a boundary
+      if (open || kept.size() != 2)
+        return false;
+      on_path = true;
+      h0 = h = halfedge(v, kept[0], A).first;
+    }
+    line = open || on_path;
     if (open) {
       // start at the outgoing halfedge whose opposite is a border halfedge (one boundary fan)
       int borders = 0;
@@ -163,6 +176,14 @@ public:
     nw = int(w.size());
     if (k < (open ? 2 : 3) || (!open && h != h0))
       return false;
+    jb = k;
+    if (on_path) {
+      jb = 0;
+      while (jb < k && w[jb] != kept[1])
+        ++jb;
+      if (jb == 0 || jb == k || jb < 1 || k - jb < 1)
+        return false;
+    }
     for (int i = 0; i < nw; ++i)
       for (int j = i + 1; j < nw; ++j)
         if (w[i] == w[j])
@@ -221,10 +242,11 @@ public:
           } else
             nd.tri[0] = fi;
         }
-        // on the boundary of A: on the spoke (v, w_0) or (v, w_k) (or v~ itself)
-        nd.on_line = open && !nd.boundary &&
-                     ((fi == 0 && nd.ab[2] == 0) || (fi == k - 1 && nd.ab[1] == 0) ||
-                      (nd.ab[1] == 0 && nd.ab[2] == 0));
+        // on the boundary of A (on a kept path of A): on the spoke (v, w_0) or (v, w_jb) (or v~)
+        if (line && !nd.boundary) {
+          const int sp = nd.ab[2] == 0 ? fi : nd.ab[1] == 0 ? (open ? fi + 1 : next_w(fi)) : -1;
+          nd.on_line = (nd.ab[1] == 0 && nd.ab[2] == 0) || sp == 0 || sp == jb;
+        }
         nd.b_vertex = mm_.vertex(m).mesh_vertex[o];
         nd.structural = nd.boundary || nd.b_vertex >= 0;
         nd.is_free = !nd.boundary && !nd.on_line && nd.b_vertex >= 0;
@@ -349,6 +371,14 @@ public:
         theta[i] = 1e-12;
       sum += theta[i];
     }
+    if (on_path) { // each side of the path: a half-disk
+      double s0 = 0;
+      for (int i = 0; i < jb; ++i)
+        s0 += theta[i];
+      for (int i = 0; i < k; ++i)
+        theta[i] *= CGAL_PI / (i < jb ? s0 : sum - s0);
+      return true;
+    }
     for (double& t : theta)
       t *= (open ? CGAL_PI : 2 * CGAL_PI) / sum;
     return true;
@@ -451,17 +481,17 @@ public:
       for (double t : th)
         mx = std::max(mx, t);
       if (mx > 0.9 * CGAL_PI)
-        for (double& t : th)
-          t = (open ? CGAL_PI : 2 * CGAL_PI) / k;
+        for (int i = 0; i < k; ++i)
+          th[i] = on_path ? CGAL_PI / (i < jb ? jb : k - jb) : (open ? CGAL_PI : 2 * CGAL_PI) / k;
     }
     W.assign(nw, Pt{0, 0});
     double phi = 0;
     for (int i = 0; i < nw; ++i) {
       const double rad = convex ? R : r[i];
       W[i] = Pt{rad * std::cos(phi), rad * std::sin(phi)};
-      if (open && i == 0)
-        W[i] = Pt{rad, 0.}; // the boundary of A on the x-axis, exactly
-      if (open && i == k)
+      if (line && i == 0)
+        W[i] = Pt{rad, 0.}; // the boundary (kept path) of A on the x-axis, exactly
+      if (line && i == jb)
         W[i] = Pt{-rad, 0.};
       if (i < k)
         phi += th[i];

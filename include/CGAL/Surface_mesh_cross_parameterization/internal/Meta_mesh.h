@@ -20,6 +20,7 @@
 #include <limits>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <unordered_map>
 #include <utility>
@@ -45,6 +46,7 @@ public:
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename boost::graph_traits<Mesh>::face_descriptor face_descriptor;
+  typedef typename boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
   typedef std::array<double, 3> Bary;
   typedef std::pair<face_descriptor, Bary> Location; // = PMP::Face_location<Mesh, double>
 
@@ -140,6 +142,27 @@ public:
 
   const Mesh& mesh(int s) const { return *m_[s]; }
   double mesh_area(int s) const { return area_[s]; }
+
+  // ---------------------------------------------------------------- kept path constraints
+  /// the edges of M[s] on a path constraint kept during the optimization: `kept(e)` for a
+  /// current edge of M[s] (evaluated when needed: the mesh may grow by splits)
+  void set_kept_path_edges(int s, std::function<bool(edge_descriptor)> kept) {
+    kept_[s] = std::move(kept);
+  }
+  bool has_kept_paths() const { return kept_[0] || kept_[1]; }
+  /// is the edge of `h` on a kept path constraint of M[s]?
+  bool is_kept_edge(int s, halfedge_descriptor h) const {
+    return kept_[s] && kept_[s](edge(h, *m_[s]));
+  }
+  /// the vertices joined to `v` by kept edges of M[s]
+  std::vector<vertex_descriptor> kept_neighbours(int s, vertex_descriptor v) const {
+    std::vector<vertex_descriptor> r;
+    if (kept_[s])
+      for (halfedge_descriptor h : halfedges_around_source(v, *m_[s]))
+        if (kept_[s](edge(h, *m_[s])))
+          r.push_back(target(h, *m_[s]));
+    return r;
+  }
 
   // ---------------------------------------------------------------- mesh helpers
   std::array<vertex_descriptor, 3> corners(int s, face_descriptor f) const {
@@ -690,6 +713,7 @@ private:
   std::vector<unsigned long long> stamp_[2];
   unsigned long long clock_ = 0;
   std::vector<int> vertex_of_[2];
+  std::function<bool(edge_descriptor)> kept_[2];
 };
 
 } // namespace internal

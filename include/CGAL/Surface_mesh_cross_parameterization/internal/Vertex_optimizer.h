@@ -74,6 +74,7 @@ public:
     mutable std::size_t rebuild_fail[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     mutable std::size_t check_outside = 0, check_orientation = 0, check_boundary = 0, check_area = 0; // |chart estimate - exact| / exact at the rebuilt point
     mutable std::size_t energy_evaluations = 0, rebuilds = 0; // work counters
+    std::size_t on_path_attempted = 0, on_path_accepted = 0; // vertices inside a kept path
   };
 
 private:
@@ -92,6 +93,7 @@ public:
       ++stats_.unsupported;
       return false;
     }
+    stats_.on_path_attempted += C.on_path;
     double e_old = 0;
     for (int t : C.old_tris)
       e_old += mm_.l2_squared(t);
@@ -146,6 +148,7 @@ public:
     }
     commit(C, best);
     ++stats_.accepted;
+    stats_.on_path_accepted += C.on_path;
     return true;
   }
 
@@ -552,12 +555,12 @@ private:
   Pt search(const Chart& C, double& e_p) const {
     Pt p{0, 0};
     double ep = energy(C, p);
-    // v on a boundary of A: one line search along the boundary line (Section 3.4.2)
-    const int rounds = C.open ? 1 : opt_.line_search_rounds, dirs = C.open ? 1 : 2;
+    // v on a boundary (a kept path) of A: one line search along that line (Section 3.4.2)
+    const int rounds = C.line ? 1 : opt_.line_search_rounds, dirs = C.line ? 1 : 2;
     for (int r = 0; r < rounds; ++r)
       for (int q = 0; q < dirs; ++q) {
         const double ang = 0.3 + 2.399963 * r + q * CGAL_PI / 2;
-        const Pt d = C.open ? Pt{1., 0.} : Pt{std::cos(ang), std::sin(ang)};
+        const Pt d = C.line ? Pt{1., 0.} : Pt{std::cos(ang), std::sin(ang)};
         double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
         for (int i = 0; i < C.k; ++i) {
           const Pt &a = C.W[i], &b = C.W[C.next_w(i)];
@@ -676,8 +679,9 @@ private:
     for (int i = 0; i < k; ++i)
       if (orient2(p, C.W[i], C.W[C.next_w(i)]) != CGAL::POSITIVE)
         return fail(1);
-    // star triangle of every free vertex of B
-    std::unordered_map<int, int> tri_of;
+    // star triangle of every free vertex of B (tri_of2: the second one of a node on the line
+    // of a kept path, which has star triangles on both sides)
+    std::unordered_map<int, int> tri_of, tri_of2;
     for (int u : C.free_nodes) {
       const Pt& X = C.nodes[u].c;
       int found = -1;
@@ -699,25 +703,29 @@ private:
       }
       tri_of[u] = found;
     }
-    // vertices of B on the boundary line of an open star: on the spoke (v^, w_0) or (v^, w_k)
+    // vertices of B on the line of an open star (a kept path): on the spoke (v^, w_0) or
+    // (v^, w_jb)
     std::vector<std::pair<int, Location>> line_moves;
-    if (C.open)
+    if (C.line)
       for (std::size_t u = 0; u < C.nodes.size(); ++u) {
         const auto& nd = C.nodes[u];
         if (!nd.on_line || !nd.structural)
           continue;
         if (nd.c.x == p.x)
           return fail(2);
-        const int j = nd.c.x > p.x ? 0 : k;
+        const int j = nd.c.x > p.x ? 0 : C.jb;
         const double lam = (nd.c.x - p.x) / (C.W[j].x - p.x);
         if (!(lam > 0 && lam < 1))
           return fail(3);
-        tri_of[int(u)] = j == 0 ? 0 : k - 1;
+        tri_of[int(u)] = j < k ? j : k - 1;
+        if (C.on_path)
+          tri_of2[int(u)] = (j + k - 1) % k;
         line_moves.push_back({nd.meta, spoke_location(C, j, lam)});
       }
-    // tau holding v^ (on an open star: on the boundary edge of a tau along the line)
-    int tp = -1, zero_edge = -1;
-    for (std::size_t t = 0; t < C.taus.size() && tp < 0; ++t) {
+    // tau holding v^ (on an open star: on the boundary edge of a tau along the line; on a kept
+    // path: on the edge along the line of a tau on each side, tp and tp2)
+    int tp = -1, zero_edge = -1, tp2 = -1;
+    for (std::size_t t = 0; t < C.taus.size() && (tp < 0 || (C.on_path && tp2 < 0)); ++t) {
       const auto& T = C.taus[t];
       bool in = true;
       int ze = -1;
@@ -725,17 +733,21 @@ private:
         const auto& na = C.nodes[T.n[j]];
         const auto& nb = C.nodes[T.n[(j + 1) % 3]];
         const auto ori = orient2(na.c, nb.c, p);
-        if (C.open && ori == CGAL::ZERO && T.on_bnd[j] && na.c.y == 0 && nb.c.y == 0 && ze < 0)
+        if (C.line && ori == CGAL::ZERO && (T.on_bnd[j] || C.on_path) && na.c.y == 0 &&
+            nb.c.y == 0 && ze < 0)
           ze = j;
         else
           in = ori == CGAL::POSITIVE;
       }
-      if (in && C.open != (ze < 0)) {
-        tp = int(t);
-        zero_edge = ze;
+      if (in && C.line != (ze < 0)) {
+        if (tp < 0) {
+          tp = int(t);
+          zero_edge = ze;
+        } else
+          tp2 = int(t);
       }
     }
-    if (tp < 0)
+    if (tp < 0 || (C.on_path && tp2 < 0))
       return fail(4);
     { // v^ not within rounding of an edge of its tau (a later chart would put it on the edge)
       const auto& T = C.taus[tp];
@@ -770,6 +782,9 @@ private:
       Pt c;
     };
     std::map<std::array<int, 3>, Cross> crossings; // (spoke, a, b), a < b
+    auto on_axis = [&](int n) {
+      return C.nodes[n].c.y == 0 && (C.nodes[n].on_line || n == C.wnode[0] || n == C.wnode[C.jb]);
+    };
     std::set<std::pair<int, int>> done_edges;
     for (std::size_t t = 0; t < C.taus.size(); ++t) {
       const auto& T = C.taus[t];
@@ -778,6 +793,9 @@ private:
           continue;
         const int a = T.n[e], b = T.n[(e + 1) % 3];
         if (!done_edges.insert({std::min(a, b), std::max(a, b)}).second)
+          continue;
+        // (on a kept path: an edge along the line lies on the spokes (v^, w_0), (v^, w_jb))
+        if (C.on_path && on_axis(a) && on_axis(b))
           continue;
         const Pt &pa = C.nodes[a].c, &pb = C.nodes[b].c;
         for (int j = 0; j < nw; ++j) {
@@ -864,12 +882,17 @@ private:
           bool in;
           if (nd.boundary)
             in = nd.tri[0] == i || nd.tri[1] == i;
-          else
+          else {
             in = tri_of[T.n[j]] == i;
+            if (!in && C.on_path) {
+              auto it2 = tri_of2.find(T.n[j]);
+              in = it2 != tri_of2.end() && it2->second == i;
+            }
+          }
           if (in && !push(nd.meta, nd.c))
             return fail(9);
         }
-        if (int(t) == tp && !push(p_ref, p))
+        if ((int(t) == tp || int(t) == tp2) && !push(p_ref, p))
           return fail(9);
         for (int sp : {i, C.next_w(i)})
           for (int e = 0; e < 3; ++e) {

@@ -111,8 +111,29 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
   const bool v_on_border = static_cast<bool>(is_border(v, A));
   if (v_on_border && !open)
     return split_fail(26);
-  if (open)
-    keep_t = true; // t stays on its boundary
+  // kept path constraints of A, handled as the boundaries (Section 3.4.2): t on one keeps its
+  // image (the nodes on its kept edges stay on them); v split off along one (path t, v, wb)
+  // goes on the old edge (t, wb), where the path of B lies, and it and the old nodes on that
+  // edge are located by their parameter along it (exact zero coordinates, not orientations)
+  const bool t_on_path = mm_.has_kept_paths() && !mm_.kept_neighbours(s, t).empty();
+  bool v_on_path = false;
+  vertex_descriptor wb_path = Mesh::null_vertex();
+  if (mm_.has_kept_paths()) {
+    const std::vector<vertex_descriptor> kv = mm_.kept_neighbours(s, v);
+    if (!kv.empty()) {
+      if (v_on_border || kv.size() != 2 || (kv[0] != t && kv[1] != t) || !t_on_path)
+        return split_fail(35);
+      v_on_path = true;
+      wb_path = kv[0] == t ? kv[1] : kv[0];
+    }
+  }
+  if (open || t_on_path)
+    keep_t = true; // t stays on its boundary (its kept path)
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+  if (attempt == 0 && geometric)
+    std::cerr << "  path: t " << int(t) << " on " << t_on_path << " v " << int(v) << " on " << v_on_path
+              << " wb " << int(wb_path) << " fixed " << split_t_fixed_ << std::endl;
+#endif
   const int nw = open ? k + 1 : k; // link vertices
   std::vector<vertex_descriptor> w;
   std::vector<face_descriptor> of;
@@ -131,6 +152,9 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     else if (x != w[0])
       return split_fail(3);
   }
+  if (v_on_path && std::find(w.begin(), w.end(), wb_path) == w.end())
+    return split_fail(36);
+  double lam_path = 0; // v_on_path: chart[v] = lam_path chart[wb_path]
   // convex chart: old angles at t, proportional, on the unit circle (half-circle)
   const double turn = open ? CGAL_PI : 2 * CGAL_PI;
   std::vector<double> th(k);
@@ -148,6 +172,32 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       return split_fail(30);
     for (double& x : th)
       x = turn / k;
+  }
+  if (v_on_path) {
+    // v goes on the ray from t to wb: each new face of t spans the old faces between two of its
+    // new neighbours (v in the direction of wb), which must be less than a half-turn; when the
+    // proportional angles do not give that (by a margin), each new face of t gets the same angle
+    std::vector<int> div; // the old link vertices that divide the new faces of t
+    for (int i = 0; i < nw; ++i)
+      if (w[i] == wb_path || halfedge(t, w[i], A).second)
+        div.push_back(i);
+    const int m = open ? int(div.size()) - 1 : int(div.size());
+    if (m < (open ? 1 : 3) || (open && (div.front() != 0 || div.back() != k)))
+      return split_fail(35);
+    double widest = 0;
+    for (int a = 0; a < m; ++a) {
+      const int i0 = div[a], i1 = open || a + 1 < m ? div[a + 1] : div[0] + k;
+      double span = 0;
+      for (int i = i0; i < i1; ++i)
+        span += th[i % k];
+      widest = std::max(widest, span);
+    }
+    if (widest > 0.9 * CGAL_PI)
+      for (int a = 0; a < m; ++a) {
+        const int i0 = div[a], i1 = open || a + 1 < m ? div[a + 1] : div[0] + k;
+        for (int i = i0; i < i1; ++i)
+          th[i % k] = turn / m / (i1 - i0);
+      }
   }
   // geometric chart: the 1-ring unfolding (radii |t w_i|); otherwise the convex circle chart
   std::unordered_map<vertex_descriptor, Pt> chart;
@@ -283,6 +333,15 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
         lam = 0.5;
       chart[t] = Pt{0, 0};
       chart[v] = Pt{lam * chart[wb].x, 0.};
+    } else if (v_on_path) { // on the segment from t to wb (the old kept edge)
+      const double dt = std::sqrt(CGAL::to_double(CGAL::squared_distance(mm_.point(s, t), mm_.point(s, v))));
+      const double dw = std::sqrt(CGAL::to_double(CGAL::squared_distance(mm_.point(s, wb_path), mm_.point(s, v))));
+      static const double lams[9] = {-1, 0.5, 0.3, 0.7, 0.2, 0.8, 0.4, 0.6, 0.1};
+      lam_path = attempt == 0 && geometric ? dt / (dt + dw) : lams[(attempt % 8) + 1];
+      if (!(lam_path > 0.05 && lam_path < 0.95))
+        lam_path = 0.5;
+      chart[t] = Pt{0, 0};
+      chart[v] = Pt{lam_path * chart[wb_path].x, lam_path * chart[wb_path].y};
     } else if (attempt > 0) { // a deterministic perturbation (degenerate position of t or v)
       const double e = 0.02 * attempt;
       if (!keep_t) {
@@ -296,7 +355,8 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
   // t kept (a fixed landmark, or on a boundary): if v's faces are not all positive at its
   // tentative place, v goes to the centroid of the kernel of its link (the half-planes left of
   // the edges opposite to v in its new faces), when that kernel is not empty
-  if (keep_t && !v_on_border && (split_t_fixed_ || open)) { // (else t moves in later attempts)
+  if (keep_t && !v_on_border && !v_on_path &&
+      (split_t_fixed_ || open || t_on_path)) { // (else t moves in later attempts)
     std::vector<std::pair<Pt, Pt>> hp; // v must be strictly left of a -> b
     bool all_positive = true;
     for (face_descriptor f : faces_around_target(halfedge(v, A), A)) {
@@ -339,6 +399,70 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
         }
         chart[v] = m;
       }
+    }
+  }
+  // v_on_path: the parameter (0 at t, 1 at wb) of the nodes on the old kept edge (t, wb)
+  std::vector<double> path_mu(nodes.size(), -1.);
+  if (v_on_path)
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      Node& nd = nodes[n];
+      if (mm_.vertex(nd.meta).mesh_vertex[s] == int(t))
+        path_mu[n] = 0;
+      else if (nd.nsup == 1 && nd.sup[0] == wb_path) {
+        path_mu[n] = nd.boundary ? 1. : nd.coef[0] / (nd.coef[0] + nd.tcoef);
+        if (!nd.boundary)
+          nd.c = Pt{path_mu[n] * chart[wb_path].x, path_mu[n] * chart[wb_path].y};
+      }
+    }
+  if (v_on_path) {
+    // A path ear: the edge (t, wb) is still an edge, and the new face (t, wb, v) (or (t, v, wb))
+    // would be flat with v on it. As for an ear on a boundary, the path is bent to the side of
+    // that face, its apex at v, by less than the distance of the nearest node on that side; the
+    // nodes on the bent path are located by their parameter along it (above), not by orientations.
+    int side = 0;
+    for (face_descriptor f : new_faces) {
+      auto c = mm_.corners(s, f);
+      while (c[0] != t && c[1] != t && c[2] != t)
+        break;
+      for (int r = 0; r < 3 && c[0] != t; ++r)
+        std::rotate(c.begin(), c.begin() + 1, c.end());
+      if (c[0] != t)
+        continue;
+      if (c[1] == wb_path && c[2] == v)
+        side = 1;
+      else if (c[1] == v && c[2] == wb_path)
+        side = -1;
+    }
+    if (side != 0) {
+      const Pt wbc = chart[wb_path];
+      const double len = std::sqrt(wbc.x * wbc.x + wbc.y * wbc.y);
+      const Pt nrm{-side * wbc.y / len, side * wbc.x / len}; // towards the face (t, wb, v)
+      double hmin = len;
+      for (std::size_t n = 0; n < nodes.size(); ++n)
+        if (path_mu[n] < 0) {
+          const double y = nodes[n].c.x * nrm.x + nodes[n].c.y * nrm.y;
+          if (y > 0)
+            hmin = std::min(hmin, y);
+        }
+      double hgt = 0.25 * std::min(hmin, 0.5 * len);
+      bool positive = false;
+      for (int halving = 0; halving < 40 && !positive; ++halving, hgt /= 2) {
+        for (std::size_t n = 0; n < nodes.size(); ++n)
+          if (path_mu[n] > 0 && path_mu[n] < 1) {
+            const double mu = path_mu[n];
+            const double tent = hgt * (mu <= lam_path ? mu / lam_path : (1 - mu) / (1 - lam_path));
+            nodes[n].c = Pt{mu * wbc.x + tent * nrm.x, mu * wbc.y + tent * nrm.y};
+          }
+        chart[v] = Pt{lam_path * wbc.x + hgt * nrm.x, lam_path * wbc.y + hgt * nrm.y};
+        positive = true;
+        for (int tr : old_tris) {
+          const auto& T = mm_.triangle(tr);
+          positive = positive && orient2(nodes[local[T.v[0]]].c, nodes[local[T.v[1]]].c,
+                                         nodes[local[T.v[2]]].c) == CGAL::POSITIVE;
+        }
+      }
+      if (!positive)
+        return split_fail(33);
     }
   }
   // nodes on the boundary line of an open chart, with their abscissa on it
@@ -422,8 +546,25 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
         return split_fail(7);
       a.p[j] = it->second;
     }
-    if (orient2(a.p[0], a.p[1], a.p[2]) != CGAL::POSITIVE)
+    if (orient2(a.p[0], a.p[1], a.p[2]) != CGAL::POSITIVE) {
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+      std::cerr << "   alpha " << int(a.c[0]) << "," << int(a.c[1]) << "," << int(a.c[2]) << " t=" << int(t)
+                << " v=" << int(v) << " t_on_path=" << t_on_path << " v_on_path=" << v_on_path
+                << " wb=" << int(wb_path) << " lam=" << lam_path << " fixed=" << split_t_fixed_ << ":";
+      for (int j = 0; j < 3; ++j)
+        std::cerr << " (" << a.p[j].x << "," << a.p[j].y << ")";
+      std::cerr << " new faces:";
+      for (face_descriptor g : new_faces) {
+        const auto cc = mm_.corners(s, g);
+        std::cerr << " [" << int(cc[0]) << "," << int(cc[1]) << "," << int(cc[2]) << "]";
+      }
+      std::cerr << " link:";
+      for (vertex_descriptor y : w)
+        std::cerr << " " << int(y) << "(" << chart[y].x << "," << chart[y].y << ")";
+      std::cerr << std::endl;
+#endif
       return split_fail(8);
+    }
     alphas.push_back(a);
   }
   auto alpha_location = [&](const Alpha& a, const Pt& x, const CGAL::Orientation (&ori)[3]) {
@@ -525,6 +666,36 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
         return split_fail(29);
       continue;
     }
+    if (path_mu[n] > 0 && path_mu[n] < 1) {
+      // on the old kept edge (t, wb): on the new kept edge (t, v) or (v, wb), exactly
+      const double mu = path_mu[n];
+      if (mu == lam_path)
+        return split_fail(37);
+      const vertex_descriptor a = mu < lam_path ? t : v, b = mu < lam_path ? v : wb_path;
+      const double u = mu < lam_path ? mu / lam_path : (mu - lam_path) / (1 - lam_path);
+      for (std::size_t q = 0; q < alphas.size(); ++q) {
+        const auto& c = alphas[q].c;
+        int ia = -1, ib = -1;
+        for (int jj = 0; jj < 3; ++jj) {
+          if (c[jj] == a)
+            ia = jj;
+          if (c[jj] == b)
+            ib = jj;
+        }
+        if (ia < 0 || ib < 0)
+          continue;
+        if (node_alphas[n].empty()) {
+          Bary bb = {0, 0, 0};
+          bb[ia] = 1 - u;
+          bb[ib] = u;
+          P.moved.push_back({nd.meta, Location(alphas[q].f, bb)});
+        }
+        node_alphas[n].push_back(int(q));
+      }
+      if (node_alphas[n].empty())
+        return split_fail(38);
+      continue;
+    }
     if (keep_t && nd.nsup == 1 && nd.tcoef != 0 && mm_.vertex(nd.meta).mesh_vertex[s] != int(t)) {
       // on an old edge (t, w) that is still an edge: it stays on it (exactly)
       for (std::size_t a = 0; a < alphas.size(); ++a)
@@ -578,7 +749,7 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
   }
   // t and v: new meta vertices, located on M[1-s] by the tau holding them
   std::unordered_map<vertex_descriptor, int> vref;
-  std::unordered_map<vertex_descriptor, int> vtau;
+  std::unordered_map<vertex_descriptor, int> vtau, vtau2;
   std::vector<vertex_descriptor> placed;
   if (!keep_t)
     placed.push_back(t);
@@ -606,7 +777,32 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       }
     }
     double lw[3] = {0, 0, 0};
-    if (on_line && ear) {
+    if (x == v && v_on_path) {
+      // on the old kept edge (t, wb): on the edge along it of the tau on each side (the path of
+      // B), by its parameter lam_path
+      found = -1;
+      for (std::size_t q = 0; q < taus.size(); ++q)
+        for (int j = 0; j < 3; ++j) {
+          const int a = taus[q].n[j], b = taus[q].n[(j + 1) % 3];
+          if (path_mu[a] < 0 || path_mu[b] < 0)
+            continue;
+          const double xa = path_mu[a], xb = path_mu[b];
+          if (lam_path == xa || lam_path == xb)
+            return split_fail(39);
+          if (!((lam_path - xa) * (lam_path - xb) < 0))
+            continue;
+          if (found < 0) {
+            found = int(q);
+            zero_edge = j; // edge (j, j+1) of the tau: the opposite corner has weight 0
+            lw[j] = (xb - lam_path) / (xb - xa);
+            lw[(j + 1) % 3] = (lam_path - xa) / (xb - xa);
+            lw[(j + 2) % 3] = 0;
+          } else
+            vtau2[x] = int(q);
+        }
+      if (found < 0 || !vtau2.count(x))
+        return split_fail(32);
+    } else if (on_line && ear) {
       // on the bent line: the boundary edge of a tau whose ends bracket v's abscissa
       found = -1;
       for (std::size_t q = 0; q < taus.size() && found < 0; ++q)
@@ -637,7 +833,7 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     if (found < 0)
       return split_fail(12);
     const auto& T = taus[found];
-    if (!(on_line && ear)) {
+    if (!(on_line && ear)) { // (v_on_path: its own edge of T, zero_edge, is skipped)
       // strictly inside its tau by a margin (as the optimizer's v^): a vertex within rounding of
       // an edge of B would be rounded onto it by every later chart of its neighbourhood (and its
       // spokes would cross that edge at rounding distance from it), so that a later split or
@@ -663,6 +859,54 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     vref[x] = -int(P.added.size());
     vtau[x] = found;
   }
+  if (v_on_path) {
+    // v becomes a corner of the taus: the two taus along the path at v (one on each side) are
+    // split there into two (B is affine on each part), so that the path of B can bend at v as
+    // the path of A does (a path ear, above); v is a node of the chart, of every new face at v
+    Node pn;
+    pn.meta = vref[v];
+    pn.c = chart[v];
+    pn.boundary = false;
+    nodes.push_back(pn);
+    path_mu.push_back(lam_path);
+    node_alphas.emplace_back();
+    for (std::size_t a = 0; a < alphas.size(); ++a)
+      if (std::find(alphas[a].c.begin(), alphas[a].c.end(), v) != alphas[a].c.end())
+        node_alphas.back().push_back(int(a));
+    const int pv = int(nodes.size()) - 1;
+    const Location& lv = P.added[-1 - vref[v]].loc[o];
+    for (int q : {vtau[v], vtau2[v]}) {
+      const Tau T = taus[q];
+      int j = 0;
+      while (j < 3 && !(path_mu[T.n[j]] >= 0 && path_mu[T.n[(j + 1) % 3]] >= 0 &&
+                        (lam_path - path_mu[T.n[j]]) * (lam_path - path_mu[T.n[(j + 1) % 3]]) < 0))
+        ++j;
+      if (j == 3)
+        return split_fail(33);
+      Bary bv;
+      if (!mm_.to_face(o, lv, tau_g[q], bv))
+        return split_fail(33);
+      const double sm = bv[0] + bv[1] + bv[2];
+      for (double& x : bv)
+        x /= sm;
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      Tau T1 = T, T2 = T; // (a, v, c) and (v, b, c)
+      T1.n = {T.n[j], pv, T.n[j2]};
+      T1.bb = {T.bb[j], bv, T.bb[j2]};
+      T1.on_bnd = {0, 0, T.on_bnd[j2]};
+      T2.n = {pv, T.n[j1], T.n[j2]};
+      T2.bb = {bv, T.bb[j1], T.bb[j2]};
+      T2.on_bnd = {0, T.on_bnd[j1], 0};
+      for (const Tau* X : {&T1, &T2})
+        if (orient2(nodes[X->n[0]].c, nodes[X->n[1]].c, nodes[X->n[2]].c) != CGAL::POSITIVE)
+          return split_fail(33);
+      taus[q] = T1;
+      taus.push_back(T2);
+      tau_g.push_back(tau_g[q]);
+    }
+    vtau[v] = -1; // (a node now)
+    vtau2.erase(v);
+  }
   // crossings of the new interior edges (those at t or v) with the edges of the taus
   struct Cross {
     int ref;
@@ -677,9 +921,11 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
         continue;
       if (!aedges.insert({std::min(x, y), std::max(x, y)}).second)
         continue;
-      { // a boundary edge of A crosses nothing (the edges of B along it are boundary edges too)
+      { // a boundary edge of A crosses nothing (the edges of B along it are boundary edges too),
+        // nor does an edge on a kept path (the path of B lies along it)
         const auto he = halfedge(x, y, A);
-        if (he.second && (is_border(he.first, A) || is_border(opposite(he.first, A), A)))
+        if (he.second && (is_border(he.first, A) || is_border(opposite(he.first, A), A) ||
+                          mm_.is_kept_edge(s, he.first)))
           continue;
       }
       if (y < x)
@@ -694,6 +940,8 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
           const int a = T.n[e], b = T.n[(e + 1) % 3];
           if (!done.insert({std::min(a, b), std::max(a, b)}).second)
             continue;
+          if (path_mu[a] >= 0 && path_mu[b] >= 0)
+            continue; // along the old kept edge (t, wb): on the new kept edges, touched at v only
           const Pt &pa = nodes[a].c, &pb = nodes[b].c;
           // a node on the kept edge (t, w) = (x, y) is exactly on it
           auto on_this_edge = [&](int nn) {
@@ -777,8 +1025,8 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
           return split_fail(16);
       }
       for (vertex_descriptor x : placed)
-        if (vtau[x] == int(q) && std::find(al.c.begin(), al.c.end(), x) != al.c.end() &&
-            !push(vref[x], chart[x]))
+        if ((vtau[x] == int(q) || (vtau2.count(x) && vtau2[x] == int(q))) &&
+            std::find(al.c.begin(), al.c.end(), x) != al.c.end() && !push(vref[x], chart[x]))
           return split_fail(17);
       for (int j = 0; j < 3; ++j) {
         vertex_descriptor x = al.c[j], y = al.c[(j + 1) % 3];
@@ -799,7 +1047,9 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       };
       if (fan_from_a_corner(items, positive, host, P))
         continue;
-      if (!has_positive_triple(items, s))
+      // (all on one line of a host face: the cell is empty; with v on a bent path, the points of
+      // the path in the face of a path ear are on one line of B only)
+      if (!has_positive_triple(items, s) || (v_on_path && !has_positive_triple(items, o)))
         continue;
       // Steiner point at the center
       const Pt &c0 = nodes[T.n[0]].c, &c1 = nodes[T.n[1]].c, &c2 = nodes[T.n[2]].c;
@@ -946,7 +1196,7 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
   for (const auto& u : P.unset)
     mm_.set_mesh_vertex(u.first, u.second, -1);
   for (const Node& nd : nodes)
-    if (!referenced.count(nd.meta))
+    if (nd.meta >= 0 && !referenced.count(nd.meta))
       mm_.remove_vertex(nd.meta);
   for (const auto& mvd : P.moved)
     if (referenced.count(mvd.first))
