@@ -107,7 +107,7 @@ const char* usage_text =
     "  faces= vertices= time_s= samples= samples_trimmed= min_angle_deg= q_min= q_median=\n"
     "  error_bound_pct=\n"
     "(q = 2 inradius/circumradius; error_bound_pct = a-priori Hausdorff bound in percent of the\n"
-    "input's bounding-box diagonal).\n"
+    "input's bounding-box diagonal), and certified_error_bound_pct= with --certify-error.\n"
     "\n"
     "options:\n"
     "  --rho R         angle subtended by an ideal edge on the osculating circle, in (0, 2pi/3]\n"
@@ -122,6 +122,10 @@ const char* usage_text =
     "                  (> 0): ideal edges deviate at most that much from the surface; with a\n"
     "                  large --rho (up to 2.0944) the sizes follow the absolute error only\n"
     "  --ring K        ring size of the curvature estimation by jet fitting (integer >= 1)\n"
+    "  --certify-error also prove a bound of the two-sided Hausdorff distance between INPUT and\n"
+    "                  OUTPUT (certified_error_bound_pct=; the a-priori bound assumes that the\n"
+    "                  input's curvature estimate holds at the scale of the output's edges,\n"
+    "                  creases and thin tips of a polyhedral input can exceed it)\n"
     "  --quiet         no progress on standard error\n"
     "  -h, --help      print this help and exit\n"
     "\n"
@@ -138,6 +142,7 @@ struct Options {
   bool flips = true;
   bool stream = false;
   bool quiet = false;
+  bool certify = false;
   bool has_min_edge = false, has_max_edge = false, has_ring = false;
   double min_edge = 0, max_edge = 0;
   double max_error_pct = 0; // 0: no absolute error target
@@ -186,6 +191,8 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
       opt.stream = true;
     } else if (a == "--quiet") {
       opt.quiet = true;
+    } else if (a == "--certify-error") {
+      opt.certify = true;
     } else if (a == "--min-edge") {
       opt.min_edge = parse_number(a, value());
       opt.has_min_edge = true;
@@ -240,6 +247,8 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
   if (opt.stream) {
     if (out_ext != ".sma")
       throw Usage_error{"--stream writes the .sma streaming format: OUTPUT must end in .sma"};
+    if (opt.certify)
+      throw Usage_error{"--certify-error needs the output mesh in memory: not with --stream"};
   } else if (out_ext == ".sma") {
     throw Usage_error{".sma output needs --stream"};
   } else if (out_ext != ".off" && out_ext != ".obj" && out_ext != ".ply") {
@@ -745,7 +754,8 @@ int remesh_main(int argc, char** argv) {
   auto np = P::combine(P::rho(opt.rho), P::eta(opt.eta), P::edge_flips(opt.flips),
                        P::minimum_edge_length(min_edge), P::maximum_edge_length(max_edge),
                        P::curvature_ring_size(opt.ring),
-                       P::max_error(opt.max_error_pct / 100. * diagonal), P::visitor(visitor));
+                       P::max_error(opt.max_error_pct / 100. * diagonal),
+                       P::certify_error_bound(opt.certify), P::visitor(visitor));
 
   Temporary_output tmp(opt.output);
   Result r = run(opt, in, np, visitor, tmp.path());
@@ -760,7 +770,10 @@ int remesh_main(int argc, char** argv) {
             << " samples_trimmed=" << r.stats.samples_trimmed << std::setprecision(2)
             << " min_angle_deg=" << r.quality.min_angle_deg << std::setprecision(4)
             << " q_min=" << r.quality.q_min << " q_median=" << r.quality.q_median
-            << " error_bound_pct=" << error_bound_pct << std::endl;
+            << " error_bound_pct=" << error_bound_pct;
+  if (opt.certify)
+    std::cout << " certified_error_bound_pct=" << r.stats.certified_error_bound / diagonal * 100;
+  std::cout << std::endl;
   return 0;
 }
 

@@ -8,11 +8,13 @@
 // double inputs, in every case. A naive double evaluation is run alongside to show the
 // configurations are really degenerate enough to fool floating point.
 
+#include <CGAL/Advancing_front_meshing/internal/Triangle_mesh_error_bound.h>
 #include <CGAL/Advancing_front_meshing/predicates.h>
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <cmath>
 #include <iostream>
@@ -42,7 +44,61 @@ void expect(const char* what, A got, B exact, bool naive) {
   }
 }
 
+// The certified distance bound remesh() reports (internal/Triangle_mesh_error_bound.h), on
+// exact answers: a unit square A at z = 0 (two triangles) and a pyramid B over the same square
+// with its apex at (0.5, 0.5, -h). The distance from A to B is largest at the centre of A,
+// 0.5 h / sqrt(h^2 + 0.25), where no vertex of A is (all four lie on B): a bound from the
+// vertices alone fails; from B to A it is h, at the apex.
+static void test_certified_distance() {
+  typedef CGAL::Surface_mesh<P> Mesh;
+  typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+  namespace AI = CGAL::Advancing_front_meshing::internal;
+  const double h = 0.2, centre = 0.5 * h / std::sqrt(h * h + 0.25);
+  Mesh a, b;
+  {
+    const auto v0 = a.add_vertex(P(0, 0, 0)), v1 = a.add_vertex(P(1, 0, 0)),
+               v2 = a.add_vertex(P(1, 1, 0)), v3 = a.add_vertex(P(0, 1, 0));
+    a.add_face(v0, v1, v2);
+    a.add_face(v0, v2, v3);
+    const auto w0 = b.add_vertex(P(0, 0, 0)), w1 = b.add_vertex(P(1, 0, 0)),
+               w2 = b.add_vertex(P(1, 1, 0)), w3 = b.add_vertex(P(0, 1, 0)),
+               c = b.add_vertex(P(0.5, 0.5, -h));
+    b.add_face(w0, w1, c);
+    b.add_face(w1, w2, c);
+    b.add_face(w2, w3, c);
+    b.add_face(w3, w0, c);
+  }
+  Tree ta(faces(a).first, faces(a).second, a), tb(faces(b).first, faces(b).second, b);
+  auto va = get(CGAL::vertex_point, a);
+  auto vb = get(CGAL::vertex_point, b);
+  auto na = [&](const P& p) { return ta.closest_point_and_primitive(p).second; };
+  auto nb = [&](const P& p) { return tb.closest_point_and_primitive(p).second; };
+  // certified at 1.01 x the exact distance: returns that limit; at 0.99 x: raised to within
+  // 1% above the exact distance (never below it)
+  const double r[4] = {AI::certify_one_sided_distance<K>(a, va, b, vb, nb, 1.01 * centre),
+                       AI::certify_one_sided_distance<K>(a, va, b, vb, nb, 0.99 * centre),
+                       AI::certify_one_sided_distance<K>(b, vb, a, va, na, 1.01 * h),
+                       AI::certify_one_sided_distance<K>(b, vb, a, va, na, 0.99 * h)};
+  if (r[0] != 1.01 * centre || !(r[1] >= centre && r[1] <= 1.0101 * centre) || r[2] != 1.01 * h ||
+      !(r[3] >= h && r[3] <= 1.0101 * h)) {
+    std::cerr << "FAIL certified one-sided distance: " << r[0] << " " << r[1] << " " << r[2]
+              << " " << r[3] << " (exact " << centre << ", " << h << ")\n";
+    ++failures;
+  }
+  // kept when certified, else raised to a certified bound within 1% of the distance
+  const double kept = AI::error_bound_for_mesh_input<K>(b, vb, a, 0.25);
+  const double raised = AI::error_bound_for_mesh_input<K>(b, vb, a, 0.1);
+  if (kept != 0.25 || !(raised >= h && raised <= 1.0101 * h)) {
+    std::cerr << "FAIL error_bound_for_mesh_input: " << kept << " (expected 0.25), " << raised
+              << " (expected in [" << h << ", " << 1.0101 * h << "])\n";
+    ++failures;
+  }
+  ++checks;
+}
+
 int main() {
+  test_certified_distance();
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> U(-1, 1);
   AP::Exact_predicates<K> fast;  // direct (Epick's static + interval + exact filters)

@@ -160,7 +160,7 @@ static Mesh check_remesh(const std::string& name, const Mesh& in, double rho, do
   Mesh out;
   AFM::Meshing_statistics st;
   try {
-    st = AFM::remesh(in, out, P::combine(P::rho(rho), P::eta(eta)));
+    st = AFM::remesh(in, out, P::combine(P::rho(rho), P::eta(eta), P::certify_error_bound(true)));
   } catch (const std::exception& e) {
     ++failures;
     std::cerr << "FAIL " << name << " rho " << rho << ": " << e.what() << "\n";
@@ -196,13 +196,32 @@ static Mesh check_remesh(const std::string& name, const Mesh& in, double rho, do
   const double h2 =
       PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(in, out, 1e-4 * diag);
   const double h = std::max(h1, h2);
-  if (ex.hausdorff_within_bound)
+  CHECK(st.error_bound >= st.max_edge_length * AFM::Guidance_field<K>::xi(rho) * (1 - 1e-12),
+        tag << ": bound below e_max xi(rho)");
+  // the a-priori bound (eq. 4.14) where it applies; the certificate must then prove it
+  if (ex.hausdorff_within_bound) {
     CHECK(h <= st.error_bound + 1e-4 * diag, tag << ": Hausdorff " << h / diag * 100 << "% > bound "
                                                  << st.error_bound / diag * 100 << "%");
+    CHECK(st.certified_error_bound <= st.error_bound * (1 + 1e-12),
+          tag << ": the a-priori bound holds but was not certified (certified "
+              << st.certified_error_bound / diag * 100 << "%)");
+  }
+  // everywhere: the certified bound (internal/Triangle_mesh_error_bound.h) agrees with CGAL's
+  // bounded-error Hausdorff distance (two independent computations) and is at most 1% above
+  // it, never below the a-priori value
+  CHECK(st.certified_error_bound >= st.error_bound * (1 - 1e-12),
+        tag << ": certified bound below the a-priori one");
+  CHECK(h <= st.certified_error_bound + 1e-4 * diag,
+        tag << ": Hausdorff " << h / diag * 100 << "% > certified bound "
+            << st.certified_error_bound / diag * 100 << "%");
+  CHECK(st.certified_error_bound <= (std::max)(st.error_bound, 1.01 * (h + 1e-4 * diag)) * (1 + 1e-9),
+        tag << ": certified bound " << st.certified_error_bound / diag * 100
+            << "% far above the Hausdorff distance " << h / diag * 100 << "%");
   std::cout << tag << ": faces " << st.faces << " min_angle " << q.min_angle_deg << " q05 "
             << q.q_p05 << " q_median " << q.q_median << " below_half " << q.fraction_q_below_half
             << " vertex_ratio " << vr << " hausdorff " << h / diag * 100 << "% bound "
-            << st.error_bound / diag * 100 << "% samples " << st.samples << "->"
+            << st.error_bound / diag * 100 << "% certified " << st.certified_error_bound / diag * 100
+            << "% samples " << st.samples << "->"
             << st.samples_trimmed << " rescued " << st.rescued_fronts << " forced "
             << st.forced_fronts << " time " << st.time_total << "s\n";
   return out;
@@ -620,6 +639,13 @@ int main(int argc, char** argv) {
   };
   // Per-model tolerances: the targets where they are met, else the measured value with
   // a margin (measured values in the comments, rho 0.5 / 1.0), so a regression still fails.
+  // hausdorff_within_bound = false: the a-priori bound (e_max xi(rho) with the 3-ring jet
+  // curvature) does not hold, because the piecewise-linear input varies below the output's edge
+  // length (measured by helper Q, session 6, two-sided Hausdorff vs bound, % of the diagonal,
+  // rho 0.5 / 1.0): eight 0.907 vs 0.535 / 1.647 vs 1.606 (coarse polyhedron), elephant 0.859
+  // vs 0.200 / 1.029 vs 0.534 (jagged hole borders), fandisk 0.718 vs 0.439 / 1.138 vs 1.057
+  // (creases), armadillo 0.393 vs 0.211 at rho 0.5 (ear rims and creases; holds at 1.0: 0.508
+  // vs 0.742). The certified bound is checked on every model.
   Expect coarse; // eight.off: 315 vertices, a polyhedron far from its smooth interpretation:
   coarse.hausdorff_within_bound = false; // the smooth-surface bound does not apply
   Expect bordered; // mesh_with_border (30.1 / 30.4 degrees), bear (30.0 / 28.1)
@@ -636,6 +662,8 @@ int main(int argc, char** argv) {
   Expect folds = sharp; // armadillo: caps at thin folds and tips, min angle 16.8 / 16.0 (the
   // band's apex merge and flat repair flip, session 5; 15.8 / 5.26 before): the 15
   folds.vertex_ratio_tolerance = 5.0;
+  Expect folds_1 = folds; // armadillo at rho 1.0: the a-priori bound holds (0.508% vs 0.742%)
+  folds_1.hausdorff_within_bound = true;
   const Case cases[] = {
       {"eight", 0.5, coarse},
       {"eight", 1.0, coarse},
@@ -648,7 +676,7 @@ int main(int argc, char** argv) {
       {"fandisk", 0.5, sharp},
       {"fandisk", 1.0, sharp},
       {"armadillo", 0.5, folds},
-      {"armadillo", 1.0, folds},
+      {"armadillo", 1.0, folds_1},
       {"elephant-with-holes", 0.5, holes},
       {"elephant-with-holes", 1.0, holes},
   };

@@ -36,6 +36,10 @@ struct Meshing_statistics {
   double max_free_edge_ratio = 1;         ///< max longest/shortest edge over free triangles
   double max_edge_length = 0;             ///< e_max of eq. 4.14
   double error_bound = 0;                 ///< a-priori Hausdorff bound e_max * xi(rho) (eq. 4.14)
+  /// certified two-sided Hausdorff bound between the input and the output (`remesh()` with
+  /// `certify_error_bound(true)`): `error_bound` where the input is proved to be within it,
+  /// else a proved bound at most 1% above the largest distance found; -1 if not computed
+  double certified_error_bound = -1;
   double time_curvature = 0;              ///< seconds spent estimating curvature (surface set-up)
   double time_guidance_field = 0;         ///< seconds spent building the guidance field
   double time_trimming = 0;               ///< seconds spent trimming the guidance field

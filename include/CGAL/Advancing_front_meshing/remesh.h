@@ -7,6 +7,7 @@
 
 #include <CGAL/Advancing_front_meshing/Polygon_mesh_output.h>
 #include <CGAL/Advancing_front_meshing/Triangle_mesh_surface.h>
+#include <CGAL/Advancing_front_meshing/internal/Triangle_mesh_error_bound.h>
 #include <CGAL/Advancing_front_meshing/mesh_surface.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -48,6 +49,13 @@ namespace Advancing_front_meshing {
 ///     \cgalParamType{a model of `Kernel`}
 ///     \cgalParamDefault{the kernel of the vertex point map's value type}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{certify_error_bound}
+///     \cgalParamDescription{if `true`, also computes `certified_error_bound`: a proved bound of
+///       the two-sided Hausdorff distance between `in` and `out` (adds about 4-18% to the run
+///       time on CGAL's demo meshes)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{false}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \returns the statistics of the run; `error_bound` is e_max * xi(rho) with e_max the
@@ -58,6 +66,16 @@ namespace Advancing_front_meshing {
 ///   \f$ \kappa_T \f$ the largest curvature estimate at its corners and centroid; capped at
 ///   \f$ e_T\,\xi(2\pi/3) \f$ when \f$ e_T\kappa_T > \sqrt 3 \f$), which the absolute-error
 ///   sizing makes much tighter: the same a-priori argument, applied per triangle.
+///   That argument assumes that the curvature estimate bounds the curvature at the scale of
+///   the output edges; a piecewise-linear input can vary below that scale (creases, tips and
+///   ridges thinner than the jet-fitting ring, jagged borders, coarse polyhedra), and there
+///   the distance exceeds `error_bound` (on CGAL's demo meshes at rho 0.5 / 1.0: armadillo
+///   0.39% of the diagonal against 0.21% at rho 0.5, eight, elephant-with-holes and fandisk at
+///   both). With `certify_error_bound(true)`, `certified_error_bound` is `error_bound` when
+///   the distance is proved to be below it both ways (upper bounds over each triangle from the
+///   nearest triangles of its corners, by convexity and the Lipschitz property of the
+///   distance, splitting the triangle where they are not enough), and otherwise a proved
+///   bound at most 1% above the largest distance found.
 /// \throws Meshing_error on invalid input or parameters, or if meshing fails.
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
@@ -101,6 +119,16 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
   internal::tighten_error_bound(stats, surface, out,
                                 CGAL::parameters::choose_parameter(
                                     CGAL::parameters::get_parameter(np, internal_np::max_error_v), 0.));
+  if (CGAL::parameters::choose_parameter(
+          CGAL::parameters::get_parameter(np, internal_np::certify_error_bound_v), false)) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto vpm = CGAL::parameters::choose_parameter(
+        CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+        get_const_property_map(CGAL::vertex_point, in));
+    stats.certified_error_bound =
+        internal::error_bound_for_mesh_input<K>(in, vpm, out, stats.error_bound);
+    stats.time_total += internal::seconds_since(t1);
+  }
   return stats;
 }
 
