@@ -3,7 +3,7 @@
 // Author(s): The Advancing_front_meshing team
 //
 // benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] [--timeout S]
-//                  [--delta-rho R] [--no-equal-error]
+//                  [--delta-rho R] [--no-equal-error] [--scaling MODEL]
 //
 // Speed, memory and quality of CGAL::Advancing_front_meshing::remesh() against two CGAL peers,
 // in the same run, on the same machine:
@@ -18,6 +18,9 @@
 //  (4) this package with the absolute error target max_error (rho --delta-rho, default 1.0),
 //      max_error searched (up to 5 trials) so that its Hausdorff error is at most that of the
 //      matched Mesh_3 run of (3): the equal-error comparison (faces, q(0.5%), time).
+// --scaling MODEL instead remeshes one input (e.g. bunny00-1.2M) with this package at rho 1,
+// 1/2, 1/4 and 1/8 (about 4 times the faces each step) and prints the time per output face of
+// each phase: the "time linear in output size" check.
 // Each method runs in a forked child process so that each row has its own peak resident set
 // (VmHWM of /proc/self/status); the child sends its timings, peak memory and output mesh back
 // through a pipe, and the parent measures quality and the two-sided Hausdorff distance
@@ -379,6 +382,7 @@ struct Model {
   std::string name;
   Mesh mesh;
   bool closed = false;
+  bool skip_hausdorff = false; // the scaling runs: quality only
   double diag = 0, area = 0;
 };
 
@@ -416,7 +420,8 @@ void measure(Row& row, const Run& run, const Model& model) {
   if (!row.ok)
     return;
   row.q = AFM::compute_quality(run.output);
-  row.hausdorff = hausdorff(model.mesh, run.output, model.diag);
+  if (!model.skip_hausdorff)
+    row.hausdorff = hausdorff(model.mesh, run.output, model.diag);
 }
 
 std::string fixed(double v, int digits) {
@@ -464,6 +469,7 @@ struct Options {
   double delta_rho = 1.0;   // rho of the max_error runs
   bool equal_error = true;  // run this package with max_error at Mesh_3's error
   bool big = false;
+  std::string scaling; // model of the scaling table (empty: the comparison tables)
   unsigned timeout = 900;
   std::vector<std::string> models{"bunny00",          "armadillo",           "bear",   "eight",
                                   "mesh_with_border", "elephant-with-holes", "fandisk"};
@@ -505,7 +511,8 @@ Row run_this(const Model& model, const Options& opt, double max_error = 0) {
   measure(row, run, model);
   if (row.ok)
     std::cerr << " " << row.q.faces << " faces, " << fixed(row.n.wall, 2) << " s, Hausdorff "
-              << fixed(100 * row.hausdorff / model.diag, 3) << "% (bound "
+              << (row.hausdorff >= 0 ? fixed(100 * row.hausdorff / model.diag, 3) : "-")
+              << "% (bound "
               << fixed(100 * row.n.error_bound / model.diag, 3) << "%), samples "
               << std::size_t(row.n.samples) << " -> " << std::size_t(row.n.samples_trimmed)
               << ", polygon-fill triangles " << std::size_t(row.n.polygon_fill_triangles)
@@ -720,7 +727,7 @@ std::string load_average() {
 
 const char* usage =
     "usage: benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] "
-    "[--timeout S] [--delta-rho R] [--no-equal-error]\n"
+    "[--timeout S] [--delta-rho R] [--no-equal-error] [--scaling MODEL]\n"
     "  DATA_DIR   directory holding CGAL's meshes (bunny00.off, armadillo.off, ...)\n"
     "  --rho R    this package's rho (default 0.5)\n"
     "  --eta E    this package's eta (default 1.25)\n"
@@ -728,7 +735,73 @@ const char* usage =
     "  --models   comma-separated subset of the models (default: all seven)\n"
     "  --timeout  seconds allowed for one method run (default 900)\n"
     "  --delta-rho R  rho of the runs with max_error at Mesh_3's error (default 1.0)\n"
-    "  --no-equal-error  skip those runs\n";
+    "  --no-equal-error  skip those runs\n"
+    "  --scaling MODEL   only this package on MODEL (a model name or bunny00-1.2M) at rho 1,\n"
+    "                    1/2, 1/4, 1/8: time per output face of each phase\n";
+
+
+// reads the model `name` (bunny00-1.2M: bunny00 split 1-to-4 twice) from opt.data_dir
+bool load_model(const Options& opt, const std::string& name, Model& model) {
+  const bool is_big = name == "bunny00-1.2M";
+  const std::string file = opt.data_dir + "/" + (is_big ? std::string("bunny00") : name) + ".off";
+  Mesh loaded;
+  if (!CGAL::IO::read_polygon_mesh(file, loaded) || loaded.is_empty() ||
+      !CGAL::is_triangle_mesh(loaded)) {
+    std::cerr << "[" << name << "] cannot read a triangle mesh from " << file << "\n";
+    return false;
+  }
+  if (is_big) {
+    Mesh once = midpoint_subdivision(loaded);
+    model.mesh = midpoint_subdivision(once);
+  } else {
+    model.mesh = std::move(loaded);
+  }
+  model.closed = CGAL::is_closed(model.mesh);
+  const CGAL::Bbox_3 bb = PMP::bbox(model.mesh);
+  model.diag =
+      std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                CGAL::square(bb.zmax() - bb.zmin()));
+  model.area = CGAL::to_double(PMP::area(model.mesh));
+  return true;
+}
+
+// --scaling: one input, this package at rho 1, 1/2, 1/4, 1/8; microseconds per output face
+int run_scaling(Options opt) {
+  Model model;
+  model.name = opt.scaling;
+  if (!load_model(opt, opt.scaling, model))
+    return 1;
+  model.skip_hausdorff = true;
+  const std::string load_start = load_average();
+  const std::vector<double> rhos{1., 0.5, 0.25, 0.125};
+  std::vector<Row> rows;
+  for (double rho : rhos) {
+    opt.rho = rho;
+    rows.push_back(run_this(model, opt));
+  }
+  std::ostream& out = std::cout;
+  out << "Scaling on " << model.name << " (" << model.mesh.number_of_faces()
+      << " input faces), this package at eta " << fixed(opt.eta, 2) << ", on " << cpu_model()
+      << "; 1-minute load average " << load_start << " at the start, " << load_average()
+      << " at the end. Microseconds per output face (wall-clock):\n\n";
+  out << "| rho | faces | triangulation s | triangulation us/face | flips us/face | total s "
+         "| total minus curvature, us/face | peak MB | min angle | q(0.5%) |\n";
+  out << "|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    if (!r.ok) {
+      out << "| " << fixed(rhos[k], 3) << " | failed: " << r.message << " |\n";
+      continue;
+    }
+    const double f = double(r.q.faces);
+    out << "| " << fixed(rhos[k], 3) << " | " << r.q.faces << " | " << fixed(r.n.t_tri, 3) << " | "
+        << fixed(1e6 * r.n.t_tri / f, 2) << " | " << fixed(1e6 * r.n.t_flips / f, 2) << " | "
+        << fixed(r.n.wall, 3) << " | " << fixed(1e6 * (r.n.wall - r.n.t_curv) / f, 2) << " | "
+        << mb(r.n.peak_kb) << " | " << fixed(r.q.min_angle_deg, 1) << " | "
+        << fixed(r.q.q_p05, 3) << " |\n";
+  }
+  return 0;
+}
 
 } // namespace
 
@@ -755,6 +828,8 @@ int main(int argc, char** argv) {
         opt.eta = std::stod(value());
       else if (a == "--big")
         opt.big = true;
+      else if (a == "--scaling")
+        opt.scaling = value();
       else if (a == "--timeout")
         opt.timeout = unsigned(std::stoul(value()));
       else if (a == "--models") {
@@ -780,6 +855,8 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (!opt.scaling.empty())
+    return run_scaling(opt);
   std::vector<std::string> names = opt.models;
   if (opt.big)
     names.push_back("bunny00-1.2M");
@@ -796,33 +873,15 @@ int main(int argc, char** argv) {
     models.emplace_back();
     Model& model = models.back();
     model.name = name;
-    const bool is_big = name == "bunny00-1.2M";
-    const std::string file = opt.data_dir + "/" + (is_big ? std::string("bunny00") : name) + ".off";
-    Mesh loaded;
-    if (!CGAL::IO::read_polygon_mesh(file, loaded) || loaded.is_empty() ||
-        !CGAL::is_triangle_mesh(loaded)) {
-      std::cerr << "[" << name << "] cannot read a triangle mesh from " << file << "\n";
+    if (!load_model(opt, name, model)) {
       Row r;
       r.model = name;
       r.method = dash;
-      r.message = "cannot read " + file;
+      r.message = "cannot read " + opt.data_dir + "/" + name + ".off";
       rows.emplace_back(r, &model);
       unreadable = true;
       continue;
     }
-    if (is_big) {
-      Mesh once = midpoint_subdivision(loaded);
-      model.mesh = midpoint_subdivision(once);
-    } else {
-      model.mesh = std::move(loaded);
-    }
-    loaded = Mesh();
-    model.closed = CGAL::is_closed(model.mesh);
-    const CGAL::Bbox_3 bb = PMP::bbox(model.mesh);
-    model.diag =
-        std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
-                  CGAL::square(bb.zmax() - bb.zmin()));
-    model.area = CGAL::to_double(PMP::area(model.mesh));
 
     Model_summary sum;
     sum.model = name;
