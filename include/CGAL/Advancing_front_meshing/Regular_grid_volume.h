@@ -282,13 +282,7 @@ public:
     internal::Spline_stencil st;
     fetch(cell, st, true);
     internal::Volume_axis ax[3];
-    const double lo[3] = {box.xmin(), box.ymin(), box.zmin()};
-    const double hi[3] = {box.xmax(), box.ymax(), box.zmax()};
-    for (int j = 0; j < 3; ++j) {
-      double u0, u1;
-      internal::volume_local_range(lo[j], hi[j], o_[j], s_[j], cell[j], u0, u1);
-      internal::setup_volume_axis(basis_, u0, u1, s_[j], ax[j]);
-    }
+    setup_axes(box, cell, ax);
     return internal::volume_value_enclosure(st, ax);
   }
 
@@ -348,13 +342,7 @@ public:
     internal::Spline_stencil st;
     fetch(cell, st, true);
     internal::Volume_axis ax[3];
-    const double lo[3] = {box.xmin(), box.ymin(), box.zmin()};
-    const double hi[3] = {box.xmax(), box.ymax(), box.zmax()};
-    for (int j = 0; j < 3; ++j) {
-      double u0, u1;
-      internal::volume_local_range(lo[j], hi[j], o_[j], s_[j], cell[j], u0, u1);
-      internal::setup_volume_axis(basis_, u0, u1, s_[j], ax[j]);
-    }
+    setup_axes(box, cell, ax);
     internal::volume_enclosures(basis_, st, ax, details != nullptr, E, details);
   }
 
@@ -387,6 +375,18 @@ private:
   static void check_rounding() { CGAL_assertion(CGAL::FPU_get_cw() == CGAL_FE_UPWARD); }
 
   // the 4x4x4 samples of the cell (clamped at the borders)
+  // the per-axis basis ranges of `box` (clipped to `cell`) for the enclosures
+  void setup_axes(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell,
+                  internal::Volume_axis ax[3]) const {
+    const double lo[3] = {box.xmin(), box.ymin(), box.zmin()};
+    const double hi[3] = {box.xmax(), box.ymax(), box.zmax()};
+    for (int j = 0; j < 3; ++j) {
+      double u0, u1;
+      internal::volume_local_range(lo[j], hi[j], o_[j], s_[j], cell[j], u0, u1);
+      internal::setup_volume_axis(basis_, u0, u1, s_[j], ax[j]);
+    }
+  }
+
   void fetch(const std::array<std::size_t, 3>& cell, internal::Spline_stencil& st,
              bool with_range) const {
     std::size_t ix[4], iy[4], iz[4];

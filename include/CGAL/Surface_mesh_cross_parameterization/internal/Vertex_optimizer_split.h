@@ -536,6 +536,18 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     Pt p[3];
   };
   std::vector<Alpha> alphas;
+  // the corners ia and ib of a and b in c; false unless both are corners
+  auto edge_corners = [](const std::array<vertex_descriptor, 3>& c, vertex_descriptor a,
+                         vertex_descriptor b, int& ia, int& ib) {
+    ia = ib = -1;
+    for (int j = 0; j < 3; ++j) {
+      if (c[j] == a)
+        ia = j;
+      if (c[j] == b)
+        ib = j;
+    }
+    return ia >= 0 && ib >= 0;
+  };
   for (face_descriptor f : new_faces) {
     Alpha a;
     a.f = f;
@@ -645,15 +657,8 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       const vertex_descriptor a = on_line[j].second, b = on_line[j + 1].second;
       const double mu = (x - on_line[j].first) / (on_line[j + 1].first - on_line[j].first);
       for (std::size_t q = 0; q < alphas.size(); ++q) {
-        const auto& c = alphas[q].c;
-        int ia = -1, ib = -1;
-        for (int jj = 0; jj < 3; ++jj) {
-          if (c[jj] == a)
-            ia = jj;
-          if (c[jj] == b)
-            ib = jj;
-        }
-        if (ia < 0 || ib < 0)
+        int ia, ib;
+        if (!edge_corners(alphas[q].c, a, b, ia, ib))
           continue;
         Bary bb = {0, 0, 0};
         bb[ia] = 1 - mu;
@@ -674,15 +679,8 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       const vertex_descriptor a = mu < lam_path ? t : v, b = mu < lam_path ? v : wb_path;
       const double u = mu < lam_path ? mu / lam_path : (mu - lam_path) / (1 - lam_path);
       for (std::size_t q = 0; q < alphas.size(); ++q) {
-        const auto& c = alphas[q].c;
-        int ia = -1, ib = -1;
-        for (int jj = 0; jj < 3; ++jj) {
-          if (c[jj] == a)
-            ia = jj;
-          if (c[jj] == b)
-            ib = jj;
-        }
-        if (ia < 0 || ib < 0)
+        int ia, ib;
+        if (!edge_corners(alphas[q].c, a, b, ia, ib))
           continue;
         if (node_alphas[n].empty()) {
           Bary bb = {0, 0, 0};
