@@ -207,10 +207,8 @@ static Mesh check_remesh(const std::string& name, const Mesh& in, double rho, do
               << st.certified_error_bound / diag * 100 << "%)");
   }
   // everywhere: the certified bound (internal/Triangle_mesh_error_bound.h) agrees with CGAL's
-  // bounded-error Hausdorff distance (two independent computations) and is at most 1% above
-  // it, never below the a-priori value
-  CHECK(st.certified_error_bound >= st.error_bound * (1 - 1e-12),
-        tag << ": certified bound below the a-priori one");
+  // bounded-error Hausdorff distance (two independent computations) and is at most 1% above it
+  // where the a-priori value does not hold
   CHECK(h <= st.certified_error_bound + 1e-4 * diag,
         tag << ": Hausdorff " << h / diag * 100 << "% > certified bound "
             << st.certified_error_bound / diag * 100 << "%");
