@@ -950,6 +950,92 @@ void test_flat_repair_flip() {
   }
 }
 
+// A fold left by a forced closing (skull_2.9.inr at rho 1.1 with the minimum edge at one voxel:
+// a front ringing a spike thinner than the minimum edge had no fold-free closing). A vertex V of
+// a planar lattice is pushed across the edge AB of its link: its triangle (V, A, B) is
+// clockwise, it overlaps the triangle on the other side of AB, and neither flips (the normal
+// tests) nor the relocation (the new triangles would oppose the old ones) may repair it. The
+// band removes V and triangulates its link again: every triangle counterclockwise, one vertex
+// and two triangles fewer, no triangle meeting another one.
+void test_fold_removal(unsigned delay) {
+  current_case = "fold removal, delay " + std::to_string(delay);
+  const int ni = 9, nj = 7, vi = 4, vj = 3;
+  const double h = std::sqrt(3.) / 2;
+  std::vector<Point> pts;
+  auto id = [&](int i, int j) { return std::size_t(j * ni + i); };
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i)
+      pts.push_back(Point(i + 0.5 * (j % 2), j * h, 0));
+  std::vector<Tri> tris;
+  for (int j = 0; j + 1 < nj; ++j)
+    for (int i = 0; i + 1 < ni; ++i) {
+      if (j % 2 == 0) {
+        tris.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        tris.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      }
+    }
+  // V's neighbours A = (vi + 1, vj) and B = (vi + 1, vj + 1) (row vj is odd, shifted by half a
+  // cell: B is at +60 degrees, (V, A, B) is a lattice triangle)
+  const std::size_t V = id(vi, vj);
+  const Point pa = pts[id(vi + 1, vj)], pb = pts[id(vi + 1, vj + 1)];
+  const Point pv = pts[V];
+  // across the midpoint of AB, 0.3 beyond it
+  const Point m = CGAL::midpoint(pa, pb);
+  const Vector out = (m - pv) / std::sqrt(CGAL::squared_distance(m, pv));
+  pts[V] = m + 0.3 * out;
+  const std::vector<Vector> nrm(pts.size(), Vector(0, 0, 1));
+  std::size_t cw_in = 0;
+  for (const Tri& t : tris)
+    cw_in += CGAL::cross_product(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]).z() > 0 ? 0 : 1;
+  const Stream s = make_stream(pts, nrm, tris, delay, 13, 1);
+  Contract_checker checker;
+  typedef AFM::Edge_flip_band<Contract_checker, K> Band;
+  Band band(checker, Band::Projection([](const std::array<double, 3>& p, std::array<double, 3>& q,
+                                         std::array<double, 3>& n) {
+              q = {p[0], p[1], 0.};
+              n = {0., 0., 1.};
+              return true;
+            }));
+  band.set_vertex_removal(true);
+  drive(s, band);
+  for (const std::string& err : checker.errors) {
+    CHECK(false, "downstream contract: " << err);
+    break;
+  }
+  CHECK(checker.finished && band.band_size() == 0, "not finished or band not empty");
+  CHECK(cw_in >= 1, "the input has no fold");
+  std::size_t cw = 0;
+  for (const Tri& t : checker.triangles) {
+    const Vector n = CGAL::cross_product(checker.points[t[1]] - checker.points[t[0]],
+                                         checker.points[t[2]] - checker.points[t[0]]);
+    cw += n.z() > 0 ? 0 : 1;
+  }
+  CHECK(cw == 0, cw << " triangles clockwise (" << cw_in << " in the input)");
+  CHECK(band.number_of_fold_removals() == 1, band.number_of_fold_removals() << " fold removals");
+  CHECK(checker.points.size() == s.points.size() - 1 &&
+            checker.triangles.size() == s.triangles.size() - 2,
+        checker.points.size() << " vertices, " << checker.triangles.size() << " triangles");
+  // no two triangles overlap (planar: their unsigned areas add up to the lattice's)
+  double area = 0, area_lattice = 0;
+  for (const Tri& t : checker.triangles)
+    area += 0.5 * std::abs(CGAL::cross_product(checker.points[t[1]] - checker.points[t[0]],
+                                               checker.points[t[2]] - checker.points[t[0]]).z());
+  for (const Tri& t : tris) {
+    Point q[3];
+    for (int c = 0; c < 3; ++c)
+      q[c] = t[c] == V ? pv : pts[t[c]];
+    area_lattice += 0.5 * CGAL::cross_product(q[1] - q[0], q[2] - q[0]).z();
+  }
+  CHECK(std::abs(area - area_lattice) < 1e-9, "area " << area << " vs " << area_lattice);
+  std::cout << "  " << current_case << ": " << band.number_of_fold_removals() << " removal, "
+            << band.number_of_flips() << " flips, clockwise " << cw_in << " -> " << cw
+            << ", min angle " << soup_min_angle(checker.points, checker.triangles) * 180 / CGAL_PI
+            << " deg\n";
+}
+
 void test_non_manifold() {
   current_case = "non-manifold";
   // a bowtie: two triangles sharing only a vertex
@@ -1164,6 +1250,8 @@ int main(int argc, char** argv) {
   test_apex_merge(0.05, 4); // finalizations postponed: an apex may wait for the other
   test_apex_merge(0.05, 9);
   test_flat_repair_flip();
+  test_fold_removal(0);
+  test_fold_removal(6);
   if (argc > 1) { // the directory of CGAL's meshes (data/meshes)
     const std::string dir = argv[1];
     for (const char* name :

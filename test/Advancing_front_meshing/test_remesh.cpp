@@ -22,9 +22,11 @@
 #include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -181,6 +183,40 @@ static Mesh check_remesh(const std::string& name, const Mesh& in, double rho, do
   const bool si_in = PMP::does_self_intersect(in);
   if (!si_in)
     CHECK(!PMP::does_self_intersect(out), tag << ": self-intersections");
+  else {
+    // the output may self-intersect only where the input does: within one output edge of an
+    // input face that meets another one (elephant-with-holes rho 0.5 had 3 pairs 1.1-2.7 edges,
+    // 0.007-0.010, away, from a front that crossed itself in the tangent plane; see
+    // internal/Front_crossing.h)
+    std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pin, pout;
+    PMP::self_intersections(in, std::back_inserter(pin));
+    PMP::self_intersections(out, std::back_inserter(pout));
+    std::vector<K::Triangle_3> bad_in;
+    auto triangle = [](const Mesh& m, Mesh::Face_index f) {
+      const auto h = halfedge(f, m);
+      return K::Triangle_3(m.point(source(h, m)), m.point(target(h, m)),
+                           m.point(target(next(h, m), m)));
+    };
+    for (const auto& p : pin)
+      for (Mesh::Face_index f : {p.first, p.second})
+        bad_in.push_back(triangle(in, f));
+    std::size_t far = 0;
+    for (const auto& p : pout)
+      for (Mesh::Face_index f : {p.first, p.second}) {
+        const K::Triangle_3 t = triangle(out, f);
+        double e = 0;
+        for (int i = 0; i < 3; ++i)
+          e = (std::max)(e, CGAL::squared_distance(t.vertex(i), t.vertex(i + 1)));
+        const K::Point_3 c = CGAL::centroid(t);
+        double d = std::numeric_limits<double>::max();
+        for (const K::Triangle_3& b : bad_in)
+          d = (std::min)(d, CGAL::to_double(CGAL::squared_distance(c, b)));
+        if (d > e)
+          ++far;
+      }
+    CHECK(far == 0, tag << ": " << far << " self-intersecting faces of " << 2 * pout.size()
+                        << " far from the input's self-intersections");
+  }
   const AFM::Quality_report q = AFM::compute_quality(out);
   CHECK(q.min_angle_deg >= ex.min_angle, tag << ": min angle " << q.min_angle_deg);
   CHECK(q.fraction_q_below_half <= ex.max_below_half,

@@ -147,8 +147,16 @@ public:
   /// exact orientation of every new triangle against the one it replaces, the normal tests
   /// above, where the surface-normal test allows no more deviation than the worst old triangle;
   /// see `number_of_merges()`). The processing of an apex whose other apex is not finalized yet
-  /// waits for it once. Flips, relocations and merges are refused when a new triangle would meet
-  /// a triangle of the band around it (exact predicates), as the other sheet of a thin fold.
+  /// waits for it once. Before everything else, a fold is repaired: if the vertex is a corner of
+  /// a triangle whose normal is not within 90 degrees of the vertex normals at two of its corners
+  /// (left by a forced closing of a front that had no fold-free triangulation, as around a spike
+  /// thinner than the minimum edge length), the vertex is removed and its link is triangulated
+  /// again by the max-min angle triangulation whose triangles face like the vertex normals at
+  /// their corners and like the surface normal at the projection of their centroid, with their
+  /// centroids at most 5% of their longest edge farther from the surface than the farthest old
+  /// centroid, without creating an existing edge (see `number_of_fold_removals()`).
+  /// Flips, relocations, merges and fold repairs are refused when a new triangle would meet a
+  /// triangle of the band around it (exact predicates), as the other sheet of a thin fold.
   void set_vertex_removal(bool b) { remove_ = b && relocate_; }
   /// @}
 
@@ -264,6 +272,8 @@ public:
   std::size_t number_of_collapses() const { return number_of_collapses_; }
   /// number of cap pairs removed so far by merging their two apexes (see `set_vertex_removal()`)
   std::size_t number_of_merges() const { return number_of_merges_; }
+  /// number of vertices of folded triangles removed so far (see `set_vertex_removal()`)
+  std::size_t number_of_fold_removals() const { return number_of_fold_removals_; }
   /// number of triangles held in the band now
   std::size_t band_size() const { return band_size_; }
   /// largest number of triangles held in the band at once
@@ -406,7 +416,9 @@ private:
       flip_from(s);
     // a cap pair is merged first (the collapse onto an existing neighbor would leave the other
     // cap of the pair), then a poor umbrella is removed or collapsed
-    int merged = merge_apexes(s);
+    int merged = remove_fold_vertex(s) ? 2 : 0;
+    if (merged == 0)
+      merged = merge_apexes(s);
     if (merged == 0 && remove_or_collapse(s))
       merged = 2;
     if (merged == 1) { // s stays (maybe moved): improve around the changed triangles
@@ -930,6 +942,164 @@ private:
     ++number_of_collapses_;
     return true;
   }
+  // whether the triangle t is folded: its normal is opposed to (or orthogonal to) the vertex
+  // normals at two of its corners at least
+  bool is_folded(Index t) const {
+    const auto& v = triangles_[t].v;
+    const Vec m = normal(vertices_[v[0]].p, vertices_[v[1]].p, vertices_[v[2]].p);
+    int against = 0;
+    for (Index x : v)
+      if (!(dot(m, vertices_[x].n) > 0))
+        ++against;
+    return against >= 2;
+  }
+  // Removal of a corner `s` of a folded triangle (a forced closing around a feature thinner
+  // than the minimum edge length, whose front had no fold-free triangulation: skull_2.9.inr at
+  // rho 1.1 with the minimum edge at one voxel): s goes and its link polygon is triangulated
+  // again by the max-min angle triangulation whose triangles all face like the vertex normals
+  // at their corners and like the surface normal at the projection of their centroid, keep
+  // their centroid at most `fidelity_slack` times their longest edge farther from the surface
+  // than the farthest old centroid, create no existing edge, and meet neither a triangle of the
+  // band around them nor each other (exact predicates). The fold's other corners get the same
+  // chance when they are processed. Only with vertex removal. Returns the triangles changed
+  // (in `created_`) or false.
+  bool remove_fold_vertex(Index s) {
+    if (!remove_)
+      return false;
+    Vertex& w = vertices_[s];
+    const std::size_t m = w.tris.size();
+    if (m < 3 || w.nbrs.size() != m)
+      return false;
+    bool folded = false;
+    for (Index t : w.tris)
+      folded = folded || is_folded(t);
+    if (!folded || !closed_umbrella(s))
+      return false;
+    std::vector<Index> old, L;
+    for (const Corner& k : umbrella_) {
+      old.push_back(k.t);
+      L.push_back(k.next); // counterclockwise around s: the triangles are (s, L[k], L[k + 1])
+    }
+    for (Index x : L)
+      if (!vertices_[x].finalized)
+        return false;
+    double d_old;
+    if (!max_surface_distance(old, d_old))
+      return false;
+    const int N = static_cast<int>(m);
+    auto admissible = [&](int i, int k, int j) {
+      const Index a = L[i], b = L[k], c = L[j];
+      // a diagonal of the link polygon must not be an edge already
+      if ((k - i > 1 && contains(vertices_[a].nbrs, b)) ||
+          (j - k > 1 && contains(vertices_[b].nbrs, c)) ||
+          (j - i > 1 && !(i == 0 && j == N - 1) && contains(vertices_[a].nbrs, c)))
+        return false;
+      const Vec &pa = vertices_[a].p, &pb = vertices_[b].p, &pc = vertices_[c].p;
+      const Vec mn = normal(pa, pb, pc);
+      if (!(dot(mn, mn) > 0) || !(dot(mn, vertices_[a].n) > 0) ||
+          !(dot(mn, vertices_[b].n) > 0) || !(dot(mn, vertices_[c].n) > 0) ||
+          !surface_fits(mn, pa, pb, pc, d_old, 0.))
+        return false;
+      return !triangle_crosses_band(a, pa, b, c, s, s);
+    };
+    // max-min angle triangulation of the polygon L[0..N-1] (dynamic programming)
+    std::vector<double>& best = fold_best_;
+    std::vector<int>& arg = fold_arg_;
+    best.assign(N * N, -1.0);
+    arg.assign(N * N, -1);
+    for (int i = 0; i + 1 < N; ++i)
+      best[i * N + i + 1] = 2.0;
+    for (int gap = 2; gap < N; ++gap)
+      for (int i = 0; i + gap < N; ++i) {
+        const int j = i + gap;
+        for (int k = i + 1; k < j; ++k) {
+          const double bl = best[i * N + k], br = best[k * N + j];
+          if (bl < 0 || br < 0)
+            continue;
+          const double q =
+              min_angle_quality(vertices_[L[i]].p, vertices_[L[k]].p, vertices_[L[j]].p);
+          const double val = (std::min)(q, (std::min)(bl, br));
+          if (val <= best[i * N + j] || !admissible(i, k, j))
+            continue;
+          best[i * N + j] = val;
+          arg[i * N + j] = k;
+        }
+      }
+    if (!(best[N - 1] >= 0))
+      return false;
+    std::vector<std::array<Index, 3>> tris;
+    std::vector<std::pair<int, int>> stack{{0, N - 1}};
+    while (!stack.empty()) {
+      const std::pair<int, int> ij = stack.back();
+      stack.pop_back();
+      if (ij.second - ij.first < 2)
+        continue;
+      const int k = arg[ij.first * N + ij.second];
+      tris.push_back({L[ij.first], L[k], L[ij.second]});
+      stack.push_back({ij.first, k});
+      stack.push_back({k, ij.second});
+    }
+    // the new triangles must not meet each other (two sharing an edge are on its two sides:
+    // their normals agree with the same vertex normals)
+    auto to_point = [](const Vec& a) { return Point_3(a[0], a[1], a[2]); };
+    for (std::size_t x = 0; x < tris.size(); ++x)
+      for (std::size_t y = x + 1; y < tris.size(); ++y) {
+        int shared = 0, sx = -1, sy = -1;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            if (tris[x][i] == tris[y][j]) {
+              ++shared;
+              sx = i;
+              sy = j;
+            }
+        if (shared >= 2)
+          continue;
+        Point_3 P[3], Q[3];
+        for (int i = 0; i < 3; ++i) {
+          P[i] = to_point(vertices_[tris[x][i]].p);
+          Q[i] = to_point(vertices_[tris[y][i]].p);
+        }
+        const bool meet =
+            shared == 0
+                ? exact_.triangle_triangle_intersection(P[0], P[1], P[2], Q[0], Q[1], Q[2])
+                : (exact_.segment_triangle_intersection(P[(sx + 1) % 3], P[(sx + 2) % 3], Q[0],
+                                                        Q[1], Q[2]) ||
+                   exact_.segment_triangle_intersection(Q[(sy + 1) % 3], Q[(sy + 2) % 3], P[0],
+                                                        P[1], P[2]));
+        if (meet)
+          return false;
+      }
+    // apply: the old triangles leave the link vertices, N - 2 of them take the new corners
+    for (const Corner& k : umbrella_) {
+      erase_value(vertices_[k.next].tris, k.t);
+      erase_value(vertices_[k.prev].tris, k.t);
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const Index t = umbrella_[k].t;
+      if (k >= tris.size()) {
+        kill_triangle(t);
+        continue;
+      }
+      triangles_[t].v = tris[k];
+      triangles_[t].quality = min_angle_quality(vertices_[tris[k][0]].p, vertices_[tris[k][1]].p,
+                                                vertices_[tris[k][2]].p);
+      for (Index x : tris[k])
+        vertices_[x].tris.push_back(t);
+      created_.push_back(t);
+      for (int c = 0; c < 3; ++c) {
+        const Index a = tris[k][c], b = tris[k][(c + 1) % 3];
+        if (!contains(vertices_[a].nbrs, b)) {
+          vertices_[a].nbrs.push_back(b);
+          vertices_[b].nbrs.push_back(a);
+        }
+      }
+    }
+    w.tris.clear();
+    forget_vertex(s);
+    ++number_of_fold_removals_;
+    return true;
+  }
+
   // Merge of the two apexes of a cap pair. `s` (being processed, not passed on yet) is the apex
   // of a poor triangle (s, A, B) whose longest edge is AB, and d the apex of the triangle
   // (B, A, d) on the other side: as at thin folds, sharp creases and claw tips where the caps'
@@ -1336,6 +1506,9 @@ private:
   std::size_t number_of_removals_ = 0;
   std::size_t number_of_collapses_ = 0;
   std::size_t number_of_merges_ = 0;
+  std::size_t number_of_fold_removals_ = 0;
+  std::vector<double> fold_best_;
+  std::vector<int> fold_arg_;
   std::vector<Corner> umbrella_;
   predicates::Exact_predicates<GeomTraits> exact_;
   std::size_t number_of_vertices_ = 0;

@@ -7,6 +7,7 @@
 
 #include <CGAL/Advancing_front_meshing/Meshing_error.h>
 #include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
+#include <CGAL/Advancing_front_meshing/internal/Front_crossing.h>
 #include <CGAL/Advancing_front_meshing/internal/Front_grid.h>
 #include <CGAL/Advancing_front_meshing/predicates.h>
 
@@ -696,6 +697,12 @@ private:
                 [&](int f) { candidates_.push_back(f); });
     CGAL_AFM_COUNT(tv, 1);
     CGAL_AFM_COUNT(tv_edges, candidates_.size());
+    bool new_side[3]; // the new edges, tested against the front in the tangent plane
+    for (int i = 0; i < 3; ++i)
+      new_side[i] =
+          new_corner >= 0 ? (i == new_corner || (i + 1) % 3 == new_corner) : new_edge[i];
+    const double crossing_height = crossing_.height_factor * gbar;
+    crossing_.set_axis(normal);
     for (int f : candidates_) {
       const FE& e = fes_[f];
       if (e.front == skip_front)
@@ -712,6 +719,12 @@ private:
         continue; // the edge is an edge of the triangle
       const Vertex& U = verts_[u];
       const Vertex& W = verts_[w];
+      for (int i = 0; i < 3; ++i) {
+        const int x = vid[i], y = vid[(i + 1) % 3];
+        if (new_side[i] && x != u && x != w && y != u && y != w &&
+            crossing_.crosses(P[i], P[(i + 1) % 3], U.p, W.p, U.n, W.n, crossing_height))
+          return false;
+      }
       if (new_corner >= 0 && clearance > 0) {
         const Point_3& p = P[new_corner];
         if (shared_u < 0 && dist(p, U.p) < opt_.vertex_clearance * clearance * gbar)
@@ -1782,6 +1795,7 @@ private:
   Visitor& visitor_;
   Triangulator_options opt_;
   predicates::Exact_predicates<K> pred_;
+  Front_crossing_guard<K> crossing_;
   double xi_ = 0, fence_factor_ = 0.25;
   double fence_scale_ = 1.0; // lowered only when the fronts are stuck
   int rescue_rounds_ = 0;
