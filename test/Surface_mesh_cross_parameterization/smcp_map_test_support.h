@@ -54,6 +54,7 @@ bool location_on_border(const Mesh& m, const Location& l) {
 struct Pair_map_result {
   SMCP::Mapping_statistics statistics;
   std::size_t landmarks = 0, automatic_landmarks = 0;
+  std::size_t ear_tau_splits = 0; // boundary ear splits whose chord held no vertex of the other mesh
 };
 
 // the end-to-end checks on one pair
@@ -193,6 +194,7 @@ Pair_map_result run_pair(const std::string& name, const Mesh& m1, const Mesh& m2
   result.statistics = st;
   result.landmarks = map.landmarks().size();
   result.automatic_landmarks = map.automatic_landmarks().size();
+  result.ear_tau_splits = map.refined_map().optimizer_statistics().ear_tau_splits;
   return result;
 }
 

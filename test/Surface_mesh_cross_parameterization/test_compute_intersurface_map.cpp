@@ -149,22 +149,27 @@ std::pair<double, std::size_t> path_drift(const Map& map, const Mesh& m1, const 
   return {worst, mismatched};
 }
 
-// 6 landmarks of cactus and hand, path constraints between landmarks 0-2 and 1-3 (shortest edge
-// paths on each mesh, disjoint): kept, the map sends each path onto its partner exactly; dropped
-// (the default), they drift
-void test_kept_path_constraints(const Mesh& a, const Mesh& b) {
-  const auto lm = extreme_landmarks(a, b, 6);
+// Path constraints between the landmark pairs `ends` (shortest edge paths on each mesh,
+// disjoint), each run of `runs` = {keep_path_constraints, keep_landmarks}: kept, the map sends
+// each path onto its partner exactly, the ends of the pieces (all landmarks when they are kept
+// too) map exactly, and the vertices inside the paths are optimized (moved along the path: at
+// least `min_moved` of them, on both meshes together); dropped (the default), they drift
+void test_kept_path_constraints(const std::string& pair, const Mesh& a, const Mesh& b,
+                                const std::vector<std::pair<Vertex, Vertex>>& lm,
+                                const std::vector<std::array<int, 2>>& ends,
+                                const std::vector<std::array<bool, 2>>& runs,
+                                double min_moved) {
   std::set<Vertex> used_a, used_b;
   for (const auto& l : lm) {
     used_a.insert(l.first);
     used_b.insert(l.second);
   }
   Path_constraints cs;
-  for (const auto& ends : std::vector<std::array<int, 2>>{{0, 2}, {1, 3}}) {
-    const std::vector<Vertex> pa =
-        shortest_vertex_path(a, lm[ends[0]].first, lm[ends[1]].first, used_a);
+  std::size_t inner = 0; // vertices inside the paths, both meshes
+  for (const auto& e : ends) {
+    const std::vector<Vertex> pa = shortest_vertex_path(a, lm[e[0]].first, lm[e[1]].first, used_a);
     const std::vector<Vertex> pb =
-        shortest_vertex_path(b, lm[ends[0]].second, lm[ends[1]].second, used_b);
+        shortest_vertex_path(b, lm[e[0]].second, lm[e[1]].second, used_b);
     used_a.insert(pa.begin(), pa.end());
     used_b.insert(pb.begin(), pb.end());
     for (Vertex v : pa) // (the next path avoids this one and its neighbours)
@@ -173,47 +178,65 @@ void test_kept_path_constraints(const Mesh& a, const Mesh& b) {
     for (Vertex v : pb)
       for (Vertex w : CGAL::vertices_around_target(b.halfedge(v), b))
         used_b.insert(w);
+    inner += pa.size() - 2 + pb.size() - 2;
     cs.emplace_back(pa, pb);
   }
-  double efficiency[2] = {0, 0}, seconds[2] = {0, 0}, drift[2] = {0, 0};
-  for (int keep = 1; keep >= 0; --keep) {
-    const std::string name = std::string("cactus vs hand, 2 path constraints ") +
-                             (keep ? "kept" : "dropped");
+  double efficiency[2] = {-1, -1}, seconds[2] = {0, 0};
+  for (const auto& run : runs) {
+    const bool keep = run[0], keep_lm = run[1];
+    const std::string name = pair + ", " + std::to_string(cs.size()) + " path constraints " +
+                             (keep ? "kept" : "dropped") + (keep_lm ? ", landmarks kept" : "");
     try {
       const auto map = SMCP::compute_intersurface_map(
           a, b, lm,
-          SMCP::parameters::keep_path_constraints(
-              keep != 0, SMCP::parameters::path_constraints(cs)));
+          SMCP::parameters::keep_landmarks(
+              keep_lm, SMCP::parameters::keep_path_constraints(
+                           keep, SMCP::parameters::path_constraints(cs))));
       const auto& st = map.statistics();
+      const auto& os = map.refined_map().optimizer_statistics();
       const auto d = path_drift(map, a, b, cs);
-      efficiency[keep] = st.stretch_efficiency;
-      seconds[keep] = st.time_total;
-      drift[keep] = d.first;
+      if (!keep_lm) {
+        efficiency[keep] = st.stretch_efficiency;
+        seconds[keep] = st.time_total;
+      }
       std::cout << "  " << name << ": landmarks=" << map.landmarks().size()
                 << " efficiency=" << st.stretch_efficiency << " dirichlet=" << st.dirichlet_energy
                 << " time=" << st.time_total << " s, path drift " << d.first
-                << " of the diagonal, meta edges on one path only: " << d.second << std::endl;
+                << " of the diagonal, meta edges on one path only: " << d.second
+                << ", path vertices moved " << os.on_path_moved << " of " << inner
+                << " (moves accepted " << os.on_path_accepted << " of " << os.on_path_attempted
+                << ")" << std::endl;
       CHECK(map.certify().is_valid(), name << ": certificate");
       if (keep) {
         CHECK(d.first <= 1e-9, name << ": the paths map onto each other (drift " << d.first << ")");
         CHECK(d.second == 0, name << ": " << d.second << " meta edges on one path only");
-        // the ends of the pieces stay fixed
+        // the ends of the pieces stay fixed (all landmarks when they are kept too)
         double lw = 0;
-        for (const auto& pr : map.landmarks())
+        for (const auto& pr : map.landmarks()) {
+          bool end = keep_lm;
           for (const auto& c : cs)
-            if (pr.first == c.first.front() || pr.first == c.first.back())
-              lw = std::max(lw, dist(PMP::construct_point(
-                                         map.image(PMP::locate_vertex<double>(pr.first, a)), b),
-                                     b.point(pr.second)));
-        CHECK(lw <= 1e-9 * bbox_diagonal(b), name << ": path ends fixed (worst " << lw << ")");
+            end = end || pr.first == c.first.front() || pr.first == c.first.back();
+          if (end)
+            lw = std::max(lw, dist(PMP::construct_point(
+                                       map.image(PMP::locate_vertex<double>(pr.first, a)), b),
+                                   b.point(pr.second)));
+        }
+        CHECK(lw <= 1e-9 * bbox_diagonal(b),
+              name << ": " << (keep_lm ? "landmarks" : "path ends") << " fixed (worst " << lw << ")");
+        // the vertices inside the paths are optimized along them, not frozen where the splits
+        // put them (this fails if the moves on a path are all rejected)
+        CHECK(double(os.on_path_moved) >= min_moved * double(inner),
+              name << ": only " << os.on_path_moved << " of " << inner
+                   << " path vertices moved (at least " << min_moved << " required)");
       } else
         CHECK(d.first > 1e-6, name << ": the paths drift (" << d.first << "), the test cannot fail");
     } catch (const std::exception& e) {
       CHECK(false, name << ": threw: " << e.what());
     }
   }
-  std::cout << "  keeping the paths: efficiency " << efficiency[0] << " -> " << efficiency[1]
-            << ", time " << seconds[0] << " -> " << seconds[1] << " s" << std::endl;
+  if (efficiency[0] >= 0 && efficiency[1] >= 0)
+    std::cout << "  keeping the paths: efficiency " << efficiency[0] << " -> " << efficiency[1]
+              << ", time " << seconds[0] << " -> " << seconds[1] << " s" << std::endl;
 }
 
 int main(int argc, char** argv) {
@@ -250,6 +273,11 @@ int main(int argc, char** argv) {
     projection.initialize_by_central_projection();
     run_pair("icosphere(3) vs ellipsoid icosphere(2), 6 landmarks", ico, ell,
              extreme_landmarks(ico, ell, 6), false, projection.stretch_efficiency());
+    // kept paths together with kept landmarks (measured: 28 of the 32 vertices inside the paths
+    // moved; at least half are required)
+    test_kept_path_constraints("icosphere(3) vs ellipsoid icosphere(2), 6 landmarks", ico, ell,
+                               extreme_landmarks(ico, ell, 6), {{{0, 2}}, {{1, 3}}},
+                               {{{true, true}}}, 0.5);
   }
 
   std::cout << "(b) CGAL demo meshes" << std::endl;
@@ -265,7 +293,11 @@ int main(int argc, char** argv) {
       // new vertex within rounding (1e-17) of an edge of the other mesh, and a later split of
       // that star could then not be rebuilt ("the map could not be updated after a vertex split")
       run_pair("cactus vs hand, 6 landmarks kept", a, b, extreme_landmarks(a, b, 6), true);
-      test_kept_path_constraints(a, b);
+      // 6 landmarks, path constraints between landmarks 0-2 and 1-3: kept, then dropped (kept:
+      // 78 of the 103 vertices inside the paths moved; at least half are required)
+      test_kept_path_constraints("cactus vs hand", a, b, extreme_landmarks(a, b, 6),
+                                 {{{0, 2}}, {{1, 3}}}, {{{true, false}}, {{false, false}}},
+                                 0.5);
     }
   }
 

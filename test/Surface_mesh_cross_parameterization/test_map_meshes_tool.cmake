@@ -91,6 +91,17 @@ expect_error("repeated landmark" 1 "${_m1}" "${_m2}" --out "${_prefix}" --landma
 file(WRITE "${WORK_DIR}/square.off" "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n")
 expect_error("different boundaries" 1 "${WORK_DIR}/square.off" "${_m2}" --out "${_prefix}")
 expect_error("different genus" 1 "${DATA_DIR}/knot1.off" "${_m2}" --out "${_prefix}")
+# path constraints (--paths): unknown landmark, malformed lines, --keep-paths alone
+file(WRITE "${WORK_DIR}/paths_unknown.txt" "landmarks 0 2\nlandmarks 1 6\n")
+expect_error("unknown landmark in --paths" 1 "${_m1}" "${_m2}" --out "${_prefix}" --extremes 6
+             --paths "${WORK_DIR}/paths_unknown.txt")
+file(WRITE "${WORK_DIR}/paths_bad.txt" "landmarks 0 x\n")
+expect_error("malformed --paths line" 1 "${_m1}" "${_m2}" --out "${_prefix}" --extremes 6
+             --paths "${WORK_DIR}/paths_bad.txt")
+file(WRITE "${WORK_DIR}/paths_bad2.txt" "vertices 0 1 2\n")
+expect_error("bad --paths vertices line" 1 "${_m1}" "${_m2}" --out "${_prefix}" --extremes 6
+             --paths "${WORK_DIR}/paths_bad2.txt")
+expect_error("--keep-paths without --paths" 2 "${_m1}" "${_m2}" --out "${_prefix}" --keep-paths)
 
 # a good run: the default outputs
 run_tool("${_m1}" "${_m2}" --out "${_prefix}" --extremes 6)
@@ -140,6 +151,16 @@ else()
   if(NOT _out MATCHES "landmarks=7 " OR NOT _out MATCHES "certificate=ok")
     fail("frames run" "expected 7 landmarks and a certificate: ${_out}")
   endif()
+endif()
+
+# path constraints kept: two shortest edge paths between extreme landmarks
+file(WRITE "${WORK_DIR}/paths_good.txt" "# cactus -> hand\nlandmarks 0 2\nlandmarks 1 3\n")
+run_tool("${_m1}" "${_m2}" --out "${_prefix}" --extremes 6 --iterations 1
+         --paths "${WORK_DIR}/paths_good.txt" --keep-paths)
+if(NOT _rc EQUAL 0)
+  fail("paths run" "exit code ${_rc}; stderr: ${_err}")
+elseif(NOT _out MATCHES "path_constraints=2 " OR NOT _out MATCHES "certificate=ok")
+  fail("paths run" "expected 2 path constraints and a certificate: ${_out}")
 endif()
 
 if(_failures GREATER 0)

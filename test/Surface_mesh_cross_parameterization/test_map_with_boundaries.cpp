@@ -135,7 +135,32 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::cout << "(c) errors" << std::endl;
+  std::cout << "(c) a hole at two resolutions (boundary ears of one mesh inside one boundary edge "
+               "of the other)" << std::endl;
+  {
+    // A split of the fine mesh that adds an ear (a face with three corners on the boundary) where
+    // the old boundary edge lies inside one boundary edge of the coarse mesh: before the fix the
+    // ear's face had its three corners on one edge of the other mesh (flat), every attempt
+    // failed and compute_intersurface_map threw "could not be updated after a vertex split"
+    // (the same cause as lion-head vs mannequin-devil with 9 interior landmarks)
+    const Mesh fine = with_holes(icosphere(4), {holes[0]}, 30.);
+    const Mesh coarse = rotated_noisy(with_holes(icosphere(2), {holes[0]}, 30.), 0.03, 1);
+    for (int swap = 0; swap < 2; ++swap) {
+      const Mesh &a = swap ? coarse : fine, &b = swap ? fine : coarse;
+      const std::string name = swap ? "icosphere(2) vs icosphere(4), one hole each, 6 landmarks"
+                                    : "icosphere(4) vs icosphere(2), one hole each, 6 landmarks";
+      try {
+        const Pair_map_result r = run_pair(name, a, b, interior_extreme_landmarks(a, b, 6), false);
+        std::cout << "    ear splits whose chord held no vertex of the other mesh: "
+                  << r.ear_tau_splits << std::endl;
+        CHECK(r.ear_tau_splits > 0, name << ": the case of the test did not occur");
+      } catch (const std::exception& e) {
+        CHECK(false, name << ": threw " << e.what());
+      }
+    }
+  }
+
+  std::cout << "(d) errors" << std::endl;
   {
     const Mesh one = with_holes(icosphere(2), {holes[0]}, 30.);
     const Mesh two = with_holes(icosphere(2), {holes[0], holes[1]}, 30.);

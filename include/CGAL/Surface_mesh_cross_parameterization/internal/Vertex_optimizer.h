@@ -75,6 +75,8 @@ public:
     mutable std::size_t check_outside = 0, check_orientation = 0, check_boundary = 0, check_area = 0; // |chart estimate - exact| / exact at the rebuilt point
     mutable std::size_t energy_evaluations = 0, rebuilds = 0; // work counters
     std::size_t on_path_attempted = 0, on_path_accepted = 0; // vertices inside a kept path
+    std::size_t on_path_moved = 0; // distinct vertices inside a kept path moved at least once
+    std::size_t ear_tau_splits = 0; // boundary ear splits whose chord held no vertex of B
   };
 
 private:
@@ -149,6 +151,13 @@ public:
     commit(C, best);
     ++stats_.accepted;
     stats_.on_path_accepted += C.on_path;
+    if (C.on_path) {
+      std::vector<char>& moved = path_moved_[s];
+      if (moved.size() <= std::size_t(v))
+        moved.resize(std::size_t(v) + 1, 0);
+      stats_.on_path_moved += !moved[std::size_t(v)];
+      moved[std::size_t(v)] = 1;
+    }
     return true;
   }
 
@@ -724,7 +733,7 @@ private:
       }
     // tau holding v^ (on an open star: on the boundary edge of a tau along the line; on a kept
     // path: on the edge along the line of a tau on each side, tp and tp2)
-    int tp = -1, zero_edge = -1, tp2 = -1;
+    int tp = -1, zero_edge = -1, tp2 = -1, zero_edge2 = -1;
     for (std::size_t t = 0; t < C.taus.size() && (tp < 0 || (C.on_path && tp2 < 0)); ++t) {
       const auto& T = C.taus[t];
       bool in = true;
@@ -743,16 +752,21 @@ private:
         if (tp < 0) {
           tp = int(t);
           zero_edge = ze;
-        } else
+        } else {
           tp2 = int(t);
+          zero_edge2 = ze;
+        }
       }
     }
     if (tp < 0 || (C.on_path && tp2 < 0))
       return fail(4);
-    { // v^ not within rounding of an edge of its tau (a later chart would put it on the edge)
-      const auto& T = C.taus[tp];
+    // v^ not within rounding of an edge of its tau (a later chart would put it on the edge);
+    // on a kept path, of either tau (v^ is a corner of a cell of each, below)
+    for (int side = 0; side < (tp2 >= 0 ? 2 : 1); ++side) {
+      const auto& T = C.taus[side == 0 ? tp : tp2];
+      const int ze = side == 0 ? zero_edge : zero_edge2;
       for (int j = 0; j < 3; ++j) {
-        if (j == zero_edge)
+        if (j == ze)
           continue;
         const Pt &a = C.nodes[T.n[j]].c, &b = C.nodes[T.n[(j + 1) % 3]].c;
         const double l = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
@@ -1254,6 +1268,7 @@ private:
   bool split_strict_ = true;
   bool split_t_fixed_ = false;
   Statistics stats_;
+  std::vector<char> path_moved_[2]; // per mesh vertex: inside a kept path and moved
 };
 
 } // namespace internal

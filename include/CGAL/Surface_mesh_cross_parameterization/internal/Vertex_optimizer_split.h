@@ -454,7 +454,14 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
             nodes[n].c = Pt{mu * wbc.x + tent * nrm.x, mu * wbc.y + tent * nrm.y};
           }
         chart[v] = Pt{lam_path * wbc.x + hgt * nrm.x, lam_path * wbc.y + hgt * nrm.y};
-        positive = true;
+        // the bent nodes and v strictly on the ear's side of its chord (t, wb) in the rounded
+        // chart (they lie on the new kept edges (t, v), (v, wb) of A, located by parameter; a
+        // node rounded onto the chord or across it would miss its crossing with the chord)
+        const CGAL::Orientation ear_side = side > 0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
+        positive = orient2(chart[t], wbc, chart[v]) == ear_side;
+        for (std::size_t n = 0; n < nodes.size() && positive; ++n)
+          if (path_mu[n] > 0 && path_mu[n] < 1)
+            positive = orient2(chart[t], wbc, nodes[n].c) == ear_side;
         for (int tr : old_tris) {
           const auto& T = mm_.triangle(tr);
           positive = positive && orient2(nodes[local[T.v[0]]].c, nodes[local[T.v[1]]].c,
@@ -480,6 +487,14 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
   // the boundary edges), not by orientations.
   int ear = 0; // 1: tip v, 2: tip t
   double x_v = v_on_border ? chart[v].x : 0.;
+  // An ear at v whose chord (t, w) holds no vertex of B on the line between t and w: the chord
+  // is then the edge along the line of one old meta triangle (a, b, c), which is affine to B, so
+  // that the face of the ear would be flat on B whatever the bend (its three corners on one
+  // boundary edge of B). That meta triangle is split at v into (a, v, c) and (v, b, c) (v becomes
+  // a corner, on the boundary edge of B by its abscissa): the chord then crosses (v, c) inside B.
+  // ear_tri: that old meta triangle, ear_edge: its edge (ear_edge, ear_edge + 1) on the line.
+  bool ear_split = false;
+  int ear_tri = -1, ear_edge = -1;
   if (v_on_border) {
     std::size_t fv = 0, ft = 0;
     for (face_descriptor f : faces_around_target(halfedge(v, A), A))
@@ -510,6 +525,25 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       return c;
     }();
     const double t_y = chart[t].y, v_y = chart[v].y;
+    if (ear == 1) {
+      ear_split = true;
+      for (std::size_t n = 0; n < nodes.size(); ++n)
+        if (line[n] && xline[n] > lo && xline[n] < hi)
+          ear_split = false;
+      for (std::size_t q = 0; q < old_tris.size() && ear_split && ear_tri < 0; ++q) {
+        const auto& T = mm_.triangle(old_tris[q]);
+        for (int j = 0; j < 3; ++j) {
+          const int a = local[T.v[j]], b = local[T.v[(j + 1) % 3]];
+          if (line[a] && line[b] && std::min(xline[a], xline[b]) == lo &&
+              std::max(xline[a], xline[b]) == hi) {
+            ear_tri = int(q);
+            ear_edge = j;
+          }
+        }
+      }
+      if (ear_split && ear_tri < 0)
+        return split_fail(33);
+    }
     for (int halving = 0; halving < 40; ++halving, hgt /= 2) {
       auto lowered = [&](double x) {
         if (!(x > lo && x < hi))
@@ -525,6 +559,13 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
         const auto& T = mm_.triangle(tr);
         positive = positive && orient2(nodes[local[T.v[0]]].c, nodes[local[T.v[1]]].c,
                                        nodes[local[T.v[2]]].c) == CGAL::POSITIVE;
+      }
+      if (ear_tri >= 0) { // both parts of the split meta triangle positive (v sees c across the chord)
+        const auto& T = mm_.triangle(old_tris[std::size_t(ear_tri)]);
+        const Pt &a = nodes[local[T.v[ear_edge]]].c, &b = nodes[local[T.v[(ear_edge + 1) % 3]]].c,
+                 &c = nodes[local[T.v[(ear_edge + 2) % 3]]].c;
+        positive = positive && orient2(a, chart[v], c) == CGAL::POSITIVE &&
+                   orient2(chart[v], b, c) == CGAL::POSITIVE;
       }
       if (positive)
         break;
@@ -756,7 +797,7 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
   for (vertex_descriptor x : placed) {
     const Pt& X = chart[x];
     const bool on_line = x == v && v_on_border; // on a boundary edge (on_bnd) of its tau
-    int found = -1, zero_edge = -1;
+    int found = -1, zero_edge = -1, zero_edge2 = -1; // (zero_edge2: of vtau2[x])
     for (std::size_t q = 0; q < taus.size() && found < 0; ++q) {
       const auto& T = taus[q];
       bool in = true;
@@ -795,8 +836,10 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
             lw[j] = (xb - lam_path) / (xb - xa);
             lw[(j + 1) % 3] = (lam_path - xa) / (xb - xa);
             lw[(j + 2) % 3] = 0;
-          } else
+          } else {
             vtau2[x] = int(q);
+            zero_edge2 = j;
+          }
         }
       if (found < 0 || !vtau2.count(x))
         return split_fail(32);
@@ -813,6 +856,8 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
             return split_fail(31);
           if ((x_v - xa) * (x_v - xb) < 0) {
             found = int(q);
+            if (ear_split && int(q) != ear_tri)
+              return split_fail(33);
             lw[j] = (xb - x_v) / (xb - xa);
             lw[(j + 1) % 3] = (x_v - xa) / (xb - xa);
           }
@@ -836,16 +881,22 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       // an edge of B would be rounded onto it by every later chart of its neighbourhood (and its
       // spokes would cross that edge at rounding distance from it), so that a later split or
       // optimization there could not be rebuilt; a perturbed placement is tried instead
+      // (v on a kept path: of both taus along the path, v is pushed into the cells of each)
       double scale = 0;
       for (vertex_descriptor y : w)
         scale = std::max(scale, std::abs(chart[y].x) + std::abs(chart[y].y));
-      for (int j = 0; j < 3; ++j) {
-        if (j == zero_edge)
-          continue;
-        const Pt &a = nodes[T.n[j]].c, &b = nodes[T.n[(j + 1) % 3]].c;
-        const double l = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-        if (!(cross2(a, b, X) >= 1e-10 * l * scale))
-          return split_fail(34);
+      const bool second = x == v && v_on_path && vtau2.count(x);
+      for (int side = 0; side < (second ? 2 : 1); ++side) {
+        const auto& TT = side == 0 ? T : taus[vtau2[x]];
+        const int ze = side == 0 ? zero_edge : zero_edge2;
+        for (int j = 0; j < 3; ++j) {
+          if (j == ze)
+            continue;
+          const Pt &a = nodes[TT.n[j]].c, &b = nodes[TT.n[(j + 1) % 3]].c;
+          const double l = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+          if (!(cross2(a, b, X) >= 1e-10 * l * scale))
+            return split_fail(34);
+        }
       }
     }
     const double l0 = lw[0], l1 = lw[1], l2 = lw[2];
@@ -857,28 +908,39 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     vref[x] = -int(P.added.size());
     vtau[x] = found;
   }
-  if (v_on_path) {
+  if (v_on_path || ear_split) {
     // v becomes a corner of the taus: the two taus along the path at v (one on each side) are
     // split there into two (B is affine on each part), so that the path of B can bend at v as
-    // the path of A does (a path ear, above); v is a node of the chart, of every new face at v
+    // the path of A does (a path ear, above); v is a node of the chart, of every new face at v.
+    // (ear_split: the one tau along the boundary line under the ear's chord, see above)
     Node pn;
     pn.meta = vref[v];
     pn.c = chart[v];
     pn.boundary = false;
     nodes.push_back(pn);
-    path_mu.push_back(lam_path);
+    path_mu.push_back(v_on_path ? lam_path : -1.);
+    line.push_back(ear_split ? 1 : 0);
+    xline.push_back(ear_split ? x_v : 0.);
     node_alphas.emplace_back();
     for (std::size_t a = 0; a < alphas.size(); ++a)
       if (std::find(alphas[a].c.begin(), alphas[a].c.end(), v) != alphas[a].c.end())
         node_alphas.back().push_back(int(a));
     const int pv = int(nodes.size()) - 1;
     const Location& lv = P.added[-1 - vref[v]].loc[o];
-    for (int q : {vtau[v], vtau2[v]}) {
+    std::vector<int> split_taus{vtau[v]};
+    if (v_on_path)
+      split_taus.push_back(vtau2[v]);
+    for (int q : split_taus) {
       const Tau T = taus[q];
       int j = 0;
-      while (j < 3 && !(path_mu[T.n[j]] >= 0 && path_mu[T.n[(j + 1) % 3]] >= 0 &&
-                        (lam_path - path_mu[T.n[j]]) * (lam_path - path_mu[T.n[(j + 1) % 3]]) < 0))
-        ++j;
+      if (v_on_path)
+        while (j < 3 && !(path_mu[T.n[j]] >= 0 && path_mu[T.n[(j + 1) % 3]] >= 0 &&
+                          (lam_path - path_mu[T.n[j]]) * (lam_path - path_mu[T.n[(j + 1) % 3]]) < 0))
+          ++j;
+      else
+        while (j < 3 && !(T.on_bnd[j] && line[T.n[j]] && line[T.n[(j + 1) % 3]] &&
+                          (x_v - xline[T.n[j]]) * (x_v - xline[T.n[(j + 1) % 3]]) < 0))
+          ++j;
       if (j == 3)
         return split_fail(33);
       Bary bv;
@@ -891,10 +953,10 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
       Tau T1 = T, T2 = T; // (a, v, c) and (v, b, c)
       T1.n = {T.n[j], pv, T.n[j2]};
       T1.bb = {T.bb[j], bv, T.bb[j2]};
-      T1.on_bnd = {0, 0, T.on_bnd[j2]};
+      T1.on_bnd = {T.on_bnd[j], 0, T.on_bnd[j2]}; // (on_bnd[j]: 0 on a kept path, 1 on the boundary)
       T2.n = {pv, T.n[j1], T.n[j2]};
       T2.bb = {bv, T.bb[j1], T.bb[j2]};
-      T2.on_bnd = {0, T.on_bnd[j1], 0};
+      T2.on_bnd = {T.on_bnd[j], T.on_bnd[j1], 0};
       for (const Tau* X : {&T1, &T2})
         if (orient2(nodes[X->n[0]].c, nodes[X->n[1]].c, nodes[X->n[2]].c) != CGAL::POSITIVE)
           return split_fail(33);
@@ -1215,6 +1277,7 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     mm_.add_triangle(vv, P.hosts[q][0], P.hosts[q][1]);
   }
   mm_.update_faces(s, old_faces, new_faces);
+  stats_.ear_tau_splits += ear_split;
   return true;
 }
 
