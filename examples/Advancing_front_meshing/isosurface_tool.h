@@ -31,6 +31,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -258,6 +259,8 @@ public:
   }
   void add_triangle(std::size_t i, std::size_t j, std::size_t k) {
     const Point_3 p = position(i), q = position(j), r = position(k);
+    if (on_triangle)
+      on_triangle(p, q, r);
     quality_.add_triangle(p, q, r);
     quality_.add_edge(std::sqrt(CGAL::squared_distance(p, q)));
     quality_.add_edge(std::sqrt(CGAL::squared_distance(q, r)));
@@ -272,6 +275,8 @@ public:
 
   AFM::Quality_report report() const { return quality_.report(); }
   double max_distance() const { return max_distance_; }
+  // called with the corners of every triangle (if set)
+  std::function<void(const Point_3&, const Point_3&, const Point_3&)> on_triangle;
 
 private:
   Point_3 position(std::size_t i) const {
@@ -350,6 +355,12 @@ Result run(const Options& opt, const Field& field, double isovalue, const NamedP
         AFM::internal::make_isosurface_surface(field, isovalue, np);
     AFM::internal::fill_isosurface_statistics(surface, result.stats);
     visitor.end_phase(AFM::Phase::CURVATURE, result.stats.time_curvature);
+    // the a-priori bound of mesh_isosurface(), one triangle at a time as they stream
+    AFM::internal::Isosurface_a_priori_accumulator<AFM::Isosurface_surface<Field>> bound(
+        surface, opt.rho, opt.has_min_edge ? opt.min_edge : 0., opt.max_error);
+    controller.on_triangle = [&bound](const Point_3& p, const Point_3& q, const Point_3& r) {
+      bound.add_triangle({{p.x(), p.y(), p.z()}}, {{q.x(), q.y(), q.z()}}, {{r.x(), r.y(), r.z()}});
+    };
     const AFM::Meshing_statistics ms = AFM::mesh_surface(surface, controller, np);
     static_cast<AFM::Meshing_statistics&>(result.stats) = ms;
     AFM::internal::fill_isosurface_statistics(surface, result.stats);
@@ -361,8 +372,11 @@ Result run(const Options& opt, const Field& field, double isovalue, const NamedP
     // the final triangles' e_max, times xi(rho)
     result.stats.max_edge_length =
         (std::max)(result.stats.max_edge_length, result.quality.max_edge);
-    result.stats.error_bound =
-        result.stats.max_edge_length * CGAL::to_double(AFM::Guidance_field<K>::xi(K::FT(opt.rho)));
+    const AFM::internal::Isosurface_a_priori_bound ap = bound.result(
+        result.stats.max_edge_length * CGAL::to_double(AFM::Guidance_field<K>::xi(K::FT(opt.rho))));
+    result.stats.error_bound = ap.bound;
+    result.stats.clamped_faces = ap.clamped_faces;
+    result.stats.covering_radius_faces = ap.covering_radius_faces;
     os.flush();
     if (!os)
       throw Run_error{"error while writing '" + opt.output + "'"};
@@ -401,7 +415,11 @@ inline void print_statistics(const Result& r) {
             << " time_trimming_s=" << s.time_trimming
             << " time_triangulation_s=" << s.time_triangulation << " time_flips_s=" << s.time_flips
             << " time_total_s=" << s.time_total << std::scientific << std::setprecision(2)
-            << " max_distance=" << r.max_distance / diagonal << std::endl;
+            << " max_distance=" << r.max_distance / diagonal;
+  if (s.certified_error_bound >= 0)
+    std::cout << std::fixed << std::setprecision(4)
+              << " certified_error_bound_pct=" << s.certified_error_bound / diagonal * 100;
+  std::cout << std::endl;
 }
 
 inline void end_progress_line() {

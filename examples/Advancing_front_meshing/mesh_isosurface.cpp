@@ -95,7 +95,8 @@ const char* usage_text =
     "(q = 2 inradius/circumradius; error_bound_pct = a-priori Hausdorff bound in percent of the\n"
     "output's bounding-box diagonal; cells = grid cells the surface may cross; leaves and\n"
     "uncertified = leaves of the certified octree; max_distance = largest |f - a| / |grad f|\n"
-    "over the output vertices, divided by the bounding-box diagonal).\n"
+    "over the output vertices, divided by the bounding-box diagonal), and\n"
+    "certified_error_bound_pct= with --certify-error.\n"
     "\n"
     "options:\n"
     "  --spline S      reconstruction: bspline (C2, approximating; default) or catmull-rom (C1,\n"
@@ -121,6 +122,9 @@ const char* usage_text =
     "  --no-flips      do not improve the worst triangles by edge flips behind the fronts\n"
     "  --stream        stream the triangles to OUTPUT (.sma, Isenburg-Lindstrom streaming mesh)\n"
     "                  while they are created instead of building the mesh in memory\n"
+    "  --certify-error also prove a bound of the distance from OUTPUT to the level set by\n"
+    "                  interval arithmetic (certified_error_bound_pct=; one-sided: mesh to\n"
+    "                  surface; not with --stream)\n"
     "  --quiet         no progress on standard error\n"
     "  -h, --help      print this help and exit\n"
     "\n"
@@ -138,6 +142,7 @@ struct Options {
   double eta = 1.2;
   bool flips = true;
   bool stream = false;
+  bool certify = false;
   bool quiet = false;
   bool positive_inside = true;
   bool has_dims = false, has_type = false, has_spacing = false;
@@ -238,6 +243,8 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
       opt.depth = int(v);
     } else if (a == "--no-flips") {
       opt.flips = false;
+    } else if (a == "--certify-error") {
+      opt.certify = true;
     } else if (a == "--stream") {
       opt.stream = true;
     } else if (a == "--quiet") {
@@ -292,6 +299,8 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
   if (opt.stream) {
     if (out_ext != ".sma")
       throw Usage_error{"--stream writes the .sma streaming format: OUTPUT must end in .sma"};
+    if (opt.certify)
+      throw Usage_error{"--certify-error needs the output mesh in memory: not with --stream"};
   } else if (out_ext == ".sma") {
     throw Usage_error{".sma output needs --stream"};
   } else if (out_ext != ".off" && out_ext != ".obj" && out_ext != ".ply") {
@@ -350,7 +359,8 @@ int tool_main(int argc, char** argv) {
   auto np = P::combine(P::rho(opt.rho), P::eta(opt.eta), P::edge_flips(opt.flips),
                        P::minimum_edge_length(min_edge), P::maximum_edge_length(max_edge),
                        P::positive_inside(opt.positive_inside), P::subdivision_depth(opt.depth),
-                       P::max_error(opt.max_error), P::visitor(visitor));
+                       P::max_error(opt.max_error), P::certify_error_bound(opt.certify),
+                       P::visitor(visitor));
 
   Temporary_output tmp(opt.output);
   const Result r = run(opt, field, opt.isovalue, np, visitor, tmp.path());

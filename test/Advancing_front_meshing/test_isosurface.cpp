@@ -413,6 +413,30 @@ struct Expect {
                         // times it (see test_builtins)
 };
 
+// the largest first-order distance |f - a| / |grad f| at 28 points of every triangle of m
+template <class Field>
+static double sampled_error(const Mesh& m, const Field& field, double isovalue) {
+  double worst = 0;
+  for (auto f : faces(m)) {
+    const auto h = halfedge(f, m);
+    const Point &a = m.point(source(h, m)), &b = m.point(target(h, m)),
+                &c = m.point(target(next(h, m), m));
+    for (int i = 0; i <= 6; ++i)
+      for (int j = 0; i + j <= 6; ++j) {
+        const double u = i / 6., v = j / 6., w = 1 - u - v;
+        double val;
+        std::array<double, 3> g;
+        std::array<double, 6> hh;
+        field.evaluate({{w * a.x() + u * b.x() + v * c.x(), w * a.y() + u * b.y() + v * c.y(),
+                         w * a.z() + u * b.z() + v * c.z()}},
+                       val, g, hh);
+        worst = std::max(worst, std::abs(val - isovalue) /
+                                    std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
+      }
+  }
+  return worst;
+}
+
 template <class Field>
 static void check_isosurface(const std::string& name, const Field& field, double isovalue,
                              bool positive_inside, const IF::Expected_topology& expected,
@@ -424,7 +448,7 @@ static void check_isosurface(const std::string& name, const Field& field, double
     st = AFM::mesh_isosurface(field, isovalue, m,
                               P::combine(P::rho(rho), P::eta(eta),
                                          P::positive_inside(positive_inside),
-                                         P::max_error(ex.max_error)));
+                                         P::max_error(ex.max_error), P::certify_error_bound(true)));
   } catch (const std::exception& e) {
     ++failures;
     std::cerr << "FAIL " << tag << ": " << e.what() << "\n";
@@ -476,25 +500,26 @@ static void check_isosurface(const std::string& name, const Field& field, double
   }
   CHECK(d_in <= ex.interior_distance, tag << ": interior vertex at distance " << d_in);
   CHECK(d_border <= ex.boundary_distance, tag << ": boundary vertex at distance " << d_border);
-  // bounded error: the midpoints of the edges (the farthest points of a triangle from the
-  // surface, up to second order, are inside; edge midpoints and centroids are sampled) lie
-  // within the a-priori bound e_max xi(rho)
-  double worst_error = 0;
-  for (auto f : faces(m)) {
-    const auto h = halfedge(f, m);
-    const Point &a = m.point(source(h, m)), &b = m.point(target(h, m)),
-                &c = m.point(target(next(h, m), m));
-    for (const Point& p : {CGAL::midpoint(a, b), CGAL::midpoint(b, c), CGAL::midpoint(c, a),
-                           CGAL::centroid(a, b, c)}) {
-      double val;
-      std::array<double, 3> g;
-      eval(p, val, g);
-      worst_error = std::max(worst_error, std::abs(val - isovalue) /
-                                              std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
-    }
-  }
+  // bounded error: 28 points of every triangle (a barycentric grid of step 1/6: corners, edge
+  // points, interior) lie within the a-priori bound and within the certified bound
+  const double worst_error = sampled_error(m, field, isovalue);
   CHECK(worst_error <= st.error_bound * (1 + 1e-6),
         tag << ": error " << worst_error << " above the bound " << st.error_bound);
+  CHECK(st.certified_error_bound >= 0 && std::isfinite(st.certified_error_bound),
+        tag << ": certified bound computed: " << st.certified_error_bound);
+  CHECK(worst_error <= st.certified_error_bound * (1 + 1e-9), tag << ": error " << worst_error
+                                                                  << " above the certified bound "
+                                                                  << st.certified_error_bound);
+  // and the certified bound is tight on these smooth functions (within 1.33x of the sampled
+  // error; the loosest is clipped_sphere at rho 1, near the boundary loops, where the segments
+  // of the proof must stay in the domain)
+  CHECK(st.certified_error_bound <= 1.5 * worst_error + 1e-9 * diag,
+        tag << ": certified bound " << st.certified_error_bound << " far above the error "
+            << worst_error);
+  std::cout << tag << ": error " << worst_error / diag * 100 << "% of the diagonal, a-priori bound "
+            << st.error_bound / diag * 100 << "%, certified "
+            << st.certified_error_bound / diag * 100 << "% (" << st.certified_pieces << " pieces, "
+            << st.time_certification << " s)\n";
   if (ex.max_error > 0)
     CHECK(worst_error <= eta * eta * ex.max_error, tag << ": error " << worst_error
                                                        << " above eta^2 times the error target "
@@ -506,15 +531,12 @@ static void check_isosurface(const std::string& name, const Field& field, double
   CHECK(q.q_median >= ex.min_median, tag << ": median q " << q.q_median);
   // statistics
   CHECK(st.faces == num_faces(m) && st.vertices == num_vertices(m), tag << ": counts");
-  // the text's bound e_max xi(rho); with max_error, the per-triangle bound when it is tighter
-  // (the sampled error is checked against it above)
+  // no minimum edge length: the field is clamped nowhere, and the per-triangle bound is at most
+  // the text's e_max xi(rho) (the sampled error is checked against it above)
   const double text_bound = st.max_edge_length * AFM::Guidance_field<K>::xi(rho);
-  if (ex.max_error > 0)
-    CHECK(st.error_bound <= text_bound * (1 + 1e-12) && st.error_bound > 0,
-          tag << ": error bound " << st.error_bound << " <= e_max xi(rho) " << text_bound);
-  else
-    CHECK(std::abs(st.error_bound - text_bound) < 1e-12 * diag,
-          tag << ": error bound = e_max xi(rho)");
+  CHECK(st.clamped_faces == 0, tag << ": " << st.clamped_faces << " clamped faces");
+  CHECK(st.error_bound <= text_bound * (1 + 1e-12) && st.error_bound > 0,
+        tag << ": error bound " << st.error_bound << " <= e_max xi(rho) " << text_bound);
   CHECK(st.octree_leaves > 0 && st.samples >= st.octree_leaves,
         tag << ": samples (octree leaves and boundary-curve samples)");
   CHECK(st.seeds >= (expected.boundary_loops == 0 ? 1u : 0u), tag << ": seeds");
@@ -571,6 +593,74 @@ static void test_builtins() {
   expect_throw("unknown built-in", AFM::Error_code::INVALID_PARAMETER,
                [] { IF::Builtin_field<K> f("no_such_function"); });
   CHECK(std::string(IF::Builtin_field<K>("tangle").name()) == "tangle", "Builtin_field by name");
+}
+
+// ------------------------------------------------------------------ clamped field
+// With a minimum edge length above the certified ideal size, edges subtend more than rho and
+// eq. 4.14 (e_max xi(rho)) is no bound: on the ellipsoid (rim curvature 100) with edges of at
+// least 0.05 the sampled error exceeds it. The reported a-priori bound (per triangle, with the
+// certified curvature bounds of the octree, the covering radius e/sqrt(3) where e kappa >=
+// sqrt(3)) and the certified bound must still hold.
+static void test_clamped_bound() {
+  const IF::Builtin_field<K> field("ellipsoid");
+  Mesh m;
+  const AFM::Isosurface_statistics st = AFM::mesh_isosurface(
+      field, field.isovalue(), m,
+      P::combine(P::rho(0.5), P::eta(1.25), P::positive_inside(field.positive_inside()),
+                 P::minimum_edge_length(0.05), P::certify_error_bound(true)));
+  const double worst = sampled_error(m, field, field.isovalue());
+  const double text_bound = st.max_edge_length * AFM::Guidance_field<K>::xi(0.5);
+  CHECK(st.clamped_faces > 0 && st.covering_radius_faces > 0,
+        "clamped ellipsoid: " << st.clamped_faces << " clamped faces, " << st.covering_radius_faces
+                              << " bounded by the covering radius");
+  CHECK(worst > text_bound, "clamped ellipsoid: the error " << worst << " exceeds e_max xi(rho) "
+                                                            << text_bound << " (the case tested)");
+  CHECK(worst <= st.error_bound * (1 + 1e-6),
+        "clamped ellipsoid: error " << worst << " above the a-priori bound " << st.error_bound);
+  CHECK(worst <= st.certified_error_bound * (1 + 1e-9),
+        "clamped ellipsoid: error " << worst << " above the certified bound "
+                                    << st.certified_error_bound);
+  std::cout << "clamped ellipsoid (min edge 0.05): error " << worst << ", e_max xi(rho) "
+            << text_bound << ", a-priori bound " << st.error_bound << ", certified "
+            << st.certified_error_bound << "\n";
+}
+
+// ------------------------------------------------------------------ certified distance, exact
+// The certified distance against the exact one: a mesh of the unit sphere scaled by 1.02 and by
+// 0.98 (vertices off the surface, so the vertex certificates and the covering bound work on
+// nonzero distances); the distance of a point x to the unit sphere is exactly ||x| - 1|.
+static void test_certified_distance_exact() {
+  const IF::Builtin_field<K> sphere("sphere"); // f = |x|^2 - 1
+  Mesh base;
+  AFM::mesh_isosurface(sphere, 0, base, P::rho(0.6));
+  for (double scale : {1.02, 0.98}) {
+    Mesh m = base;
+    for (auto v : vertices(m))
+      m.point(v) = CGAL::ORIGIN + scale * (m.point(v) - CGAL::ORIGIN);
+    double exact = 0;
+    for (auto f : faces(m)) {
+      const auto h = halfedge(f, m);
+      const Point &a = m.point(source(h, m)), &b = m.point(target(h, m)),
+                  &c = m.point(target(next(h, m), m));
+      for (int i = 0; i <= 8; ++i)
+        for (int j = 0; i + j <= 8; ++j) {
+          const double u = i / 8., v = j / 8., w = 1 - u - v;
+          const Point x(w * a.x() + u * b.x() + v * c.x(), w * a.y() + u * b.y() + v * c.y(),
+                        w * a.z() + u * b.z() + v * c.z());
+          exact = std::max(exact, std::abs(std::sqrt((x - CGAL::ORIGIN).squared_length()) - 1));
+        }
+    }
+    const AFM::internal::Isosurface_certified_distance cd =
+        AFM::internal::certified_isosurface_distance(sphere, 0., m);
+    CHECK(exact <= cd.bound * (1 + 1e-12), "sphere scaled by " << scale << ": exact distance "
+                                                               << exact << " above the certified "
+                                                               << cd.bound);
+    CHECK(cd.bound <= 1.1 * exact, "sphere scaled by " << scale << ": certified " << cd.bound
+                                                       << " far above the exact distance "
+                                                       << exact);
+    std::cout << "sphere scaled by " << scale << ": exact distance " << exact << ", certified "
+              << cd.bound << " (" << cd.pieces << " pieces)\n";
+  }
 }
 
 // ------------------------------------------------------------------ parameters, bad inputs
@@ -651,6 +741,8 @@ int main(int, char**) {
   test_surface_model();
   test_parameters();
   test_builtins();
+  test_clamped_bound();
+  test_certified_distance_exact();
   std::cout << (failures == 0 ? "all checks passed" : "some checks FAILED") << "\n";
   return failures == 0 ? 0 : 1;
 }

@@ -9,7 +9,11 @@
 //   front ringing a spike thinner than the minimum edge had no fold-free closing (rho 1.1: one
 //   face against the gradient); the band removes a corner of such a fold
 //   (Edge_flip_band::number_of_fold_removals()). No face may be oriented against -grad f and the
-//   mesh must not self-intersect.
+//   mesh must not self-intersect;
+// - mannequin-devil.off (1643 self-intersecting pairs of faces), rho 1.2, eta 1.25 (and 0.4):
+//   a connection at a vertex the fronts passed twice joined the wrong front element and left a
+//   front edge open behind its triangle; the next triangle there made a third triangle on the
+//   edge and remesh() threw (Polygon_mesh_output: not a manifold). The output must be valid.
 // argv[1] is <build>/data/meshes; the skull is argv[1]/../images/skull_2.9.inr.
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -20,6 +24,7 @@
 #include <CGAL/Advancing_front_meshing/mesh_isosurface.h>
 #include <CGAL/Advancing_front_meshing/parameters.h>
 #include <CGAL/Advancing_front_meshing/read_volume.h>
+#include <CGAL/Advancing_front_meshing/remesh.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -163,11 +168,33 @@ static void test_skull(const std::string& path) {
   }
 }
 
+// remesh() of a badly self-intersecting input: no exception, a valid mesh
+static void test_mannequin(const std::string& path) {
+  Mesh in, out;
+  if (!CGAL::IO::read_polygon_mesh(path, in)) {
+    ++failures;
+    std::cerr << "FAIL cannot read " << path << "\n";
+    return;
+  }
+  try {
+    const AFM::Meshing_statistics st =
+        AFM::remesh(in, out, P::combine(P::rho(1.2), P::eta(1.25)));
+    CHECK(CGAL::is_valid_polygon_mesh(out) && CGAL::is_triangle_mesh(out) && num_faces(out) > 0,
+          "mannequin-devil rho 1.2: valid");
+    std::cout << "mannequin-devil rho 1.2 eta 1.25: " << num_faces(out) << " faces, forced fronts "
+              << st.forced_fronts << "\n";
+  } catch (const std::exception& e) {
+    ++failures;
+    std::cerr << "FAIL mannequin-devil rho 1.2: " << e.what() << "\n";
+  }
+}
+
 int main(int argc, char** argv) {
   test_crossing_predicate();
-  if (argc > 1)
+  if (argc > 1) {
     test_skull(std::string(argv[1]) + "/../images/skull_2.9.inr");
-  else
+    test_mannequin(std::string(argv[1]) + "/mannequin-devil.off");
+  } else
     std::cout << "no data directory: the skull cases are skipped\n";
   if (failures) {
     std::cerr << failures << " check(s) failed\n";

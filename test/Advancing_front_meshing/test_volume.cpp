@@ -1075,6 +1075,8 @@ struct Mesh_expect {
   long components = -1, loops = -1, chi = -1000; // -1 / -1000: not checked
   double min_angle = 12;
   bool fewer_than_mc = false;
+  bool certify = false; // also check the error bounds (a-priori and certified) against 28 points
+                        // of every triangle
 };
 
 template <class Vol>
@@ -1084,9 +1086,10 @@ void check_mesh(const std::string& tag, const Vol& v, double a, double rho, cons
   AFM::Isosurface_statistics st;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    st = AFM::mesh_isosurface(
-        v, a, m,
-        P::combine(P::rho(rho), P::positive_inside(true), P::minimum_edge_length(min_edge)));
+    st = AFM::mesh_isosurface(v, a, m,
+                              P::combine(P::rho(rho), P::positive_inside(true),
+                                         P::minimum_edge_length(min_edge),
+                                         P::certify_error_bound(ex.certify)));
   } catch (const std::exception& e) {
     ++failures;
     std::cerr << "FAIL " << tag << ": " << e.what() << "\n";
@@ -1155,6 +1158,41 @@ void check_mesh(const std::string& tag, const Vol& v, double a, double rho, cons
   CHECK(dist_border < 1e-6, tag << ": boundary vertices off the isosurface: " << dist_border);
   CHECK(q.min_angle_deg >= ex.min_angle,
         tag << ": min angle " << q.min_angle_deg << " < " << ex.min_angle);
+  if (ex.certify) {
+    // the largest |f - a| / |grad f| at 28 points of every triangle (barycentric step 1/6) is
+    // within the a-priori bound (the minimum edge length clamps the field here: eq. 4.14's
+    // e_max xi(rho) is exceeded, see mesh_isosurface()) and within the certified bound
+    double worst = 0;
+    for (auto fd : faces(m)) {
+      const auto h = halfedge(fd, m);
+      const Point &p0 = m.point(source(h, m)), &p1 = m.point(target(h, m)),
+                  &p2 = m.point(target(next(h, m), m));
+      for (int i = 0; i <= 6; ++i)
+        for (int j = 0; i + j <= 6; ++j) {
+          const double s = i / 6., t = j / 6., r = 1 - s - t;
+          double f;
+          std::array<double, 3> g;
+          std::array<double, 6> hh;
+          v.evaluate({{r * p0.x() + s * p1.x() + t * p2.x(), r * p0.y() + s * p1.y() + t * p2.y(),
+                       r * p0.z() + s * p1.z() + t * p2.z()}},
+                     f, g, hh);
+          worst =
+              std::max(worst, std::abs(f - a) / std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
+        }
+    }
+    CHECK(worst <= st.error_bound * (1 + 1e-6),
+          tag << ": error " << worst << " above the a-priori bound " << st.error_bound);
+    CHECK(st.certified_error_bound >= 0 && worst <= st.certified_error_bound * (1 + 1e-9),
+          tag << ": error " << worst << " above the certified bound " << st.certified_error_bound);
+    std::cout << tag << ": error " << worst / q.bbox_diagonal * 100
+              << "% of the diagonal, e_max xi(rho) "
+              << st.max_edge_length * AFM::Guidance_field<K>::xi(rho) / q.bbox_diagonal * 100
+              << "%, a-priori bound " << st.error_bound / q.bbox_diagonal * 100 << "% ("
+              << st.clamped_faces << " clamped faces, " << st.covering_radius_faces
+              << " by the covering radius), certified "
+              << st.certified_error_bound / q.bbox_diagonal * 100 << "% (" << st.certified_pieces
+              << " pieces, " << st.time_certification << " s)\n";
+  }
   const std::size_t mc = marching_cubes_triangles(v, a);
   if (ex.fewer_than_mc)
     CHECK(q.faces < mc,
@@ -1252,6 +1290,7 @@ static void test_meshing(const Volume* skull) {
     Mesh_expect ex;
     ex.min_angle = 12;
     ex.fewer_than_mc = true;
+    ex.certify = true;
     const double h = std::min({skull->spacing()[0], skull->spacing()[1], skull->spacing()[2]});
     check_mesh("skull_2.9.inr at 2.9 (B-spline)", *skull, 2.9, 1.0, ex, h);
   }

@@ -3,7 +3,7 @@
 // Author(s): The Advancing_front_meshing team
 //
 // benchmark_isosurface DATA_DIR [--rho R] [--eta E] [--grid N] [--functions a,b,...]
-//                               [--no-mesh3] [--no-error-target]
+//                               [--no-mesh3] [--no-error-target] [--certify]
 //
 // Isosurface meshing by CGAL::Advancing_front_meshing::mesh_isosurface() against two peers, in
 // one run on the same machine:
@@ -17,7 +17,7 @@
 //  (3) CGAL Mesh_3 surface meshing of the same data (Labeled_mesh_domain_3: gray-level image
 //      with trilinear interpolation, or the implicit function), facet criteria only:
 //      facet_angle 25, facet_distance = the error bound this package reports for (1)
-//      (the a-priori bound e_max xi(rho) of eq. 4.14), manifold output; then facet_distance
+//      (its a-priori bound, see mesh_isosurface()), manifold output; then facet_distance
 //      decreased (up to 5 trials) until its measured distance is at most (1)'s. For the volume
 //      also on the Catmull-Rom reconstruction that (1) meshes, given as an implicit function
 //      (the trilinear image is another surface, up to about 0.4% of the diagonal away, so its
@@ -61,9 +61,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -120,8 +120,7 @@ double max_distance(const Mesh& m, const Reference& ref, double iso, double diag
     probe(CGAL::midpoint(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e)))));
   for (auto f : m.faces()) {
     auto h = m.halfedge(f);
-    probe(CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)),
-                         m.point(m.target(m.next(h)))));
+    probe(CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))));
   }
   return worst / diag;
 }
@@ -147,11 +146,15 @@ std::string fmt(double x, int digits = 3) {
   return b;
 }
 
+// --certify: also the certified distance bound of mesh_isosurface() (certify_error_bound); the
+// times of the rows then include the certification
+bool g_certify = false;
+
 // (1) this package
 template <class Field>
 Row run_afm(const std::string& model, const Field& field, double iso, bool inside, double rho,
-            double eta, const Reference& ref, double diag, double& error_bound,
-            double min_edge = 0, double max_error = 0) {
+            double eta, const Reference& ref, double diag, double& error_bound, double min_edge = 0,
+            double max_error = 0) {
   Row r;
   r.model = model;
   r.method = max_error > 0 ? "advancing front, error target" : "advancing front";
@@ -166,21 +169,24 @@ Row run_afm(const std::string& model, const Field& field, double iso, bool insid
     const double c0 = cpu_seconds();
     const AFM::Isosurface_statistics st = AFM::mesh_isosurface(
         field, iso, out,
-        AFMP::rho(rho, AFMP::eta(eta, AFMP::positive_inside(
-                                          inside, AFMP::minimum_edge_length(
-                                                      min_edge, AFMP::max_error(max_error))))));
+        AFMP::combine(AFMP::rho(rho), AFMP::eta(eta), AFMP::positive_inside(inside),
+                      AFMP::minimum_edge_length(min_edge), AFMP::max_error(max_error),
+                      AFMP::certify_error_bound(g_certify)));
     r.seconds = seconds_since(t0);
     r.cpu = cpu_seconds() - c0;
     std::ostringstream ph;
     ph << "sampling " << fmt(st.time_sampling) << ", boundaries " << fmt(st.time_boundaries)
-       << ", seeds " << fmt(st.time_seeds) << ", field " << fmt(st.time_guidance_field)
-       << ", trim " << fmt(st.time_trimming) << ", fronts " << fmt(st.time_triangulation)
-       << ", flips " << fmt(st.time_flips) << "; cells " << st.cells << ", leaves "
-       << st.octree_leaves << " (" << st.uncertified_nodes << " uncertified), samples "
-       << st.samples_trimmed;
+       << ", seeds " << fmt(st.time_seeds) << ", field " << fmt(st.time_guidance_field) << ", trim "
+       << fmt(st.time_trimming) << ", fronts " << fmt(st.time_triangulation) << ", flips "
+       << fmt(st.time_flips) << "; cells " << st.cells << ", leaves " << st.octree_leaves << " ("
+       << st.uncertified_nodes << " uncertified), samples " << st.samples_trimmed;
     r.phases = ph.str();
     error_bound = st.error_bound;
     r.note = max_error > 0 ? "" : "bound " + fmt(100 * st.error_bound / diag, 3) + "%";
+    if (g_certify)
+      r.note += std::string(r.note.empty() ? "" : ", ") + "certified " +
+                fmt(100 * st.certified_error_bound / diag, 3) + "% (" + fmt(st.time_certification) +
+                " s)";
   } catch (const std::exception& e) {
     r.failed = true;
     r.note = e.what();
@@ -220,8 +226,7 @@ template <class Domain>
 Row run_mesh3_once(const std::string& model, const Domain& domain, double facet_distance,
                    const Reference& ref, double iso, double diag,
                    const std::string& method = "Mesh_3") {
-  typedef typename CGAL::Mesh_triangulation_3<Domain, CGAL::Default,
-                                              CGAL::Sequential_tag>::type Tr;
+  typedef typename CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type Tr;
   typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
   typedef CGAL::Mesh_criteria_3<Tr> Criteria;
   Row r;
@@ -237,8 +242,8 @@ Row run_mesh3_once(const std::string& model, const Domain& domain, double facet_
   Criteria criteria(P::facet_angle = 25, P::facet_distance = facet_distance);
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds();
-  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude(),
-                                      P::manifold());
+  C3t3 c3t3 =
+      CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude(), P::manifold());
   r.seconds = seconds_since(t0);
   r.cpu = cpu_seconds() - c0;
   Mesh m;
@@ -253,8 +258,7 @@ Row run_mesh3_once(const std::string& model, const Domain& domain, double facet_
 template <class Domain>
 void run_mesh3_search(std::vector<Row>& rows, const std::string& model, const Domain& domain,
                       double facet_distance, const Reference& ref, double iso, double diag,
-                      double target_distance, const std::string& method,
-                      const std::string& what) {
+                      double target_distance, const std::string& method, const std::string& what) {
   Row r = run_mesh3_once(model, domain, facet_distance, ref, iso, diag, method);
   if (r.failed)
     return;
@@ -266,8 +270,7 @@ void run_mesh3_search(std::vector<Row>& rows, const std::string& model, const Do
       return;
   }
   r.note = r.distance <= target_distance ? "error <= advancing front's (" + what + ")"
-                                         : "error still above the advancing front's (" + what +
-                                               ")";
+                                         : "error still above the advancing front's (" + what + ")";
   rows.push_back(r);
 }
 
@@ -306,16 +309,15 @@ void print(const std::vector<Row>& rows) {
       continue;
     }
     std::cout << r.q.faces << " | " << fmt(r.seconds) << " | " << fmt(r.cpu) << " | "
-              << fmt(r.q.min_angle_deg, 1)
-              << " | " << fmt(r.q.q_p05) << " | " << fmt(r.q.q_median) << " | "
-              << fmt(100 * r.q.fraction_q_below_half, 2) << "% | " << fmt(100 * r.distance, 4)
-              << " | " << r.note << " |\n";
+              << fmt(r.q.min_angle_deg, 1) << " | " << fmt(r.q.q_p05) << " | " << fmt(r.q.q_median)
+              << " | " << fmt(100 * r.q.fraction_q_below_half, 2) << "% | "
+              << fmt(100 * r.distance, 4) << " | " << r.note << " |\n";
   }
   std::cout << "\nPhases of the advancing front (seconds):\n\n";
   for (const Row& r : rows)
     if (!r.phases.empty())
-      std::cout << "- " << r.model << ": " << r.phases << " (total " << fmt(r.seconds)
-                << " s, CPU " << fmt(r.cpu) << " s)\n";
+      std::cout << "- " << r.model << ": " << r.phases << " (total " << fmt(r.seconds) << " s, CPU "
+                << fmt(r.cpu) << " s)\n";
 }
 
 } // namespace
@@ -323,7 +325,7 @@ void print(const std::vector<Row>& rows) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << "usage: benchmark_isosurface DATA_DIR [--rho R] [--eta E] [--grid N] "
-                 "[--functions a,b,...] [--no-mesh3] [--no-error-target]\n";
+                 "[--functions a,b,...] [--no-mesh3] [--no-error-target] [--certify]\n";
     return 2;
   }
   const std::string data = argv[1];
@@ -341,6 +343,8 @@ int main(int argc, char** argv) {
       grid = static_cast<std::size_t>(std::atol(argv[++i]));
     else if (a == "--no-mesh3")
       mesh3 = false;
+    else if (a == "--certify")
+      g_certify = true;
     else if (a == "--no-error-target")
       error_target = false;
     else if (a == "--functions" && i + 1 < argc) {
@@ -354,7 +358,8 @@ int main(int argc, char** argv) {
     }
   }
   if (functions.empty())
-    AFM::implicit_functions::for_each_function([&](const auto& f) { functions.push_back(f.name()); });
+    AFM::implicit_functions::for_each_function(
+        [&](const auto& f) { functions.push_back(f.name()); });
 
   // the error-target rows use the largest rho: the error target decides the sizes
   const double max_rho = 2.0 * std::acos(-1.0) / 3.0 * (1 - 1e-12);
@@ -374,13 +379,12 @@ int main(int argc, char** argv) {
         for (std::size_t j = 0; j < n[1]; ++j)
           for (std::size_t i = 0; i < n[0]; ++i)
             samples[i + n[0] * (j + n[1] * k)] = image.value(i, j, k);
-      const AFM::Regular_grid_volume<float> volume(n, samples, s, o,
-                                                   AFM::Spline_kind::CATMULL_ROM);
+      const AFM::Regular_grid_volume<float> volume(n, samples, s, o, AFM::Spline_kind::CATMULL_ROM);
       const double iso = 2.9;
       const CGAL::Bbox_3 b = volume.domain();
-      const double diag = std::sqrt(CGAL::square(b.xmax() - b.xmin()) +
-                                    CGAL::square(b.ymax() - b.ymin()) +
-                                    CGAL::square(b.zmax() - b.zmin()));
+      const double diag =
+          std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                    CGAL::square(b.zmax() - b.zmin()));
       const Reference ref = [&](const std::array<double, 3>& p, double& f,
                                 std::array<double, 3>& g) {
         std::array<double, 6> h;
@@ -404,7 +408,8 @@ int main(int argc, char** argv) {
         target_distance = rows.back().failed ? 0. : rows.back().distance;
       }
       rows.push_back(run_mc(
-          model, n, [&](std::size_t i, std::size_t j, std::size_t k) {
+          model, n,
+          [&](std::size_t i, std::size_t j, std::size_t k) {
             return double(samples[i + n[0] * (j + n[1] * k)]);
           },
           [&](std::size_t i, std::size_t j, std::size_t k) {
@@ -414,8 +419,8 @@ int main(int argc, char** argv) {
       if (mesh3) {
         typedef CGAL::Labeled_mesh_domain_3<K> Domain;
         namespace P = CGAL::parameters;
-        Domain domain = Domain::create_gray_image_mesh_domain(
-            image, P::iso_value = float(iso), P::value_outside = 0.f);
+        Domain domain = Domain::create_gray_image_mesh_domain(image, P::iso_value = float(iso),
+                                                              P::value_outside = 0.f);
         run_mesh3(rows, model, domain, bound, ref, iso, diag, afm_distance,
                   "Mesh_3 (gray image, trilinear)");
         // The gray-image domain meshes the trilinear interpolation, another surface than the
@@ -423,8 +428,8 @@ int main(int argc, char** argv) {
         // differ by up to about 0.4% of the diagonal here), so the same function is also given
         // to Mesh_3 as an implicit domain: {f > iso} inside the volume's box.
         auto F = [&volume, iso, b](const Point& p) {
-          if (!(p.x() >= b.xmin() && p.x() <= b.xmax() && p.y() >= b.ymin() &&
-                p.y() <= b.ymax() && p.z() >= b.zmin() && p.z() <= b.zmax()))
+          if (!(p.x() >= b.xmin() && p.x() <= b.xmax() && p.y() >= b.ymin() && p.y() <= b.ymax() &&
+                p.z() >= b.zmin() && p.z() <= b.zmax()))
             return 1.0;
           return iso - volume.value({{p.x(), p.y(), p.z()}});
         };
@@ -449,8 +454,7 @@ int main(int argc, char** argv) {
     const double diag =
         std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
                   CGAL::square(b.zmax() - b.zmin()));
-    const Reference ref = [&](const std::array<double, 3>& p, double& f,
-                              std::array<double, 3>& g) {
+    const Reference ref = [&](const std::array<double, 3>& p, double& f, std::array<double, 3>& g) {
       std::array<double, 6> h;
       field.evaluate(p, f, g, h);
     };
@@ -466,13 +470,15 @@ int main(int argc, char** argv) {
     }
     const std::array<std::size_t, 3> n{{grid, grid, grid}};
     auto pos = [&](std::size_t i, std::size_t j, std::size_t k) {
-      return std::array<double, 3>{{b.xmin() + (b.xmax() - b.xmin()) * double(i) / double(grid - 1),
-                                    b.ymin() + (b.ymax() - b.ymin()) * double(j) / double(grid - 1),
-                                    b.zmin() + (b.zmax() - b.zmin()) * double(k) / double(grid - 1)}};
+      return std::array<double, 3>{
+          {b.xmin() + (b.xmax() - b.xmin()) * double(i) / double(grid - 1),
+           b.ymin() + (b.ymax() - b.ymin()) * double(j) / double(grid - 1),
+           b.zmin() + (b.zmax() - b.zmin()) * double(k) / double(grid - 1)}};
     };
     rows.push_back(run_mc(
-        name, n, [&](std::size_t i, std::size_t j, std::size_t k) { return field.value(pos(i, j, k)); },
-        pos, iso, inside, ref, diag));
+        name, n,
+        [&](std::size_t i, std::size_t j, std::size_t k) { return field.value(pos(i, j, k)); }, pos,
+        iso, inside, ref, diag));
     if (mesh3) {
       if (field.topology().boundary_loops > 0) {
         Row r;
@@ -492,8 +498,8 @@ int main(int argc, char** argv) {
       const Point c(0.5 * (b.xmin() + b.xmax()), 0.5 * (b.ymin() + b.ymax()),
                     0.5 * (b.zmin() + b.zmax()));
       namespace P = CGAL::parameters;
-      Domain domain = Domain::create_implicit_mesh_domain(
-          F, K::Sphere_3(c, 0.25 * diag * diag), P::relative_error_bound = 1e-6);
+      Domain domain = Domain::create_implicit_mesh_domain(F, K::Sphere_3(c, 0.25 * diag * diag),
+                                                          P::relative_error_bound = 1e-6);
       run_mesh3(rows, name, domain, bound, ref, iso, diag, afm_distance);
       if (target_distance > 0)
         run_mesh3_search(rows, name, domain, bound, ref, iso, diag, target_distance, "Mesh_3",

@@ -205,14 +205,23 @@ public:
   typedef typename Geom_traits::Vector_3 Vector_3;
   /// @}
 
+  /// a leaf of the certified octree (see `octree_leaves()`)
+  struct Octree_leaf {
+    CGAL::Bbox_3 box;             ///< the box of the leaf
+    std::array<double, 3> center; ///< its centre, the position of its guidance-field sample
+    double kappa;                 ///< the curvature of its sample
+    /// whether the leaf passed the test of Section 4.6.2 (its sample makes the guidance field
+    /// sufficient on it), rather than reaching the maximum depth
+    bool certified;
+    /// whether `kappa` is a certified upper bound of the maximum curvature of the level sets of
+    /// the field through `box` (false where it is an estimate: an uncertified leaf, or a leaf
+    /// certified by the minimum size alone without a finite bound)
+    bool kappa_is_bound;
+  };
+
 private:
   typedef internal::Iso_point P3;
-  struct Leaf {
-    CGAL::Bbox_3 box;
-    P3 center;
-    double kappa;
-    bool certified;
-  };
+  typedef Octree_leaf Leaf;
 
 public:
   /// \name Creation
@@ -411,6 +420,8 @@ public:
   const internal::Boundary_statistics& boundary_statistics() const { return boundary_; }
   /// the number of guidance-field samples (octree leaves)
   std::size_t number_of_samples() const { return leaves_.size(); }
+  /// the leaves of the certified octree (one guidance-field sample each)
+  const std::vector<Octree_leaf>& octree_leaves() const { return leaves_; }
   /// the number of boundary loops
   std::size_t number_of_boundary_loops() const { return loops_.size(); }
   /// the number of seeds
@@ -534,6 +545,7 @@ private:
             l.center[d] = 0.5 * (leaf.box.min(d) + leaf.box.max(d));
           l.kappa = leaf.kappa;
           l.certified = leaf.certified;
+          l.kappa_is_bound = leaf.kappa_is_bound;
           leaves.push_back(l);
         });
     // A leaf that could not be certified may carry an infinite bound (the gradient may vanish
@@ -558,6 +570,7 @@ private:
           k = (std::max)(k, kk);
       }
       l.kappa = k;
+      l.kappa_is_bound = false;
     }
     leaves_ = std::move(leaves);
   }

@@ -9,6 +9,7 @@
 #include <CGAL/Advancing_front_meshing/Isosurface_surface.h>
 #include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
 #include <CGAL/Advancing_front_meshing/Polygon_mesh_output.h>
+#include <CGAL/Advancing_front_meshing/internal/Isosurface_error_bound.h>
 #include <CGAL/Advancing_front_meshing/mesh_surface.h>
 #include <CGAL/Advancing_front_meshing/parameters.h>
 
@@ -41,6 +42,18 @@ struct Isosurface_statistics : Meshing_statistics {
   double time_sampling = 0;          ///< seconds spent in the certified octree
   double time_boundaries = 0;        ///< seconds spent extracting the boundary curves
   double time_seeds = 0;             ///< seconds spent computing the seeds
+  /// triangles near an octree leaf whose ideal size is clamped by `minimum_edge_length` (or
+  /// that has no certified curvature bound): eq. 4.14 does not hold there and `error_bound` uses
+  /// the per-triangle bound with the certified curvature
+  std::size_t clamped_faces = 0;
+  /// triangles whose part of `error_bound` is the covering radius \f$ e/\sqrt{3} \f$ (longest
+  /// edge \f$ e \f$), no curvature bound \f$ \kappa \f$ with \f$ e\kappa < \sqrt{3} \f$ being
+  /// known near them
+  std::size_t covering_radius_faces = 0;
+  /// pieces of triangles bounded by the certified distance (`certify_error_bound(true)`)
+  std::size_t certified_pieces = 0;
+  double time_certification =
+      0; ///< seconds spent certifying the distance (included in `time_total`)
 };
 
 namespace internal {
@@ -111,13 +124,31 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
     \cgalParamType{int in [0, 30]}
     \cgalParamDefault{10}
   \cgalParamNEnd
+  \cgalParamNBegin{certify_error_bound}
+    \cgalParamDescription{whether to compute `certified_error_bound`, a proved upper bound of
+      the distance from the output to the level set (see below); costs about as much as the
+      meshing on a volume}
+    \cgalParamType{bool}
+    \cgalParamDefault{false}
+  \cgalParamNEnd
 \cgalNamedParamsEnd
 `minimum_edge_length` and `maximum_edge_length` also bound the size of the octree leaves.
 
-\returns the statistics of the run; `error_bound` is \f$ e_{\max}\,\xi(\rho) \f$ with
-  \f$ e_{\max} \f$ the longest edge built by the fronts or of `out` (eq. 4.13-4.14), as for
-  `remesh()`; with a `max_error`, the tighter per-triangle bound of `remesh()` when smaller
-  (with the curvature of the reconstruction at the corners and centroid of each triangle).
+\returns the statistics of the run. `error_bound` is the largest per-triangle a-priori bound:
+  for a triangle with longest edge \f$ e \f$ and the largest certified curvature bound
+  \f$ \kappa \f$ of the octree leaves near it,
+  \f$ (1 - \sqrt{1 - e^2\kappa^2/3})/\kappa \f$ if \f$ e\kappa < \sqrt{3} \f$, else the
+  covering radius \f$ e/\sqrt{3} \f$ (every point of the triangle is that close to a vertex,
+  whatever the curvature; also used where no certified bound is known, see
+  `covering_radius_faces`); where no leaf near the triangle is clamped by
+  `minimum_edge_length`, \f$ e\,\xi(\rho) \f$ (eq. 4.14) when smaller. Eq. 4.14 alone,
+  \f$ e_{\max}\,\xi(\rho) \f$, is not a bound where the minimum edge length clamps the field
+  (the edges then subtend more than \f$ \rho \f$). With `certify_error_bound(true)`,
+  `certified_error_bound` is a proved upper bound of the distance from every point of `out` to
+  the level set (one-sided: mesh to surface), by interval arithmetic on the field (Taylor
+  enclosures of \f$ f - a \f$ over pieces of the triangles and a lower bound of a directional
+  derivative around them, see `Isosurface_statistics::certified_pieces`); the surface-to-mesh
+  side is not bounded.
 \throws Meshing_error with `Error_code::INVALID_PARAMETER` for parameters out of range,
   `Error_code::INVALID_INPUT` if there is no surface at `isovalue` or the field is invalid,
   `Error_code::MESHING_FAILED` if the triangulation could not be completed.
@@ -158,8 +189,25 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
   stats.time_total += stats.time_curvature;
 
   internal::finish_statistics<K>(stats, out, rho);
-  internal::tighten_error_bound(stats, surface, out,
-                                choose_parameter(get_parameter(np, internal_np::max_error_v), 0.));
+  // the a-priori bound per triangle, with the certified curvature bounds of the octree where
+  // the minimum edge length clamps the field (see internal/Isosurface_error_bound.h)
+  const double lmin = choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.);
+  const double max_error = choose_parameter(get_parameter(np, internal_np::max_error_v), 0.);
+  const internal::Isosurface_a_priori_bound ap = internal::isosurface_a_priori_error_bound(
+      surface, out, rho, lmin, max_error, stats.error_bound);
+  stats.error_bound = ap.bound;
+  stats.clamped_faces = ap.clamped_faces;
+  stats.covering_radius_faces = ap.covering_radius_faces;
+  if (choose_parameter(get_parameter(np, internal_np::certify_error_bound_v), false)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const internal::Isosurface_certified_distance cd =
+        internal::certified_isosurface_distance(f, isovalue, out);
+    stats.certified_error_bound = cd.bound;
+    stats.certified_pieces = cd.pieces;
+    stats.time_certification =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats.time_total += stats.time_certification;
+  }
   return stats;
 }
 

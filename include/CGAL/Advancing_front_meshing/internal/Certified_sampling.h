@@ -55,11 +55,17 @@ namespace internal {
 /// half-diagonal of `box` is at most l(kappa) (see the comment at the top of this file), so the
 /// sample (centre of `box`, `kappa`) makes the guidance field sufficient on `box`. Otherwise the
 /// octree reached its maximum depth and `kappa` is an estimate (see certified_octree()).
+/// `kappa_is_bound`: whether `kappa` is a certified upper bound of the maximum curvature of every
+/// level set of f through `box` (false for an uncertified leaf whose estimate is below the
+/// certified bounds of the node and its ancestors, and for a leaf certified by its size alone,
+/// `d <= min_size`, where no finite bound was found: `kappa` is then the curvature whose ideal
+/// size is `min_size`).
 struct Certified_leaf {
   CGAL::Bbox_3 box;
   std::array<std::size_t, 3> cell;
   double kappa;
   bool certified;
+  bool kappa_is_bound;
 };
 
 /// counts of certified_octree(): root cells not rejected by the value enclosures
@@ -220,10 +226,9 @@ public:
       const double d = certified_half_diagonal(node.box);
       if (d <= lower_ideal_size(K)) {
         // an ancestor's bound holds on this subset as well: the smaller one is kept
+        const double kb = (std::min)(node.ancestor_kappa, K);
         emit(out, st,
-             Certified_leaf{node.box, c,
-                            (std::min)(node.ancestor_kappa, K < inf ? K : kappa_of_min_size()),
-                            true},
+             Certified_leaf{node.box, c, kb < inf ? kb : kappa_of_min_size(), true, kb < inf},
              node.depth);
         continue;
       }
@@ -235,10 +240,11 @@ public:
         // superset), which is used when it is smaller. (The certified bound alone can be
         // useless: near a critical point of f the lower bound of |grad f| tends to 0 and K to
         // 1e17.)
-        const double kappa =
-            (std::min)(estimated_kappa(node.box, d), (std::min)(K, node.ancestor_kappa));
+        const double kb = (std::min)(K, node.ancestor_kappa);
+        const double est = estimated_kappa(node.box, d);
         ++st.uncertified;
-        emit(out, st, Certified_leaf{node.box, c, kappa, false}, node.depth);
+        emit(out, st, Certified_leaf{node.box, c, (std::min)(est, kb), false, kb <= est},
+             node.depth);
         continue;
       }
       const double ak = (std::min)(node.ancestor_kappa, K);

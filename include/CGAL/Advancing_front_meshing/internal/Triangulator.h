@@ -656,7 +656,10 @@ private:
       const int x = vid[i], y = vid[(i + 1) % 3];
       if (x < 0 || y < 0 || !adjacent(x, y))
         continue;
-      if (fe[i] >= 0 && fes_[fes_[fe[i]].next].v == y)
+      // (the front element of y must be the one after x's: at a vertex the fronts pass twice,
+      // another front element of y would leave the front edge x -> y open behind the triangle)
+      if (fe[i] >= 0 && fes_[fes_[fe[i]].next].v == y &&
+          (fe[(i + 1) % 3] < 0 || fes_[fe[i]].next == fe[(i + 1) % 3]))
         continue;
       return false;
     }
