@@ -6,7 +6,9 @@
 // predicates (direct Epick path and the Filtered_predicate wrapper used for kernels without
 // filtered predicates) must agree with an evaluation in exact rational arithmetic, on the same
 // double inputs, in every case. A naive double evaluation is run alongside to show the
-// configurations are really degenerate enough to fool floating point.
+// configurations are really degenerate enough to fool floating point. The intersection
+// predicates start with an exact comparison of bounding boxes: boxes that only touch must still
+// go on to the predicate (the bbox cases below fail for a strict comparison).
 
 #include <CGAL/Advancing_front_meshing/internal/Triangle_mesh_error_bound.h>
 #include <CGAL/Advancing_front_meshing/predicates.h>
@@ -191,6 +193,83 @@ int main() {
            wrap.triangle_triangle_intersection(d(e0), d(e1), d(e2), d(g0), d(g1), d(g2)),
            tt_q(q(e0), q(e1), q(e2), q(g0), q(g1), q(g2)),
            tt_d(d(e0), d(e1), d(e2), d(g0), d(g1), d(g2)));
+  }
+
+  // The exact bounding-box early-out in front of the intersection predicates (a segment or a
+  // triangle whose box is disjoint from the other object's box cannot meet it): objects whose
+  // boxes only touch, in one coordinate, at the touching point itself. A strict box comparison
+  // would answer "disjoint" here, and the exact answer is "they meet". Perturbations by a few
+  // ulps make the boxes disjoint (exact answer: no) or overlap slightly.
+  for (int it = 0; it < 4000; ++it) {
+    const P t0(U(rng), U(rng), U(rng)), t1(U(rng), U(rng), U(rng)), t2(U(rng), U(rng), U(rng));
+    // the corner with the largest x, y or z (the box is touched in that coordinate only)
+    const int axis = it % 3;
+    const P* T[3] = {&t0, &t1, &t2};
+    const P* cp = T[0];
+    for (const P* c : T)
+      if ((*c)[axis] > (*cp)[axis])
+        cp = c;
+    const P c = *cp;
+    double dv[3] = {U(rng), U(rng), U(rng)};
+    dv[axis] = 0.1 + std::abs(dv[axis]);
+    const int ulps = (it / 3) % 3; // 0: exactly at the corner, 1: just outside, 2: just inside
+    double s0[3] = {c.x(), c.y(), c.z()};
+    if (ulps == 1)
+      s0[axis] = std::nextafter(s0[axis], 2.0);
+    if (ulps == 2)
+      s0[axis] = std::nextafter(s0[axis], -2.0);
+    const P a0(s0[0], s0[1], s0[2]), a1(s0[0] + dv[0], s0[1] + dv[1], s0[2] + dv[2]);
+    const P a2(s0[0] + dv[1], s0[1] + dv[2], s0[2] + std::abs(dv[0]) * (axis == 2 ? 1 : -1));
+    const bool naive_no = ulps == 1; // what a comparison of the boxes alone would say
+    expect("bbox/segment/triangle", fast.segment_triangle_intersection(a0, a1, t0, t1, t2),
+           st_q(q(a0), q(a1), q(t0), q(t1), q(t2)), !naive_no);
+    expect("bbox/segment/triangle/wrap",
+           wrap.segment_triangle_intersection(d(a0), d(a1), d(t0), d(t1), d(t2)),
+           st_q(q(a0), q(a1), q(t0), q(t1), q(t2)), !naive_no);
+    expect("bbox/triangle/segment", fast.segment_triangle_intersection(t1, t2, a0, a1, a2),
+           st_q(q(t1), q(t2), q(a0), q(a1), q(a2)), !naive_no);
+    if (!CGAL::collinear(a0, a1, a2) && !CGAL::collinear(t0, t1, t2)) {
+      expect("bbox/triangle/triangle", fast.triangle_triangle_intersection(t0, t1, t2, a0, a1, a2),
+             tt_q(q(t0), q(t1), q(t2), q(a0), q(a1), q(a2)), !naive_no);
+      expect("bbox/triangle/triangle/wrap",
+             wrap.triangle_triangle_intersection(d(t0), d(t1), d(t2), d(a0), d(a1), d(a2)),
+             tt_q(q(t0), q(t1), q(t2), q(a0), q(a1), q(a2)), !naive_no);
+    }
+    // a fence quad (t0, t1, t1 + e, t0 + e) touched by the segment at its corner t1 or t0
+    const P e(0.25 * U(rng), 0.25 * U(rng), 0.25 * U(rng));
+    const P f0 = t0, f1 = t1, f2 = t1 + (e - CGAL::ORIGIN), f3 = t0 + (e - CGAL::ORIGIN);
+    if (!CGAL::collinear(f0, f1, f2) && !CGAL::collinear(f0, f2, f3)) {
+      expect("bbox/segment/fence", fast.segment_fence_intersection(a0, a1, f0, f1, f2, f3),
+             sf_q(q(a0), q(a1), q(f0), q(f1), q(f2), q(f3)), !naive_no);
+      expect("bbox/segment/fence/wrap",
+             wrap.segment_fence_intersection(d(a0), d(a1), d(f0), d(f1), d(f2), d(f3)),
+             sf_q(q(a0), q(a1), q(f0), q(f1), q(f2), q(f3)), !naive_no);
+      if (!CGAL::collinear(a0, a1, a2)) {
+        expect("bbox/triangle/fence", fast.triangle_fence_intersection(a0, a1, a2, f0, f1, f2, f3),
+               tf_q(q(a0), q(a1), q(a2), q(f0), q(f1), q(f2), q(f3)), !naive_no);
+        expect("bbox/triangle/fence/wrap",
+               wrap.triangle_fence_intersection(d(a0), d(a1), d(a2), d(f0), d(f1), d(f2), d(f3)),
+               tf_q(q(a0), q(a1), q(a2), q(f0), q(f1), q(f2), q(f3)), !naive_no);
+      }
+    }
+  }
+  // exactly touching boxes on exact inputs: a segment from the corner (1, 0, 0) outwards meets
+  // the triangle there; moved one ulp outwards it does not
+  {
+    const P a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+    const bool touch = fast.segment_triangle_intersection(P(1, 0, 0), P(2, -1, 1), a, b, c) &&
+                       wrap.segment_triangle_intersection(d(P(1, 0, 0)), d(P(2, -1, 1)), d(a),
+                                                          d(b), d(c)) &&
+                       fast.triangle_triangle_intersection(a, b, c, P(1, 0, 0), P(2, -1, 1),
+                                                           P(2, 0, -1));
+    const P b1(std::nextafter(1.0, 2.0), 0, 0);
+    const bool apart = fast.segment_triangle_intersection(b1, P(2, -1, 1), a, b, c) ||
+                       fast.triangle_triangle_intersection(a, b, c, b1, P(2, -1, 1), P(2, 0, -1));
+    if (!touch || apart) {
+      std::cerr << "FAIL exact answers of the bbox early-out (touching " << touch << ", apart "
+                << apart << ")\n";
+      ++failures;
+    }
   }
 
   // exact answers on exactly representable configurations

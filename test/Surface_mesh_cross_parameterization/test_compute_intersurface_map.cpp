@@ -149,8 +149,26 @@ std::pair<double, std::size_t> path_drift(const Map& map, const Mesh& m1, const 
   return {worst, mismatched};
 }
 
+// the path p with every other edge (x, y) replaced by x, z, y (z the third corner of the face
+// left of x -> y, when z is unused): the detours make vertices whose one side of the path is a
+// single face (the two path neighbours joined by an edge)
+std::vector<Vertex> zigzag_path(const Mesh& m, const std::vector<Vertex>& p, std::set<Vertex>& used) {
+  std::vector<Vertex> out{p[0]};
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    if (i % 2 == 0) {
+      const Vertex z = m.target(m.next(m.halfedge(p[i], p[i + 1])));
+      if (!used.count(z) && std::find(p.begin(), p.end(), z) == p.end() && !m.is_border(z)) {
+        out.push_back(z);
+        used.insert(z);
+      }
+    }
+    out.push_back(p[i + 1]);
+  }
+  return out;
+}
+
 // Path constraints between the landmark pairs `ends` (shortest edge paths on each mesh,
-// disjoint), each run of `runs` = {keep_path_constraints, keep_landmarks}: kept, the map sends
+// disjoint; with `zigzag`, made zigzags by zigzag_path()), each run of `runs` = {keep_path_constraints, keep_landmarks}: kept, the map sends
 // each path onto its partner exactly, the ends of the pieces (all landmarks when they are kept
 // too) map exactly, and the vertices inside the paths are optimized (moved along the path: at
 // least `min_moved` of them, on both meshes together); dropped (the default), they drift
@@ -158,18 +176,25 @@ void test_kept_path_constraints(const std::string& pair, const Mesh& a, const Me
                                 const std::vector<std::pair<Vertex, Vertex>>& lm,
                                 const std::vector<std::array<int, 2>>& ends,
                                 const std::vector<std::array<bool, 2>>& runs,
-                                double min_moved) {
+                                double min_moved, bool zigzag = false) {
   std::set<Vertex> used_a, used_b;
   for (const auto& l : lm) {
     used_a.insert(l.first);
     used_b.insert(l.second);
   }
   Path_constraints cs;
-  std::size_t inner = 0; // vertices inside the paths, both meshes
+  std::size_t inner = 0, one_face = 0; // vertices inside the paths (with a one-face side)
   for (const auto& e : ends) {
-    const std::vector<Vertex> pa = shortest_vertex_path(a, lm[e[0]].first, lm[e[1]].first, used_a);
-    const std::vector<Vertex> pb =
-        shortest_vertex_path(b, lm[e[0]].second, lm[e[1]].second, used_b);
+    std::vector<Vertex> pa = shortest_vertex_path(a, lm[e[0]].first, lm[e[1]].first, used_a);
+    std::vector<Vertex> pb = shortest_vertex_path(b, lm[e[0]].second, lm[e[1]].second, used_b);
+    if (zigzag) {
+      pa = zigzag_path(a, pa, used_a);
+      pb = zigzag_path(b, pb, used_b);
+    }
+    for (std::size_t i = 1; i + 1 < pa.size(); ++i)
+      one_face += a.halfedge(pa[i - 1], pa[i + 1]) != Mesh::null_halfedge();
+    for (std::size_t i = 1; i + 1 < pb.size(); ++i)
+      one_face += b.halfedge(pb[i - 1], pb[i + 1]) != Mesh::null_halfedge();
     used_a.insert(pa.begin(), pa.end());
     used_b.insert(pb.begin(), pb.end());
     for (Vertex v : pa) // (the next path avoids this one and its neighbours)
@@ -205,7 +230,9 @@ void test_kept_path_constraints(const std::string& pair, const Mesh& a, const Me
                 << " of the diagonal, meta edges on one path only: " << d.second
                 << ", path vertices moved " << os.on_path_moved << " of " << inner
                 << " (moves accepted " << os.on_path_accepted << " of " << os.on_path_attempted
-                << ")" << std::endl;
+                << "; " << one_face << " with a one-face side, their moves accepted "
+                << os.on_path_split_accepted << " of " << os.on_path_split_attempted << ")"
+                << std::endl;
       CHECK(map.certify().is_valid(), name << ": certificate");
       if (keep) {
         CHECK(d.first <= 1e-9, name << ": the paths map onto each other (drift " << d.first << ")");
@@ -228,15 +255,27 @@ void test_kept_path_constraints(const std::string& pair, const Mesh& a, const Me
         CHECK(double(os.on_path_moved) >= min_moved * double(inner),
               name << ": only " << os.on_path_moved << " of " << inner
                    << " path vertices moved (at least " << min_moved << " required)");
+        // vertices with a one-face side move too (their side is laid out as two virtual
+        // triangles; laid out as one face it is flat and every move was rejected)
+        CHECK(2 * os.on_path_split_accepted >= one_face,
+              name << ": only " << os.on_path_split_accepted << " moves of the " << one_face
+                   << " path vertices with a one-face side accepted");
       } else
         CHECK(d.first > 1e-6, name << ": the paths drift (" << d.first << "), the test cannot fail");
     } catch (const std::exception& e) {
       CHECK(false, name << ": threw: " << e.what());
     }
   }
-  if (efficiency[0] >= 0 && efficiency[1] >= 0)
+  if (efficiency[0] >= 0 && efficiency[1] >= 0) {
     std::cout << "  keeping the paths: efficiency " << efficiency[0] << " -> " << efficiency[1]
               << ", time " << seconds[0] << " -> " << seconds[1] << " s" << std::endl;
+    // zigzag paths (measured cactus vs hand: kept 0.0021, dropped 0.34; 3.8e-5 kept when the
+    // vertices with a one-face side could not move)
+    if (zigzag)
+      CHECK(efficiency[1] >= 1e-3 * efficiency[0],
+            pair << ": zigzag paths kept: efficiency " << efficiency[1] << " against "
+                 << efficiency[0] << " dropped");
+  }
 }
 
 int main(int argc, char** argv) {
@@ -298,6 +337,10 @@ int main(int argc, char** argv) {
       test_kept_path_constraints("cactus vs hand", a, b, extreme_landmarks(a, b, 6),
                                  {{{0, 2}}, {{1, 3}}}, {{{true, false}}, {{false, false}}},
                                  0.5);
+      // the same with zigzag paths: 69 of the 157 vertices inside them have a one-face side
+      test_kept_path_constraints("cactus vs hand, zigzag paths", a, b,
+                                 extreme_landmarks(a, b, 6), {{{0, 2}}, {{1, 3}}},
+                                 {{{true, false}}, {{false, false}}}, 0.5, true);
     }
   }
 

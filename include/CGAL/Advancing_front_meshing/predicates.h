@@ -5,12 +5,15 @@
 #ifndef CGAL_ADVANCING_FRONT_MESHING_PREDICATES_H
 #define CGAL_ADVANCING_FRONT_MESHING_PREDICATES_H
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Exact_kernel_selector.h>
 #include <CGAL/Filtered_predicate.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/intersections.h>
+
+#include <cstddef>
 
 namespace CGAL {
 namespace Advancing_front_meshing {
@@ -116,6 +119,33 @@ struct Positive_triangle {
 };
 
 namespace internal {
+// An exact early-out in front of an intersection predicate on two objects given by their
+// corner points (the first `M` points, then the others): two closed convex sets whose bounding
+// boxes are disjoint do not meet. No error bound is involved: `Point_3::bbox()` encloses the
+// point for every kernel (it is the point itself for doubles, and an enclosing interval box for
+// lazy or rational numbers), the union of the boxes encloses each convex hull, and
+// `CGAL::do_overlap` compares closed boxes exactly, so boxes that touch go on to the
+// predicate. The answer is the predicate's in every case; in the triangulator's intersection
+// guard, where most tested pairs are triangles of one fan around a front vertex, it settles
+// about 98% of the segment/triangle tests (armadillo) with six comparisons instead of two to
+// five orientation determinants.
+template <class Pred, std::size_t M>
+struct Bbox_prefiltered {
+  typedef bool result_type;
+  Pred pred;
+  template <class... Points>
+  bool operator()(const Points&... p) const {
+    static_assert(M < sizeof...(Points), "two objects");
+    const CGAL::Bbox_3 boxes[] = {p.bbox()...};
+    CGAL::Bbox_3 first, second;
+    for (std::size_t i = 0; i < sizeof...(Points); ++i)
+      (i < M ? first : second) += boxes[i];
+    if (!CGAL::do_overlap(first, second))
+      return false;
+    return pred(p...);
+  }
+};
+
 template <class K, template <class> class Pred>
 struct Filtered {
   typedef typename Exact_kernel_selector<K>::Exact_kernel EK;
@@ -133,12 +163,21 @@ struct Filtered {
 /// used directly: it is composed only of `K`'s own filtered predicates (`Orientation_3`,
 /// `Angle_3`, `Do_intersect_3`), which add a static (semi-static error bound) filter in front
 /// of the interval and exact stages, so the decision is equally exact and about twice as fast.
+///
+/// The four intersection predicates first compare the bounding boxes of their two objects
+/// (exactly: disjoint boxes mean disjoint objects) and evaluate the predicate only for boxes
+/// that overlap or touch; the answers are those of the predicates themselves.
 template <class K, bool direct = K::Has_filtered_predicates>
 struct Exact_predicates {
-  typename internal::Filtered<K, Triangle_fence_intersection>::type triangle_fence_intersection;
-  typename internal::Filtered<K, Segment_fence_intersection>::type segment_fence_intersection;
-  typename internal::Filtered<K, Segment_triangle_intersection>::type segment_triangle_intersection;
-  typename internal::Filtered<K, Triangle_triangle_intersection>::type
+  internal::Bbox_prefiltered<typename internal::Filtered<K, Triangle_fence_intersection>::type, 3>
+      triangle_fence_intersection;
+  internal::Bbox_prefiltered<typename internal::Filtered<K, Segment_fence_intersection>::type, 2>
+      segment_fence_intersection;
+  internal::Bbox_prefiltered<typename internal::Filtered<K, Segment_triangle_intersection>::type,
+                             2>
+      segment_triangle_intersection;
+  internal::Bbox_prefiltered<typename internal::Filtered<K, Triangle_triangle_intersection>::type,
+                             3>
       triangle_triangle_intersection;
   typename internal::Filtered<K, Sector_contains>::type sector_contains;
   typename internal::Filtered<K, Positive_triangle>::type positive_triangle;
@@ -146,10 +185,10 @@ struct Exact_predicates {
 
 template <class K>
 struct Exact_predicates<K, true> {
-  Triangle_fence_intersection<K> triangle_fence_intersection;
-  Segment_fence_intersection<K> segment_fence_intersection;
-  Segment_triangle_intersection<K> segment_triangle_intersection;
-  Triangle_triangle_intersection<K> triangle_triangle_intersection;
+  internal::Bbox_prefiltered<Triangle_fence_intersection<K>, 3> triangle_fence_intersection;
+  internal::Bbox_prefiltered<Segment_fence_intersection<K>, 2> segment_fence_intersection;
+  internal::Bbox_prefiltered<Segment_triangle_intersection<K>, 2> segment_triangle_intersection;
+  internal::Bbox_prefiltered<Triangle_triangle_intersection<K>, 3> triangle_triangle_intersection;
   Sector_contains<K> sector_contains;
   Positive_triangle<K> positive_triangle;
 };

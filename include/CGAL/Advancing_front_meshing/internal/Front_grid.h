@@ -18,6 +18,99 @@ namespace CGAL {
 namespace Advancing_front_meshing {
 namespace internal {
 
+// Open-addressing hash table (linear probing, Fibonacci hashing) from cell keys to slots of a
+// grid's cell storage: about three times faster than std::unordered_map here, where finds
+// dominate and most probed cells are empty. Two cells whose 64-bit keys collide share a slot,
+// which only adds items that the box test rejects. Key and slot share one entry (one cache
+// line per probe).
+class Grid_cell_map {
+public:
+  static constexpr std::uint32_t none = 0xffffffffu;
+  std::size_t size() const { return size_; }
+  void clear() {
+    entries_.clear();
+    size_ = 0;
+    shift_ = 64;
+    filter_.clear();
+  }
+  std::uint32_t find(std::uint64_t key) const {
+    if (size_ == 0 || !(filter_[filter_word(key)] & filter_bit(key)))
+      return none;
+    const std::size_t mask = entries_.size() - 1;
+    for (std::size_t i = index(key);; i = (i + 1) & mask) {
+      const Entry& e = entries_[i];
+      if (e.slot == none)
+        return none;
+      if (e.key == key)
+        return e.slot;
+    }
+  }
+  // the slot of `key`, inserted with `slot` if absent
+  std::uint32_t& find_or_insert(std::uint64_t key, std::uint32_t slot) {
+    if (filter_.empty())
+      filter_.assign(kFilterWords, 0);
+    if (2 * (size_ + 1) > entries_.size())
+      grow();
+    const std::size_t mask = entries_.size() - 1;
+    std::size_t i = index(key);
+    for (; entries_[i].slot != none; i = (i + 1) & mask)
+      if (entries_[i].key == key)
+        return entries_[i].slot;
+    entries_[i].key = key;
+    entries_[i].slot = slot;
+    ++size_;
+    filter_[filter_word(key)] |= filter_bit(key);
+    return entries_[i].slot;
+  }
+  template <class F>
+  void for_each(F&& f) const {
+    for (const Entry& e : entries_)
+      if (e.slot != none)
+        f(e.slot);
+  }
+
+private:
+  struct Entry {
+    std::uint64_t key;
+    std::uint32_t slot;
+  };
+  // A bit per hashed cell key (keys are never removed): most probed cells are empty, and
+  // this 8 KB filter answers for them from the cache instead of a probe of the table.
+  static constexpr std::size_t kFilterWords = 1024;
+  static std::size_t filter_word(std::uint64_t key) {
+    return static_cast<std::size_t>((key * 0xD6E8FEB86659FD93ull) >> 54);
+  }
+  static std::uint64_t filter_bit(std::uint64_t key) {
+    return std::uint64_t(1) << ((key * 0xD6E8FEB86659FD93ull) >> 48 & 63);
+  }
+  std::size_t index(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
+  }
+  void grow() {
+    std::vector<Entry> old;
+    old.swap(entries_);
+    const std::size_t cap = old.empty() ? 64 : 2 * old.size();
+    entries_.assign(cap, Entry{0, none});
+    shift_ = 64;
+    for (std::size_t c = cap; c > 1; c >>= 1)
+      --shift_;
+    size_ = 0;
+    for (const Entry& e : old)
+      if (e.slot != none)
+        find_or_insert(e.key, e.slot);
+  }
+  std::vector<std::uint64_t> filter_; // kFilterWords once the first key is inserted
+  std::vector<Entry> entries_;
+  std::size_t size_ = 0;
+  int shift_ = 64;
+};
+
+// floor(x) as a long, for |x| < 2^62 (std::floor is a library call without SSE4.1)
+inline long grid_floor(double x) {
+  const long c = static_cast<long>(x); // truncation towards zero
+  return (static_cast<double>(c) > x) ? c - 1 : c;
+}
+
 // A multi-level hash grid of axis-aligned boxes (the triangulator's front-edge fences, output
 // triangles and output vertices), answering "which boxes overlap this box?".
 //
@@ -194,6 +287,7 @@ private:
   static constexpr int kLevels = 48;
   static constexpr long kCoarse = 8; // fine cells per coarse cell and dimension
   static constexpr std::uint32_t none = 0xffffffffu;
+  typedef Grid_cell_map Cell_map;
 
   struct Item {
     float lo[3], hi[3];
@@ -202,92 +296,6 @@ private:
   struct Where {
     std::uint32_t slot, index, coarse;
     int level;
-  };
-
-  // Open-addressing hash table (linear probing, Fibonacci hashing) from cell keys to slots of
-  // `cells_storage_`: about three times faster than std::unordered_map here, where finds
-  // dominate and most probed cells are empty. Two cells whose 64-bit keys collide share a slot,
-  // which only adds items that the box test rejects.
-  class Cell_map {
-  public:
-    static constexpr std::uint32_t none = 0xffffffffu;
-    std::size_t size() const { return size_; }
-    void clear() {
-      keys_.clear();
-      slots_.clear();
-      size_ = 0;
-      shift_ = 64;
-      filter_.clear();
-    }
-    std::uint32_t find(std::uint64_t key) const {
-      if (size_ == 0 || !(filter_[filter_word(key)] & filter_bit(key)))
-        return none;
-      const std::size_t mask = keys_.size() - 1;
-      for (std::size_t i = index(key);; i = (i + 1) & mask) {
-        if (slots_[i] == none)
-          return none;
-        if (keys_[i] == key)
-          return slots_[i];
-      }
-    }
-    // the slot of `key`, inserted with `slot` if absent
-    std::uint32_t& find_or_insert(std::uint64_t key, std::uint32_t slot) {
-      if (filter_.empty())
-        filter_.assign(kFilterWords, 0);
-      if (2 * (size_ + 1) > keys_.size())
-        grow();
-      const std::size_t mask = keys_.size() - 1;
-      std::size_t i = index(key);
-      for (; slots_[i] != none; i = (i + 1) & mask)
-        if (keys_[i] == key)
-          return slots_[i];
-      keys_[i] = key;
-      slots_[i] = slot;
-      ++size_;
-      filter_[filter_word(key)] |= filter_bit(key);
-      return slots_[i];
-    }
-    template <class F>
-    void for_each(F&& f) const {
-      for (std::size_t i = 0; i < slots_.size(); ++i)
-        if (slots_[i] != none)
-          f(slots_[i]);
-    }
-
-  private:
-    // A bit per hashed cell key (keys are never removed): most probed cells are empty, and
-    // this 8 KB filter answers for them from the cache instead of a probe of the table.
-    static constexpr std::size_t kFilterWords = 1024;
-    static std::size_t filter_word(std::uint64_t key) {
-      return static_cast<std::size_t>((key * 0xD6E8FEB86659FD93ull) >> 54);
-    }
-    static std::uint64_t filter_bit(std::uint64_t key) {
-      return std::uint64_t(1) << ((key * 0xD6E8FEB86659FD93ull) >> 48 & 63);
-    }
-    std::vector<std::uint64_t> filter_; // kFilterWords once the first key is inserted
-    std::size_t index(std::uint64_t key) const {
-      return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
-    }
-    void grow() {
-      std::vector<std::uint64_t> keys;
-      std::vector<std::uint32_t> slots;
-      keys.swap(keys_);
-      slots.swap(slots_);
-      const std::size_t cap = slots.empty() ? 64 : 2 * slots.size();
-      keys_.assign(cap, 0);
-      slots_.assign(cap, none);
-      shift_ = 64;
-      for (std::size_t c = cap; c > 1; c >>= 1)
-        --shift_;
-      size_ = 0;
-      for (std::size_t i = 0; i < slots.size(); ++i)
-        if (slots[i] != none)
-          find_or_insert(keys[i], slots[i]);
-    }
-    std::vector<std::uint64_t> keys_;
-    std::vector<std::uint32_t> slots_;
-    std::size_t size_ = 0;
-    int shift_ = 64;
   };
 
   int level_of(double size) const {
@@ -308,7 +316,7 @@ private:
     }
   }
   long coord(double x, int d, double cs) const {
-    return static_cast<long>(std::floor((x - origin_[d]) / cs));
+    return grid_floor((x - origin_[d]) / cs);
   }
   static std::uint64_t cell_key(long x, long y, long z) {
     std::uint64_t h = static_cast<std::uint64_t>(x) * 0xC2B2AE3D27D4EB4Full;
@@ -329,6 +337,180 @@ private:
   std::vector<Where> where_;                     // id -> (cell slot, index), slot none if absent
   std::array<long, kLevels> level_count_; // the number of items stored at each level
   std::array<double, kLevels> level_max_, cell_size_; // unit 2^k and cell_factor unit 2^k
+};
+
+
+// A multi-level hash grid for boxes that are inserted once and never moved or removed (the
+// triangulator's output triangles and output vertices). Unlike Front_grid, an item is stored
+// in every cell of its level that its box overlaps, with cells about as large as the level's
+// items (`cell_factor` * unit * 2^k, cell_factor >= 1): a query visits only the cells that
+// overlap the query box itself, not a region grown by the items' size, so it tests far fewer
+// boxes. An item met in several cells is reported once (a per-item stamp of the last query).
+// The cells of a box are taken from its double box, for insertion and queries alike: the cell
+// coordinate is a monotone function of a point's coordinate, so a point common to an item's
+// box and the query box lies in a cell of both, and every overlapping item is found.
+class Overlap_grid {
+public:
+  typedef std::array<double, 6> Box; // xmin, ymin, zmin, xmax, ymax, zmax
+
+  void reset(double unit, const std::array<double, 3>& origin, double cell_factor = 1.0) {
+    unit_ = unit;
+    origin_ = origin;
+    for (int k = 0; k < kLevels; ++k) {
+      level_max_[k] = unit_ * std::ldexp(1.0, k);
+      inv_cell_[k] = 1.0 / (cell_factor * unit_ * std::ldexp(1.0, k));
+      cells_[k].clear();
+      coarse_[k].clear();
+    }
+    storage_.clear();
+    seen_.clear();
+    stamp_ = 0;
+    level_count_.fill(0);
+  }
+
+  // stores `box` for `id` (ids are inserted at most once); `size` >= the box's largest side
+  void insert(int id, const Box& box, double size) {
+    const int k = level_of(size);
+    Item it;
+    long lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) {
+      it.lo[d] = float_round_down(box[d]);
+      it.hi[d] = float_round_up(box[d + 3]);
+      lo[d] = coord(box[d], d, k);
+      hi[d] = coord(box[d + 3], d, k);
+    }
+    it.id = id;
+    for (long x = lo[0]; x <= hi[0]; ++x)
+      for (long y = lo[1]; y <= hi[1]; ++y)
+        for (long z = lo[2]; z <= hi[2]; ++z) {
+          const std::uint32_t slot =
+              cells_[k].find_or_insert(cell_key(x, y, z), static_cast<std::uint32_t>(storage_.size()));
+          if (slot == storage_.size())
+            storage_.emplace_back();
+          storage_[slot].push_back(it);
+          coarse_[k].find_or_insert(cell_key(coarse(x), coarse(y), coarse(z)), 0);
+        }
+    if (static_cast<std::size_t>(id) >= seen_.size())
+      seen_.resize(static_cast<std::size_t>(id) + 1, 0);
+    ++level_count_[k];
+  }
+
+  // calls f(id) once for every item whose box may overlap the closed box `q` (every one that
+  // does, and a few that miss it by a float ulp). Only items inserted with a size in
+  // [min_size, max_size] are needed: the levels that cannot hold such an item are skipped.
+  // f must not insert items nor query this grid.
+  template <class F>
+  void query(const Box& q, F&& f, double min_size = 0,
+             double max_size = std::numeric_limits<double>::infinity()) const {
+    float qlo[3], qhi[3];
+    for (int d = 0; d < 3; ++d) {
+      qlo[d] = float_round_down(q[d]);
+      qhi[d] = float_round_up(q[d + 3]);
+    }
+    if (++stamp_ == 0) { // (wrapped around: forget the old stamps)
+      std::fill(seen_.begin(), seen_.end(), 0);
+      stamp_ = 1;
+    }
+    const std::uint32_t stamp = stamp_;
+    auto visit = [&](const std::vector<Item>& items) {
+      for (const Item& it : items) // (non-short-circuit: one branch per item)
+        if ((it.lo[0] <= qhi[0]) & (it.hi[0] >= qlo[0]) & (it.lo[1] <= qhi[1]) &
+            (it.hi[1] >= qlo[1]) & (it.lo[2] <= qhi[2]) & (it.hi[2] >= qlo[2]) &&
+            seen_[it.id] != stamp) {
+          seen_[it.id] = stamp;
+          f(it.id);
+        }
+    };
+    for (int k = 0; k < kLevels; ++k) {
+      if (level_count_[k] == 0)
+        continue;
+      const double level_max = level_max_[k];
+      const double level_min = k == 0 ? 0.0 : 0.5 * level_max;
+      if (k < kLevels - 1 && (level_max < min_size || level_min > max_size))
+        continue;
+      long lo[3], hi[3];
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = coord(q[d], d, k);
+        hi[d] = coord(q[d + 3], d, k);
+      }
+      const Grid_cell_map& level = cells_[k];
+      const double ncells =
+          double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
+      if (ncells > double(level.size())) {
+        level.for_each([&](std::uint32_t slot) { visit(storage_[slot]); });
+        continue;
+      }
+      auto visit_cells = [&](const long* a, const long* b) {
+        for (long x = a[0]; x <= b[0]; ++x)
+          for (long y = a[1]; y <= b[1]; ++y)
+            for (long z = a[2]; z <= b[2]; ++z) {
+              const std::uint32_t slot = level.find(cell_key(x, y, z));
+              if (slot != Grid_cell_map::none)
+                visit(storage_[slot]);
+            }
+      };
+      if (ncells <= 8) {
+        visit_cells(lo, hi);
+        continue;
+      }
+      // many cells (a level of items much smaller than the query): only the fine cells within
+      // the occupied coarse cells
+      const Grid_cell_map& cmap = coarse_[k];
+      long clo[3], chi[3];
+      for (int d = 0; d < 3; ++d) {
+        clo[d] = coarse(lo[d]);
+        chi[d] = coarse(hi[d]);
+      }
+      for (long x = clo[0]; x <= chi[0]; ++x)
+        for (long y = clo[1]; y <= chi[1]; ++y)
+          for (long z = clo[2]; z <= chi[2]; ++z) {
+            if (cmap.find(cell_key(x, y, z)) == Grid_cell_map::none)
+              continue;
+            const long c[3] = {x, y, z};
+            long a[3], b[3];
+            for (int d = 0; d < 3; ++d) {
+              a[d] = std::max(lo[d], c[d] * kCoarse);
+              b[d] = std::min(hi[d], c[d] * kCoarse + kCoarse - 1);
+            }
+            visit_cells(a, b);
+          }
+    }
+  }
+
+private:
+  static constexpr int kLevels = 48;
+  static constexpr long kCoarse = 8;
+  struct Item {
+    float lo[3], hi[3];
+    int id;
+  };
+  int level_of(double size) const {
+    if (!(size > unit_))
+      return 0;
+    int e;
+    const double m = std::frexp(size / unit_, &e);
+    int k = (m == 0.5) ? e - 1 : e;
+    return k < kLevels ? k : kLevels - 1;
+  }
+  long coord(double x, int d, int k) const {
+    return grid_floor((x - origin_[d]) * inv_cell_[k]);
+  }
+  static long coarse(long c) { return c >= 0 ? c / kCoarse : -((-c + kCoarse - 1) / kCoarse); }
+  static std::uint64_t cell_key(long x, long y, long z) {
+    std::uint64_t h = static_cast<std::uint64_t>(x) * 0xC2B2AE3D27D4EB4Full;
+    h ^= static_cast<std::uint64_t>(y) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(z) * 0x27D4EB2F165667C5ull + (h << 6) + (h >> 2);
+    return h;
+  }
+
+  double unit_ = 1.0;
+  std::array<double, 3> origin_{{0, 0, 0}};
+  std::array<Grid_cell_map, kLevels> cells_, coarse_;
+  std::vector<std::vector<Item>> storage_;
+  mutable std::vector<std::uint32_t> seen_; // per id, the stamp of the last query reporting it
+  mutable std::uint32_t stamp_ = 0;
+  std::array<long, kLevels> level_count_{};
+  std::array<double, kLevels> level_max_{}, inv_cell_{};
 };
 
 } // namespace internal

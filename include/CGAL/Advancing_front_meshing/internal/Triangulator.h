@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <queue>
 #include <vector>
@@ -114,6 +115,58 @@ class Triangulator {
         return key < o.key;
       return seq > o.seq;
     }
+  };
+  // The priority queue of the working area: the same order as std::priority_queue<Entry> (the
+  // order of Entry is total, every entry having its own seq, so any correct priority queue pops
+  // the same sequence), faster for the bulk of the entries: free entries, whose keys are the
+  // quantized predicted qualities k/10, k = 0..10, sit in one FIFO per key (pushed in
+  // increasing seq: the front is the oldest, i.e. the best of its key). Other entries, and a
+  // free entry older than the last one of its FIFO, go to a binary heap; top() is the better
+  // of the best FIFO front and the heap's top.
+  class Entry_queue {
+  public:
+    bool empty() const { return size_ == 0; }
+    std::size_t size() const { return size_; }
+    void push(const Entry& e) {
+      const int b = bucket(e);
+      if (b >= 0 && (free_[b].empty() || free_[b].back().seq < e.seq)) {
+        free_[b].push_back(e);
+        best_bucket_ = std::max(best_bucket_, b);
+      } else {
+        rest_.push(e);
+      }
+      ++size_;
+    }
+    const Entry& top() const { return from_bucket() ? free_[best_bucket_].front() : rest_.top(); }
+    void pop() {
+      if (from_bucket()) {
+        free_[best_bucket_].pop_front();
+        while (best_bucket_ >= 0 && free_[best_bucket_].empty())
+          --best_bucket_;
+      } else {
+        rest_.pop();
+      }
+      --size_;
+    }
+
+  private:
+    static constexpr int kBuckets = 11;
+    static int bucket(const Entry& e) {
+      if (e.cls != FREE || !(e.key >= 0.0f && e.key <= 1.0f))
+        return -1;
+      const int k = static_cast<int>(e.key * 10.0f + 0.5f);
+      return e.key == static_cast<float>(k / 10.0) ? k : -1;
+    }
+    // is the top in the best FIFO (not in the heap)?
+    bool from_bucket() const {
+      if (best_bucket_ < 0)
+        return false;
+      return rest_.empty() || rest_.top() < free_[best_bucket_].front();
+    }
+    std::array<std::deque<Entry>, kBuckets> free_;
+    std::priority_queue<Entry> rest_;
+    int best_bucket_ = -1; // the highest non-empty FIFO, -1 if none
+    std::size_t size_ = 0;
   };
 
 public:
@@ -803,8 +856,7 @@ private:
           if (shared >= 2)
             return;
           if (shared == 0) {
-            hit = CGAL::do_intersect(typename K::Triangle_3(P[0], P[1], P[2]),
-                                     typename K::Triangle_3(q0, q1, q2));
+            hit = pred_.triangle_triangle_intersection(P[0], P[1], P[2], q0, q1, q2);
             return;
           }
           const Point_3 Q[3] = {q0, q1, q2};
@@ -1808,16 +1860,18 @@ private:
   std::vector<std::vector<int>> adj_; // output edges at vertices still on a front
   std::vector<FE> fes_;
   std::vector<Front> fronts_;
-  std::priority_queue<Entry> heap_;   // working area
+  Entry_queue heap_;                  // working area
   std::priority_queue<Entry> global_; // outside the working area
   Point_3 area_center_;
   double area_radius_ = 0;
   bool area_disabled_ = true;
   // cells of the grids in units of their items' size (measured on bunny00 / armadillo)
-  static constexpr double kFrontCells = 4.0, kVertexCells = 4.0, kTriangleCells = 4.0;
+  // (vertices and triangles: Overlap_grid cells of 4x and 2x the level's item size; 1x for
+  // the triangles tests fewer boxes but probes more cells and was slower)
+  static constexpr double kFrontCells = 4.0, kVertexCells = 4.0, kTriangleCells = 2.0;
   Front_grid grid_;  // front edges (their fence boxes)
-  Front_grid vgrid_; // all output vertices (at the level of their guidance value)
-  Front_grid tgrid_; // all output triangles, for the intersection guard
+  Overlap_grid vgrid_; // all output vertices (at the level of their guidance value)
+  Overlap_grid tgrid_; // all output triangles, for the intersection guard
   std::vector<std::array<int, 3>> tris_;
   std::uint64_t seq_ = 0, ops_ = 0;
   std::size_t front_vertices_ = 0;

@@ -126,6 +126,11 @@ public:
   std::vector<int> free_nodes;
   std::vector<std::vector<std::pair<int, double>>> mv; // per free node: (node, weight)
   bool convex = false;
+  // a one-face side of a kept path split in two virtual star triangles (split_one_face_side):
+  // link vertex virt (-1: none) is the meta vertex virt_meta at parameter vt on F's link edge
+  int virt = -1, virt_meta = -1;
+  double vt = 0;
+  std::vector<int> split;
 
   int next_w(int i) const { return (i + 1) % nw; }
 
@@ -206,6 +211,8 @@ public:
     for (int i = 0; i < k; ++i)
       for (int t : mm_.triangles_in_host(s, f[i]))
         old_tris.push_back(t);
+    if (on_path && (jb == 1 || k - jb == 1) && !split_one_face_side(jb == 1 ? 0 : k - 1))
+      return false;
     // nodes
     for (int t : old_tris)
       for (int m : mm_.triangle(t).v) {
@@ -230,6 +237,10 @@ public:
         const double sum = nd.ab[0] + nd.ab[1] + nd.ab[2];
         for (double& x : nd.ab)
           x /= sum;
+        if (virt >= 0 && split[fi] != 0) {
+          to_virtual_face(m, nd);
+          fi = nd.fi;
+        }
         nd.boundary = nd.ab[0] == 0;
         nd.tri[0] = nd.tri[1] = -1;
         if (nd.boundary) {
@@ -259,7 +270,7 @@ public:
     if (vnode < 0)
       return false;
     for (int i = 0; i < nw; ++i) {
-      auto it = local.find(mm_.meta_vertex_of(s, w[i]));
+      auto it = local.find(i == virt ? virt_meta : mm_.meta_vertex_of(s, w[i]));
       if (it == local.end())
         return false;
       wnode.push_back(it->second);
@@ -304,6 +315,90 @@ public:
       mv.push_back(nb);
     }
     return true;
+  }
+
+  // A one-face side of a kept path: the face F = f[fs] = (v, w_fs, w_fs+1) whose link edge
+  // joins the two path neighbours of v. Laid out as one face it would be flat in the chart
+  // (angle pi at v^), so that v could never move. It is laid out instead as two virtual star
+  // triangles (v, w_fs, U) and (v, U, w_fs+1), U = the meta vertex on the link edge of F nearest
+  // its middle (a fixed boundary node at parameter vt from w_fs): the chart -> A map is affine on
+  // each of them (both host F) and the new meta-mesh is cut along the segment (v, U) of F like
+  // along a spoke. False if the link edge holds no meta vertex (v then cannot move: as before).
+  bool split_one_face_side(int fs) {
+    int best = -1;
+    double bt = 0;
+    for (int t : mm_.triangles_in_host(s, f[fs]))
+      for (int m : mm_.triangle(t).v) {
+        Bary b;
+        if (!mm_.to_face(s, mm_.vertex(m).loc[s], f[fs], b))
+          continue;
+        const double bv = b[cidx[fs][0]], b0 = b[cidx[fs][1]], b1 = b[cidx[fs][2]];
+        if (bv != 0 || !(b0 > 0) || !(b1 > 0))
+          continue;
+        const double tt = b1 / (b0 + b1);
+        if (tt > 1e-3 && tt < 1 - 1e-3 && (best < 0 || std::abs(tt - 0.5) < std::abs(bt - 0.5))) {
+          best = m;
+          bt = tt;
+        }
+      }
+    if (best < 0)
+      return false;
+    virt = fs + 1;
+    virt_meta = best;
+    vt = bt;
+    split.assign(k + 1, 0);
+    split[fs] = 1;
+    split[fs + 1] = 2;
+    f.insert(f.begin() + fs + 1, f[fs]);
+    cidx.insert(cidx.begin() + fs + 1, cidx[fs]);
+    w.insert(w.begin() + fs + 1, w[fs]); // (placeholder: link vertex virt is U, not a vertex of A)
+    if (fs < jb)
+      ++jb;
+    ++k;
+    ++nw;
+    return true;
+  }
+
+  /// split face of star triangle i: 0 none, 1 (v, w_fs, U), 2 (v, U, w_fs+1)
+  int split_of(int i) const { return virt >= 0 ? split[i] : 0; }
+
+  /// the coefficients of (v, w_fs, w_fs+1) in F of the point (cv, c0, c1) of split star face i
+  void from_virtual(int i, double& c0, double& c1) const {
+    if (split_of(i) == 1) {
+      c0 = c0 + c1 * (1 - vt);
+      c1 = c1 * vt;
+    } else if (split_of(i) == 2) {
+      const double a0 = c0;
+      c0 = a0 * (1 - vt);
+      c1 = a0 * vt + c1;
+    }
+  }
+
+  /// point of A at link vertex i (U for the virtual one)
+  Point_3 link_point(int i) const {
+    return i == virt ? mm_.position(s, virt_meta) : mm_.point(s, w[i]);
+  }
+
+  // node of F (coefficients nd.ab of (v, w_fs, w_fs+1)): its virtual star triangle and
+  // coefficients there (U exactly the corner; zero coefficients stay zero)
+  void to_virtual_face(int m, Node& nd) const {
+    const int fa = virt - 1;
+    const double bv = nd.ab[0], b0 = nd.ab[1], b1 = nd.ab[2];
+    if (m == virt_meta) {
+      nd.fi = fa;
+      nd.ab = {0., 0., 1.};
+      return;
+    }
+    if (b0 * vt >= b1 * (1 - vt)) {
+      nd.fi = fa;
+      nd.ab = {bv, b1 == 0 ? b0 : std::max(0., b0 - b1 * (1 - vt) / vt), b1 / vt};
+    } else {
+      nd.fi = virt;
+      nd.ab = {bv, b0 / (1 - vt), b0 == 0 ? b1 : std::max(0., b1 - b0 * vt / (1 - vt))};
+    }
+    const double sum = nd.ab[0] + nd.ab[1] + nd.ab[2];
+    for (double& x : nd.ab)
+      x /= sum;
   }
 
   // radii and angles of the 1-ring unfolding

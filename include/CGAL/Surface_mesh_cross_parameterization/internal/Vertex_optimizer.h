@@ -76,6 +76,9 @@ public:
     mutable std::size_t energy_evaluations = 0, rebuilds = 0; // work counters
     std::size_t on_path_attempted = 0, on_path_accepted = 0; // vertices inside a kept path
     std::size_t on_path_moved = 0; // distinct vertices inside a kept path moved at least once
+    // charts of a vertex inside a kept path with a one-face side (split in two virtual star
+    // triangles), and the accepted moves among them
+    std::size_t on_path_split_attempted = 0, on_path_split_accepted = 0;
     std::size_t ear_tau_splits = 0; // boundary ear splits whose chord held no vertex of B
   };
 
@@ -96,6 +99,7 @@ public:
       return false;
     }
     stats_.on_path_attempted += C.on_path;
+    stats_.on_path_split_attempted += C.virt >= 0;
     double e_old = 0;
     for (int t : C.old_tris)
       e_old += mm_.l2_squared(t);
@@ -151,6 +155,7 @@ public:
     commit(C, best);
     ++stats_.accepted;
     stats_.on_path_accepted += C.on_path;
+    stats_.on_path_split_accepted += C.virt >= 0;
     if (C.on_path) {
       std::vector<char>& moved = path_moved_[s];
       if (moved.size() <= std::size_t(v))
@@ -325,7 +330,7 @@ private:
     FA_.clear();
     const Point_3& pv = mm_.point(C.s, C.v);
     for (int i = 0; i < C.k; ++i)
-      FA_.push_back(gram(pv, mm_.point(C.s, C.w[i]), mm_.point(C.s, C.w[C.next_w(i)])));
+      FA_.push_back(gram(pv, C.link_point(i), C.link_point(C.next_w(i))));
   }
 
   // tri n wedge(p; w0, w1) = {x: cross2(p, w0, x) >= 0, cross2(p, w1, x) <= 0} (an angle < pi),
@@ -619,6 +624,7 @@ private:
   }
   Location a_location(const Chart& C, int i, double cv, double cw0, double cw1) const {
     Bary b = {0, 0, 0};
+    C.from_virtual(i, cw0, cw1);
     b[C.cidx[i][0]] = cv;
     b[C.cidx[i][1]] = cw0;
     b[C.cidx[i][2]] = cw1;
