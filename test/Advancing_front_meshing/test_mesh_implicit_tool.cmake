@@ -103,7 +103,7 @@ function(expect_success _case _output _quiet)
   string(REGEX REPLACE "^.*\n" "" _last_line "${_out_stripped}")
   set(_num "[0-9]+[.]?[0-9]*")
   set(_sci "[0-9]\\.[0-9]+e[-+][0-9]+")
-  set(_line_regex "^faces=([0-9]+) vertices=([0-9]+) time_s=${_num} samples=[0-9]+ samples_trimmed=[0-9]+ min_angle_deg=${_num} q_min=${_num} q_median=${_num} error_bound_pct=${_num} q_p05=${_num} cells=[0-9]+ leaves=[0-9]+ uncertified=[0-9]+ boundary_loops=([0-9]+) seeds=[0-9]+ time_sampling_s=${_num} time_boundaries_s=${_num} time_seeds_s=${_num} time_guidance_field_s=${_num} time_trimming_s=${_num} time_triangulation_s=${_num} time_flips_s=${_num} time_total_s=${_num} max_distance=${_sci}$")
+  set(_line_regex "^faces=([0-9]+) vertices=([0-9]+) time_s=${_num} samples=[0-9]+ samples_trimmed=[0-9]+ min_angle_deg=${_num} q_min=${_num} q_median=${_num} error_bound_pct=${_num} q_p05=${_num} cells=[0-9]+ leaves=[0-9]+ uncertified=[0-9]+ boundary_loops=([0-9]+) seeds=[0-9]+ time_sampling_s=${_num} time_boundaries_s=${_num} time_seeds_s=${_num} time_guidance_field_s=${_num} time_trimming_s=${_num} time_triangulation_s=${_num} time_flips_s=${_num} time_total_s=${_num} max_distance=${_sci}( certified_error_bound_pct=${_num})?$")
   if(NOT _last_line MATCHES "${_line_regex}")
     fail("${_case}" "last stdout line is not the statistics line: '${_last_line}'")
   elseif(CMAKE_MATCH_1 EQUAL 0 OR CMAKE_MATCH_2 EQUAL 0)
@@ -170,7 +170,7 @@ elseif(NOT _out MATCHES "^usage: mesh_implicit FUNCTION OUTPUT")
   fail(help "stdout does not start with the usage:\n${_out}")
 else()
   foreach(_opt --list --rho --eta --isovalue --depth --no-flips --stream --min-edge --max-edge --max-error
-          --quiet --help max_distance)
+          --certify-error --quiet --help max_distance)
     if(NOT _out MATCHES "${_opt}")
       fail(help "the usage does not mention ${_opt}")
     endif()
@@ -225,6 +225,17 @@ expect_success(good_ply_isovalue "${WORK_DIR}/out.ply" TRUE
                sphere "${WORK_DIR}/out.ply" --quiet --isovalue -0.75 --max-edge 0.2)
 expect_success(good_max_error "${WORK_DIR}/out.off" TRUE
                genus2 "${WORK_DIR}/out.off" --quiet --rho 2 --max-error 0.01)
+# --certify-error: the proved mesh-to-surface bound ends the statistics line; it needs the mesh
+# in memory, so not with --stream
+expect_success(good_certify "${WORK_DIR}/cert.off" TRUE
+               torus "${WORK_DIR}/cert.off" --quiet --rho 1.0 --certify-error)
+if(_stats AND NOT _stats MATCHES " certified_error_bound_pct=([0-9]+[.]?[0-9]*)$")
+  fail(good_certify "no certified_error_bound_pct= at the end of '${_stats}'")
+elseif(_stats AND NOT CMAKE_MATCH_1 GREATER 0)
+  fail(good_certify "certified bound ${CMAKE_MATCH_1} is not positive")
+endif()
+expect_error(certify_with_stream 2 "${WORK_DIR}/cert.sma"
+             torus "${WORK_DIR}/cert.sma" --stream --certify-error)
 
 message(STATUS "${_checks} checks, ${_failures} failures")
 if(_failures GREATER 0)

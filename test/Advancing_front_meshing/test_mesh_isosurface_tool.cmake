@@ -103,7 +103,7 @@ function(expect_success _case _output _quiet)
   string(REGEX REPLACE "^.*\n" "" _last "${_out_stripped}")
   set(_num "[0-9]+[.]?[0-9]*") # no groups: CMake allows only 9 per expression
   set(_sci "[0-9][.][0-9]+e[-+][0-9]+")
-  set(_line_regex "^faces=([0-9]+) vertices=([0-9]+) time_s=${_num} samples=[0-9]+ samples_trimmed=[0-9]+ min_angle_deg=${_num} q_min=${_num} q_median=${_num} error_bound_pct=${_num} q_p05=${_num} cells=([0-9]+) leaves=[0-9]+ uncertified=[0-9]+ boundary_loops=[0-9]+ seeds=[0-9]+ time_sampling_s=${_num} time_boundaries_s=${_num} time_seeds_s=${_num} time_guidance_field_s=${_num} time_trimming_s=${_num} time_triangulation_s=${_num} time_flips_s=${_num} time_total_s=${_num} max_distance=${_sci}$")
+  set(_line_regex "^faces=([0-9]+) vertices=([0-9]+) time_s=${_num} samples=[0-9]+ samples_trimmed=[0-9]+ min_angle_deg=${_num} q_min=${_num} q_median=${_num} error_bound_pct=${_num} q_p05=${_num} cells=([0-9]+) leaves=[0-9]+ uncertified=[0-9]+ boundary_loops=[0-9]+ seeds=[0-9]+ time_sampling_s=${_num} time_boundaries_s=${_num} time_seeds_s=${_num} time_guidance_field_s=${_num} time_trimming_s=${_num} time_triangulation_s=${_num} time_flips_s=${_num} time_total_s=${_num} max_distance=${_sci}( certified_error_bound_pct=${_num})?$")
   if(NOT _last MATCHES "${_line_regex}")
     fail("${_case}" "last stdout line is not the statistics line: '${_last}'")
   elseif(CMAKE_MATCH_1 EQUAL 0 OR CMAKE_MATCH_2 EQUAL 0 OR CMAKE_MATCH_3 EQUAL 0)
@@ -247,7 +247,7 @@ elseif(NOT _out MATCHES "^usage: mesh_isosurface VOLUME ISOVALUE OUTPUT")
   fail(help "stdout does not start with the usage:\n${_out}")
 else()
   foreach(_opt --spline --rho --eta --dims --type --spacing --inside --depth --min-edge --max-edge
-               --max-error
+               --max-error --certify-error
                --no-flips --stream --quiet --help)
     if(NOT _out MATCHES "${_opt}")
       fail(help "the usage does not mention ${_opt}")
@@ -295,6 +295,16 @@ expect_success(nhdr_ball_inside_below "${WORK_DIR}/ball_nhdr.off" TRUE "${WORK_D
                "${WORK_DIR}/ball_nhdr.off" --quiet --inside below --max-edge 2)
 expect_success(raw_ball_max_error "${WORK_DIR}/ball_err.off" TRUE ${_raw_ball} 85
                "${WORK_DIR}/ball_err.off" --quiet --rho 2 --max-error 0.5)
+# --certify-error: the proved mesh-to-surface bound ends the statistics line; not with --stream
+expect_success(raw_ball_certify "${WORK_DIR}/ball_cert.off" TRUE ${_raw_ball} 85
+               "${WORK_DIR}/ball_cert.off" --quiet --rho 1.0 --certify-error)
+if(_last_line AND NOT _last_line MATCHES " certified_error_bound_pct=([0-9]+[.]?[0-9]*)$")
+  fail(raw_ball_certify "no certified_error_bound_pct= at the end of '${_last_line}'")
+elseif(_last_line AND NOT CMAKE_MATCH_1 GREATER 0)
+  fail(raw_ball_certify "certified bound ${CMAKE_MATCH_1} is not positive")
+endif()
+expect_error(certify_with_stream 2 "${WORK_DIR}/ball_cert.sma" ${_raw_ball} 85
+             "${WORK_DIR}/ball_cert.sma" --quiet --stream --certify-error)
 expect_success(raw_ball_crossing_the_domain "${WORK_DIR}/ball_open.off" TRUE ${_raw_ball} 80
                "${WORK_DIR}/ball_open.off" --quiet)
 if(_last_line MATCHES " boundary_loops=([0-9]+) " AND CMAKE_MATCH_1 EQUAL 0)
