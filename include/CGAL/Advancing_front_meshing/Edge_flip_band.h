@@ -6,6 +6,7 @@
 #define CGAL_ADVANCING_FRONT_MESHING_EDGE_FLIP_BAND_H
 
 #include <CGAL/Advancing_front_meshing/Meshing_error.h>
+#include <CGAL/Advancing_front_meshing/internal/Polygon_triangulation.h>
 #include <CGAL/Advancing_front_meshing/predicates.h>
 
 #include <CGAL/assertions.h>
@@ -1003,42 +1004,18 @@ private:
       return !triangle_crosses_band(a, pa, b, c, s, s);
     };
     // max-min angle triangulation of the polygon L[0..N-1] (dynamic programming)
-    std::vector<double>& best = fold_best_;
-    std::vector<int>& arg = fold_arg_;
-    best.assign(N * N, -1.0);
-    arg.assign(N * N, -1);
-    for (int i = 0; i + 1 < N; ++i)
-      best[i * N + i + 1] = 2.0;
-    for (int gap = 2; gap < N; ++gap)
-      for (int i = 0; i + gap < N; ++i) {
-        const int j = i + gap;
-        for (int k = i + 1; k < j; ++k) {
-          const double bl = best[i * N + k], br = best[k * N + j];
-          if (bl < 0 || br < 0)
-            continue;
-          const double q =
-              min_angle_quality(vertices_[L[i]].p, vertices_[L[k]].p, vertices_[L[j]].p);
-          const double val = (std::min)(q, (std::min)(bl, br));
-          if (val <= best[i * N + j] || !admissible(i, k, j))
-            continue;
-          best[i * N + j] = val;
-          arg[i * N + j] = k;
-        }
-      }
-    if (!(best[N - 1] >= 0))
+    const double best = internal::max_min_polygon_triangulation(
+        N,
+        [&](int i, int k, int j) {
+          return min_angle_quality(vertices_[L[i]].p, vertices_[L[k]].p, vertices_[L[j]].p);
+        },
+        admissible, fold_best_, fold_arg_);
+    if (!(best >= 0))
       return false;
     std::vector<std::array<Index, 3>> tris;
-    std::vector<std::pair<int, int>> stack{{0, N - 1}};
-    while (!stack.empty()) {
-      const std::pair<int, int> ij = stack.back();
-      stack.pop_back();
-      if (ij.second - ij.first < 2)
-        continue;
-      const int k = arg[ij.first * N + ij.second];
-      tris.push_back({L[ij.first], L[k], L[ij.second]});
-      stack.push_back({ij.first, k});
-      stack.push_back({k, ij.second});
-    }
+    internal::emit_polygon_triangulation(N, fold_arg_, [&](int i, int k, int j) {
+      tris.push_back({L[i], L[k], L[j]});
+    });
     // the new triangles must not meet each other (two sharing an edge are on its two sides:
     // their normals agree with the same vertex normals)
     auto to_point = [](const Vec& a) { return Point_3(a[0], a[1], a[2]); };

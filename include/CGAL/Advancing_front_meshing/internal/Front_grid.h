@@ -111,6 +111,84 @@ inline long grid_floor(double x) {
   return (static_cast<double>(c) > x) ? c - 1 : c;
 }
 
+// The parts shared by the multi-level hash grids below (Front_grid, Overlap_grid): the levels,
+// the cell keys, the coarse cells and the cell walk of a query on one level.
+namespace grid_cells {
+
+constexpr int kLevels = 48;
+constexpr long kCoarse = 8; // fine cells per coarse cell and dimension
+
+// the level k of an item of size `size`: the smallest k with unit 2^k >= size (0 for
+// size <= unit), at most kLevels - 1
+inline int level_of(double size, double unit) {
+  if (!(size > unit))
+    return 0;
+  int e;
+  const double m = std::frexp(size / unit, &e); // size/unit = m * 2^e, m in [0.5, 1)
+  int k = (m == 0.5) ? e - 1 : e;
+  return k < kLevels ? k : kLevels - 1;
+}
+// the coarse cell of a fine cell coordinate (floor division)
+inline long coarse(long c) { return c >= 0 ? c / kCoarse : -((-c + kCoarse - 1) / kCoarse); }
+inline std::uint64_t cell_key(long x, long y, long z) {
+  std::uint64_t h = static_cast<std::uint64_t>(x) * 0xC2B2AE3D27D4EB4Full;
+  h ^= static_cast<std::uint64_t>(y) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+  h ^= static_cast<std::uint64_t>(z) * 0x27D4EB2F165667C5ull + (h << 6) + (h >> 2);
+  return h;
+}
+
+// Calls visit(slot) for the storage slot of every occupied cell (x, y, z) of a level in the
+// closed coordinate range [lo, hi], in lexicographic (x, y, z) order. When the range covers
+// more cells than the level holds, every cell of the level instead (the caller's box test
+// rejects the others); when it covers more than 8 cells (mostly empty, e.g. on a level of
+// items much smaller than the query), only the fine cells within the coarse cells of
+// `coarse_level` that exist and for which occupied(coarse slot) holds.
+template <class Occupied, class Visit>
+inline void visit_cells(const Grid_cell_map& level, const Grid_cell_map& coarse_level,
+                        const long (&lo)[3], const long (&hi)[3], const Occupied& occupied,
+                        const Visit& visit) {
+  const double ncells =
+      double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
+  if (ncells > double(level.size())) {
+    level.for_each(visit);
+    return;
+  }
+  auto visit_range = [&](const long* a, const long* b) {
+    for (long x = a[0]; x <= b[0]; ++x)
+      for (long y = a[1]; y <= b[1]; ++y)
+        for (long z = a[2]; z <= b[2]; ++z) {
+          const std::uint32_t slot = level.find(cell_key(x, y, z));
+          if (slot != Grid_cell_map::none)
+            visit(slot);
+        }
+  };
+  if (ncells <= 8) {
+    visit_range(lo, hi);
+    return;
+  }
+  long clo[3], chi[3];
+  for (int d = 0; d < 3; ++d) {
+    clo[d] = coarse(lo[d]);
+    chi[d] = coarse(hi[d]);
+  }
+  for (long x = clo[0]; x <= chi[0]; ++x)
+    for (long y = clo[1]; y <= chi[1]; ++y)
+      for (long z = clo[2]; z <= chi[2]; ++z) {
+        const std::uint32_t cslot = coarse_level.find(cell_key(x, y, z));
+        if (cslot == Grid_cell_map::none || !occupied(cslot))
+          continue;
+        const long c[3] = {x, y, z};
+        long a[3], b[3];
+        for (int d = 0; d < 3; ++d) {
+          a[d] = (std::max)(lo[d], c[d] * kCoarse);
+          b[d] = (std::min)(hi[d], c[d] * kCoarse + kCoarse - 1);
+        }
+        visit_range(a, b);
+      }
+}
+
+} // namespace grid_cells
+
 // A multi-level hash grid of axis-aligned boxes (the triangulator's front-edge fences, output
 // triangles and output vertices), answering "which boxes overlap this box?".
 //
@@ -237,55 +315,15 @@ public:
         lo[d] = coord(q[d] - h, d, cs);
         hi[d] = coord(q[d + 3] + h, d, cs);
       }
-      const Cell_map& level = cells_[k];
-      const double ncells =
-          double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
-      if (ncells > double(level.size())) {
-        // the box covers more cells than the level holds: scan the level's cells instead
-        level.for_each([&](std::uint32_t slot) { visit(cells_storage_[slot]); });
-        continue;
-      }
-      auto visit_cells = [&](const long* a, const long* b) {
-        for (long x = a[0]; x <= b[0]; ++x)
-          for (long y = a[1]; y <= b[1]; ++y)
-            for (long z = a[2]; z <= b[2]; ++z) {
-              const std::uint32_t slot = level.find(cell_key(x, y, z));
-              if (slot != Cell_map::none)
-                visit(cells_storage_[slot]);
-            }
-      };
-      if (ncells <= 8) {
-        visit_cells(lo, hi);
-        continue;
-      }
-      // many (mostly empty) cells, e.g. on a level of items much smaller than the query: visit
-      // only the fine cells within the occupied coarse cells
-      const Cell_map& cmap = coarse_[k];
-      long clo[3], chi[3];
-      for (int d = 0; d < 3; ++d) {
-        clo[d] = coarse(lo[d]);
-        chi[d] = coarse(hi[d]);
-      }
-      for (long x = clo[0]; x <= chi[0]; ++x)
-        for (long y = clo[1]; y <= chi[1]; ++y)
-          for (long z = clo[2]; z <= chi[2]; ++z) {
-            const std::uint32_t cslot = cmap.find(cell_key(x, y, z));
-            if (cslot == Cell_map::none || coarse_counts_[cslot] == 0)
-              continue;
-            const long c[3] = {x, y, z};
-            long a[3], b[3];
-            for (int d = 0; d < 3; ++d) {
-              a[d] = std::max(lo[d], c[d] * kCoarse);
-              b[d] = std::min(hi[d], c[d] * kCoarse + kCoarse - 1);
-            }
-            visit_cells(a, b);
-          }
+      grid_cells::visit_cells(
+          cells_[k], coarse_[k], lo, hi,
+          [&](std::uint32_t cslot) { return coarse_counts_[cslot] != 0; },
+          [&](std::uint32_t slot) { visit(cells_storage_[slot]); });
     }
   }
 
 private:
-  static constexpr int kLevels = 48;
-  static constexpr long kCoarse = 8; // fine cells per coarse cell and dimension
+  static constexpr int kLevels = grid_cells::kLevels;
   static constexpr std::uint32_t none = 0xffffffffu;
   typedef Grid_cell_map Cell_map;
 
@@ -298,16 +336,8 @@ private:
     int level;
   };
 
-  int level_of(double size) const {
-    if (!(size > unit_))
-      return 0;
-    int e;
-    const double m = std::frexp(size / unit_, &e); // size/unit = m * 2^e, m in [0.5, 1)
-    int k = (m == 0.5) ? e - 1 : e;
-    return k < kLevels ? k : kLevels - 1;
-  }
-  // the coarse cell of a fine cell coordinate (floor division)
-  static long coarse(long c) { return c >= 0 ? c / kCoarse : -((-c + kCoarse - 1) / kCoarse); }
+  int level_of(double size) const { return grid_cells::level_of(size, unit_); }
+  static long coarse(long c) { return grid_cells::coarse(c); }
   double cell_size(int k) const { return cell_size_[k]; }
   void compute_level_sizes() {
     for (int k = 0; k < kLevels; ++k) {
@@ -318,12 +348,7 @@ private:
   long coord(double x, int d, double cs) const {
     return grid_floor((x - origin_[d]) / cs);
   }
-  static std::uint64_t cell_key(long x, long y, long z) {
-    std::uint64_t h = static_cast<std::uint64_t>(x) * 0xC2B2AE3D27D4EB4Full;
-    h ^= static_cast<std::uint64_t>(y) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-    h ^= static_cast<std::uint64_t>(z) * 0x27D4EB2F165667C5ull + (h << 6) + (h >> 2);
-    return h;
-  }
+  static std::uint64_t cell_key(long x, long y, long z) { return grid_cells::cell_key(x, y, z); }
 
   double unit_;
   double cell_factor_;
@@ -433,74 +458,23 @@ public:
         lo[d] = coord(q[d], d, k);
         hi[d] = coord(q[d + 3], d, k);
       }
-      const Grid_cell_map& level = cells_[k];
-      const double ncells =
-          double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
-      if (ncells > double(level.size())) {
-        level.for_each([&](std::uint32_t slot) { visit(storage_[slot]); });
-        continue;
-      }
-      auto visit_cells = [&](const long* a, const long* b) {
-        for (long x = a[0]; x <= b[0]; ++x)
-          for (long y = a[1]; y <= b[1]; ++y)
-            for (long z = a[2]; z <= b[2]; ++z) {
-              const std::uint32_t slot = level.find(cell_key(x, y, z));
-              if (slot != Grid_cell_map::none)
-                visit(storage_[slot]);
-            }
-      };
-      if (ncells <= 8) {
-        visit_cells(lo, hi);
-        continue;
-      }
-      // many cells (a level of items much smaller than the query): only the fine cells within
-      // the occupied coarse cells
-      const Grid_cell_map& cmap = coarse_[k];
-      long clo[3], chi[3];
-      for (int d = 0; d < 3; ++d) {
-        clo[d] = coarse(lo[d]);
-        chi[d] = coarse(hi[d]);
-      }
-      for (long x = clo[0]; x <= chi[0]; ++x)
-        for (long y = clo[1]; y <= chi[1]; ++y)
-          for (long z = clo[2]; z <= chi[2]; ++z) {
-            if (cmap.find(cell_key(x, y, z)) == Grid_cell_map::none)
-              continue;
-            const long c[3] = {x, y, z};
-            long a[3], b[3];
-            for (int d = 0; d < 3; ++d) {
-              a[d] = std::max(lo[d], c[d] * kCoarse);
-              b[d] = std::min(hi[d], c[d] * kCoarse + kCoarse - 1);
-            }
-            visit_cells(a, b);
-          }
+      grid_cells::visit_cells(
+          cells_[k], coarse_[k], lo, hi, [](std::uint32_t) { return true; },
+          [&](std::uint32_t slot) { visit(storage_[slot]); });
     }
   }
 
 private:
-  static constexpr int kLevels = 48;
-  static constexpr long kCoarse = 8;
+  static constexpr int kLevels = grid_cells::kLevels;
   struct Item {
     float lo[3], hi[3];
     int id;
   };
-  int level_of(double size) const {
-    if (!(size > unit_))
-      return 0;
-    int e;
-    const double m = std::frexp(size / unit_, &e);
-    int k = (m == 0.5) ? e - 1 : e;
-    return k < kLevels ? k : kLevels - 1;
-  }
+  int level_of(double size) const { return grid_cells::level_of(size, unit_); }
+  static long coarse(long c) { return grid_cells::coarse(c); }
+  static std::uint64_t cell_key(long x, long y, long z) { return grid_cells::cell_key(x, y, z); }
   long coord(double x, int d, int k) const {
     return grid_floor((x - origin_[d]) * inv_cell_[k]);
-  }
-  static long coarse(long c) { return c >= 0 ? c / kCoarse : -((-c + kCoarse - 1) / kCoarse); }
-  static std::uint64_t cell_key(long x, long y, long z) {
-    std::uint64_t h = static_cast<std::uint64_t>(x) * 0xC2B2AE3D27D4EB4Full;
-    h ^= static_cast<std::uint64_t>(y) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-    h ^= static_cast<std::uint64_t>(z) * 0x27D4EB2F165667C5ull + (h << 6) + (h >> 2);
-    return h;
   }
 
   double unit_ = 1.0;

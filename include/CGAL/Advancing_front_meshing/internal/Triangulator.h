@@ -9,6 +9,7 @@
 #include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
 #include <CGAL/Advancing_front_meshing/internal/Front_crossing.h>
 #include <CGAL/Advancing_front_meshing/internal/Front_grid.h>
+#include <CGAL/Advancing_front_meshing/internal/Polygon_triangulation.h>
 #include <CGAL/Advancing_front_meshing/predicates.h>
 
 #include <algorithm>
@@ -1086,47 +1087,15 @@ private:
     return static_cast<int>(ring.size()) == F.size;
   }
 
-  // Max-min triangulation of a polygon 0..N-1 (counterclockwise around the free region) by
-  // dynamic programming: best[i][j] is the best smallest value(i, k, j) over the
-  // triangulations of the sub-polygon i..j, a triangle (i, k, j) being admitted when
-  // admissible(i, k, j). Returns the best value for the whole polygon (negative if none) and
-  // fills `arg` for emit_dp().
+  // Max-min triangulation of a polygon 0..N-1 (counterclockwise around the free region), see
+  // max_min_polygon_triangulation(); fills dp_arg_ for emit_dp()
   template <class Value, class Admissible>
-  static double polygon_dp(int N, const Value& value, const Admissible& admissible,
-                           std::vector<int>& arg) {
-    std::vector<double> best(N * N, -1.0);
-    arg.assign(N * N, -1);
-    for (int i = 0; i + 1 < N; ++i)
-      best[i * N + i + 1] = 2.0; // an edge: neutral
-    for (int gap = 2; gap < N; ++gap)
-      for (int i = 0; i + gap < N; ++i) {
-        const int j = i + gap;
-        for (int k = i + 1; k < j; ++k) {
-          const double bl = best[i * N + k], br = best[k * N + j];
-          if (bl < 0 || br < 0)
-            continue;
-          const double val = std::min(value(i, k, j), std::min(bl, br));
-          if (val <= best[i * N + j] || !admissible(i, k, j))
-            continue;
-          best[i * N + j] = val;
-          arg[i * N + j] = k;
-        }
-      }
-    return N >= 3 ? best[N - 1] : -1.0;
+  double polygon_dp(int N, const Value& value, const Admissible& admissible) const {
+    return max_min_polygon_triangulation(N, value, admissible, dp_best_, dp_arg_);
   }
   template <class F>
-  static void emit_dp(int N, const std::vector<int>& arg, const F& emit) {
-    std::vector<std::pair<int, int>> stack{{0, N - 1}};
-    while (!stack.empty()) {
-      auto [i, j] = stack.back();
-      stack.pop_back();
-      if (j - i < 2)
-        continue;
-      const int k = arg[i * N + j];
-      emit(i, k, j);
-      stack.push_back({i, k});
-      stack.push_back({k, j});
-    }
+  void emit_dp(int N, const F& emit) const {
+    emit_polygon_triangulation(N, dp_arg_, emit);
   }
   // the front's triangles are emitted: the front is gone
   void close_front(int front, const std::vector<int>& ring) {
@@ -1148,13 +1117,11 @@ private:
     for (int v : poly)
       n = n + verts_[v].n;
     auto P = [&](int i) -> const Point_3& { return verts_[poly[i]].p; };
-    std::vector<int>& arg = dp_arg_;
     const double q = polygon_dp(
         N, [&](int i, int k, int j) { return quality(P(i), P(k), P(j)); },
         [&](int i, int k, int j) {
           return CGAL::to_double(CGAL::cross_product(P(k) - P(i), P(j) - P(i)) * n) > 0;
-        },
-        arg);
+        });
     return std::max(0.0, std::min(1.0, q));
   }
 
@@ -1390,7 +1357,6 @@ private:
         return false;
     auto V = [&](int i) { return fes_[ring[i]].v; };
     auto P = [&](int i) -> const Point_3& { return verts_[V(i)].p; };
-    std::vector<int>& arg = dp_arg_;
     const double q = polygon_dp(
         N, [&](int i, int k, int j) { return quality(P(i), P(k), P(j)); },
         [&](int i, int k, int j) {
@@ -1399,11 +1365,10 @@ private:
                                 {{ring[i], ring[k], ring[j]}},
                                 verts_[V(i)].n + verts_[V(k)].n + verts_[V(j)].n,
                                 (verts_[V(i)].g + verts_[V(k)].g + verts_[V(j)].g) / 3.0, 0.0);
-        },
-        arg);
+        });
     if (q < 0.05)
       return false;
-    emit_dp(N, arg, [&](int i, int k, int j) {
+    emit_dp(N, [&](int i, int k, int j) {
       emit_triangle(V(i), V(k), V(j));
       ++stats_.polygon_fill_triangles;
     });
@@ -1480,7 +1445,6 @@ private:
           pinched = true;
     if (!pinched && !simple_in_projection(ring, nn))
       return false;
-    std::vector<int>& arg = dp_arg_;
     const double best = polygon_dp(
         N, [&](int i, int k, int j) { return quality(P(i), P(k), P(j)); },
         [&](int i, int k, int j) {
@@ -1490,12 +1454,11 @@ private:
           return triangle_valid({{P(i), P(k), P(j)}}, {{V(i), V(k), V(j)}},
                                 {{ring[i], ring[k], ring[j]}}, nn, gbar, 0.0, false,
                                 pinched ? -1 : front);
-        },
-        arg);
+        });
     if (!(best > 0)) {
       return false;
     }
-    emit_dp(N, arg, [&](int i, int k, int j) {
+    emit_dp(N, [&](int i, int k, int j) {
       emit_triangle(V(i), V(k), V(j));
       ++stats_.polygon_fill_triangles;
     });
@@ -1533,8 +1496,7 @@ private:
       auto new_edge_ok = [&](int a, int b) {
         return (b - a == 1) || (a == 0 && b == N - 1) || !adjacent(V(a), V(b));
       };
-      std::vector<int>& arg = dp_arg_;
-      const double best = polygon_dp(
+        const double best = polygon_dp(
           N, [&](int i, int k, int j) { return quality(P(i), P(k), P(j)); },
           [&](int i, int k, int j) {
             if (!new_edge_ok(i, k) || !new_edge_ok(k, j) || !new_edge_ok(i, j))
@@ -1544,10 +1506,9 @@ private:
               if (!(CGAL::to_double(nt * verts_[V(c)].n) > 0))
                 return false;
             return !meets_output({{P(i), P(k), P(j)}}, {{V(i), V(k), V(j)}});
-          },
-          arg);
+          });
       if (best > 0) {
-        emit_dp(N, arg, [&](int i, int k, int j) {
+        emit_dp(N, [&](int i, int k, int j) {
           emit_triangle(V(i), V(k), V(j));
           ++stats_.forced_triangles;
         });
@@ -1891,6 +1852,7 @@ private:
       std::vector<Projection_cache_entry>(std::size_t(1) << 14, Projection_cache_entry{-1, 0, -1,
                                                                                  Point_3(), Vector_3()});
   mutable std::vector<int> poly_, dp_arg_;
+  mutable std::vector<double> dp_best_;
 };
 
 } // namespace internal
