@@ -350,18 +350,22 @@ Result run(const Options& opt, const Field& field, double isovalue, const NamedP
       throw Run_error{"cannot create the output file next to '" + opt.output + "'"};
     AFM::Sma_stream_output<K> sma(os);
     Quality_tap<AFM::Sma_stream_output<K>, decltype(distance)> controller(sma, distance);
+    // the guidance field and the octree get the smaller error target mesh_isosurface() gives
+    // them (a stream is meshed once: no refinement passes)
+    const double field_error = AFM::internal::field_max_error(opt.max_error);
+    const auto np_field = AFM::parameters::max_error(field_error, np);
     visitor.start_phase(AFM::Phase::CURVATURE);
     const AFM::Isosurface_surface<Field> surface =
-        AFM::internal::make_isosurface_surface(field, isovalue, np);
+        AFM::internal::make_isosurface_surface(field, isovalue, np_field);
     AFM::internal::fill_isosurface_statistics(surface, result.stats);
     visitor.end_phase(AFM::Phase::CURVATURE, result.stats.time_curvature);
     // the a-priori bound of mesh_isosurface(), one triangle at a time as they stream
     AFM::internal::Isosurface_a_priori_accumulator<AFM::Isosurface_surface<Field>> bound(
-        surface, opt.rho, opt.has_min_edge ? opt.min_edge : 0., opt.max_error);
+        surface, opt.rho, opt.has_min_edge ? opt.min_edge : 0., field_error);
     controller.on_triangle = [&bound](const Point_3& p, const Point_3& q, const Point_3& r) {
       bound.add_triangle({{p.x(), p.y(), p.z()}}, {{q.x(), q.y(), q.z()}}, {{r.x(), r.y(), r.z()}});
     };
-    const AFM::Meshing_statistics ms = AFM::mesh_surface(surface, controller, np);
+    const AFM::Meshing_statistics ms = AFM::mesh_surface(surface, controller, np_field);
     static_cast<AFM::Meshing_statistics&>(result.stats) = ms;
     AFM::internal::fill_isosurface_statistics(surface, result.stats);
     result.stats.time_total += result.stats.time_curvature;

@@ -524,6 +524,13 @@ static void check_isosurface(const std::string& name, const Field& field, double
     CHECK(worst_error <= eta * eta * ex.max_error, tag << ": error " << worst_error
                                                        << " above eta^2 times the error target "
                                                        << ex.max_error);
+  // the error target is met by the reported a-priori bound itself (nothing is clamped here)
+  if (ex.max_error > 0)
+    CHECK(st.error_bound <= ex.max_error && st.unclamped_error_bound <= ex.max_error &&
+              st.faces_above_max_error == 0,
+          tag << ": a-priori bound " << st.error_bound << " (unclamped " << st.unclamped_error_bound
+              << ", " << st.faces_above_max_error
+              << " triangles above) not within the error target " << ex.max_error);
   // quality
   CHECK(q.min_angle_deg >= ex.min_angle, tag << ": min angle " << q.min_angle_deg);
   CHECK(q.fraction_q_below_half <= ex.max_below_half,
@@ -593,6 +600,57 @@ static void test_builtins() {
   expect_throw("unknown built-in", AFM::Error_code::INVALID_PARAMETER,
                [] { IF::Builtin_field<K> f("no_such_function"); });
   CHECK(std::string(IF::Builtin_field<K>("tangle").name()) == "tangle", "Builtin_field by name");
+}
+
+// ------------------------------------------------------------------ error-target passes
+// With max_error, triangles whose a-priori bound exceeds it get guidance samples and the surface
+// is meshed again (error_target_passes). On the flat ellipsoid (rim curvature about 100) the
+// first pass leaves triangles above the target along the rim (measured: 22 at max_error 0.3%
+// of the diagonal, rho 2pi/3); the default 2 passes leave fewer, 6 passes leave none (4 were
+// needed) and the a-priori bound is then within the target.
+static void test_error_target_passes() {
+  const IF::Builtin_field<K> field("ellipsoid");
+  const CGAL::Bbox_3 b = field.domain();
+  const double diag =
+      std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                CGAL::square(b.zmax() - b.zmin()));
+  const double target = 0.003 * diag;
+  auto run = [&](int passes, Mesh& m) {
+    auto np = P::combine(P::rho(2.0943951), P::eta(1.25),
+                         P::positive_inside(field.positive_inside()), P::max_error(target));
+    return passes < 0 ? AFM::mesh_isosurface(field, field.isovalue(), m, np)
+                      : AFM::mesh_isosurface(field, field.isovalue(), m,
+                                             P::combine(np, P::error_target_passes(passes)));
+  };
+  Mesh m0, m1, m2;
+  const AFM::Isosurface_statistics s0 = run(0, m0), s2 = run(-1, m2), s1 = run(6, m1);
+  CHECK(s2.error_target_passes == 2 && s2.faces_above_max_error < s0.faces_above_max_error,
+        "ellipsoid, default passes: " << s2.error_target_passes << " passes, "
+                                      << s2.faces_above_max_error << " triangles above (one pass: "
+                                      << s0.faces_above_max_error << ")");
+  CHECK(s0.error_target_passes == 0 && s0.faces_above_max_error > 0 &&
+            s0.unclamped_error_bound > target && s0.error_bound > target,
+        "ellipsoid, one pass: " << s0.faces_above_max_error << " triangles above the target, "
+                                << "bound " << s0.error_bound / diag * 100 << "%");
+  CHECK(s1.error_target_passes >= 1 && s1.faces_above_max_error == 0 && s1.error_bound <= target &&
+            s1.clamped_faces == 0 && s1.time_error_target > 0,
+        "ellipsoid, refined: " << s1.error_target_passes << " passes, " << s1.faces_above_max_error
+                               << " triangles above, bound " << s1.error_bound / diag * 100 << "%");
+  const double worst = sampled_error(m1, field, field.isovalue());
+  CHECK(worst <= s1.error_bound * (1 + 1e-6),
+        "ellipsoid, refined: error " << worst << " above the a-priori bound " << s1.error_bound);
+  CHECK(CGAL::is_valid_polygon_mesh(m1) && topology(m1).chi == 2 && CGAL::is_closed(m1),
+        "ellipsoid, refined: a closed sphere");
+  std::cout << "ellipsoid (max_error 0.3%): one pass " << s0.faces << " faces, bound "
+            << s0.error_bound / diag * 100 << "% (" << s0.faces_above_max_error
+            << " triangles above the target); " << s1.error_target_passes << " passes: " << s1.faces
+            << " faces, bound " << s1.error_bound / diag * 100 << "%, sampled error "
+            << worst / diag * 100 << "%, " << s1.time_error_target << " s in the earlier passes\n";
+  expect_throw("error_target_passes out of range", AFM::Error_code::INVALID_PARAMETER, [&] {
+    Mesh m;
+    AFM::mesh_isosurface(field, field.isovalue(), m,
+                         P::combine(P::max_error(target), P::error_target_passes(-1)));
+  });
 }
 
 // ------------------------------------------------------------------ clamped field
@@ -742,6 +800,7 @@ int main(int, char**) {
   test_parameters();
   test_builtins();
   test_clamped_bound();
+  test_error_target_passes();
   test_certified_distance_exact();
   std::cout << (failures == 0 ? "all checks passed" : "some checks FAILED") << "\n";
   return failures == 0 ? 0 : 1;

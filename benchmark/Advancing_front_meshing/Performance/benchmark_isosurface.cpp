@@ -9,9 +9,11 @@
 // one run on the same machine:
 //  (1) this package at rho (default 0.5), eta (default 1.25);
 //  (1') unless --no-error-target: this package with the absolute error target max_error = the
-//      bound of (1) (Guidance_field::set_max_error()) and rho = 2pi/3, so that the sizes
-//      follow the error as Mesh_3's facet_distance makes them; Mesh_3 is then also searched
-//      down to (1')'s measured distance;
+//      bound of (1) and rho = 2pi/3, so that the sizes follow the error as Mesh_3's
+//      facet_distance makes them (mesh_isosurface() then meshes again where a triangle's
+//      a-priori bound exceeds the target, see error_target_passes; the notes give the bound,
+//      the triangles still above the target, the clamped ones and the passes); Mesh_3 is then
+//      also searched down to (1')'s measured distance;
 //  (2) Marching Cubes at the resolution of the grid (the volume's own grid; N^3 samples of the
 //      domain of a function, --grid, default 64), table-free version in marching_cubes.h;
 //  (3) CGAL Mesh_3 surface meshing of the same data (Labeled_mesh_domain_3: gray-level image
@@ -180,9 +182,16 @@ Row run_afm(const std::string& model, const Field& field, double iso, bool insid
        << fmt(st.time_trimming) << ", fronts " << fmt(st.time_triangulation) << ", flips "
        << fmt(st.time_flips) << "; cells " << st.cells << ", leaves " << st.octree_leaves << " ("
        << st.uncertified_nodes << " uncertified), samples " << st.samples_trimmed;
+    if (st.error_target_passes > 0)
+      ph << "; " << st.error_target_passes << " error-target passes before the last ("
+         << fmt(st.time_error_target) << " s)";
     r.phases = ph.str();
     error_bound = st.error_bound;
-    r.note = max_error > 0 ? "" : "bound " + fmt(100 * st.error_bound / diag, 3) + "%";
+    r.note = "bound " + fmt(100 * st.error_bound / diag, 3) + "%";
+    if (max_error > 0)
+      r.note += " (" + std::to_string(st.faces_above_max_error) + " triangles above the target, " +
+                std::to_string(st.clamped_faces) + " clamped; " +
+                std::to_string(st.error_target_passes + 1) + " passes)";
     if (g_certify)
       r.note += std::string(r.note.empty() ? "" : ", ") + "certified " +
                 fmt(100 * st.certified_error_bound / diag, 3) + "% (" + fmt(st.time_certification) +

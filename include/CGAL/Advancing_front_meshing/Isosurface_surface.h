@@ -183,8 +183,9 @@ the gradient with a safeguarded Newton iteration; `project_on_ring()` finds the 
 \f$ f(r(\theta)) - a \f$ on the ring of admissible positions (Section 4.2.2) with Brent's method.
 
 All points are clamped into \f$ D \f$ before the field is evaluated. The field must outlive the
-surface (it is referenced, not copied). The object is immutable after construction; all const
-member functions may be called concurrently if the field's may.
+surface (it is referenced, not copied). The object is immutable after construction apart from
+`add_curvature_sample()`; all const member functions may be called concurrently if the field's
+may.
 
 \tparam Field a model of `IsosurfaceField`
 
@@ -286,13 +287,34 @@ public:
   /// \name Guidance-field input
   /// @{
   /// writes `std::pair<Point_3, FT>(c, k)` for every leaf of the certified octree: its centre and
-  /// the upper bound of the maximum curvature over it.
+  /// the upper bound of the maximum curvature over it; then the samples added by
+  /// `add_curvature_sample()`.
   template <class OutputIterator>
   OutputIterator curvature_samples(OutputIterator out) const {
     for (const Leaf& l : leaves_)
       *out++ = std::pair<Point_3, FT>(point(l.center), FT(l.kappa));
+    for (const auto& s : extra_samples_)
+      *out++ = std::pair<Point_3, FT>(point(s.first), FT(s.second));
     return out;
   }
+  /// adds the guidance-field sample (`p`, `kappa`) to those `curvature_samples()` writes after the
+  /// leaves' ones: the guidance field of a later meshing is then at most the ideal size of
+  /// `kappa` at `p` (`mesh_isosurface()` adds such samples where a triangle exceeds the error
+  /// target `max_error`, and meshes again).
+  /// \throws Meshing_error with `Error_code::INVALID_PARAMETER` if `p` is not finite or `kappa`
+  /// is negative or not finite.
+  void add_curvature_sample(const Point_3& p, FT kappa) {
+    const P3 c = coordinates(p);
+    const double k = CGAL::to_double(kappa);
+    if (!(std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) && k >= 0 &&
+          std::isfinite(k)))
+      throw Meshing_error(Error_code::INVALID_PARAMETER,
+                          "add_curvature_sample: the point and the curvature must be finite and "
+                          "the curvature >= 0");
+    extra_samples_.emplace_back(c, k);
+  }
+  /// the number of samples added by `add_curvature_sample()`
+  std::size_t number_of_added_samples() const { return extra_samples_.size(); }
   /// @}
 
   /// \name Initial fronts
@@ -953,6 +975,7 @@ private:
   std::array<std::size_t, 3> cells_{{1, 1, 1}};
   double diag_ = 0;
   std::vector<Leaf> leaves_;
+  std::vector<std::pair<P3, double>> extra_samples_; // add_curvature_sample()
   std::vector<std::vector<P3>> loops_;
   std::vector<P3> seeds_;
   double area_ = 0;

@@ -50,6 +50,18 @@ struct Isosurface_statistics : Meshing_statistics {
   /// edge \f$ e \f$), no curvature bound \f$ \kappa \f$ with \f$ e\kappa < \sqrt{3} \f$ being
   /// known near them
   std::size_t covering_radius_faces = 0;
+  /// the largest a-priori bound of the triangles that are not clamped (see `clamped_faces`): with
+  /// `max_error` set, at most `max_error` unless `faces_above_max_error` counts unclamped
+  /// triangles that `error_target_passes` passes could not bring below it
+  double unclamped_error_bound = 0;
+  /// with `max_error` set: the triangles whose a-priori bound exceeds `max_error` (clamped ones
+  /// included; a triangle the minimum edge length prevents from shrinking counts as clamped)
+  std::size_t faces_above_max_error = 0;
+  /// with `max_error` set: the meshing passes after the first (each one meshes the surface
+  /// again with guidance samples added where the previous output exceeded `max_error`)
+  std::size_t error_target_passes = 0;
+  /// seconds spent in the meshing passes before the last one (included in `time_total`)
+  double time_error_target = 0;
   /// pieces of triangles bounded by the certified distance (`certify_error_bound(true)`)
   std::size_t certified_pieces = 0;
   double time_certification =
@@ -57,6 +69,16 @@ struct Isosurface_statistics : Meshing_statistics {
 };
 
 namespace internal {
+
+// With an error target delta (max_error), the guidance field and the octree are given
+// delta / error_target_margin: the bound of a triangle grows with the square of its longest edge,
+// and the triangulator's edges exceed the ideal size of the leaves under them by up to about 1.6
+// (the longest edge over l_delta(kappa), p99.9: 1.5 to 1.7 on the built-in functions at
+// max_error 0.3%, rho 2pi/3); with delta itself a quarter of the triangles exceeded delta (up to
+// 6 delta), with delta / 2.5 the bound of every triangle of genus2, torus and tangle is below
+// delta in one pass (and the few that are not get refined, see mesh_isosurface()).
+constexpr double error_target_margin = 2.5;
+inline double field_max_error(double max_error) { return max_error / error_target_margin; }
 
 // Reads the isosurface parameters and builds the surface (the caller times it).
 template <class Field, class NamedParameters>
@@ -124,6 +146,12 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
     \cgalParamType{int in [0, 30]}
     \cgalParamDefault{10}
   \cgalParamNEnd
+  \cgalParamNBegin{error_target_passes}
+    \cgalParamDescription{with `max_error` set: how many times the surface may be meshed again
+      with guidance samples added where triangles exceed `max_error` (see below); 0 meshes once}
+    \cgalParamType{int in [0, 20]}
+    \cgalParamDefault{2}
+  \cgalParamNEnd
   \cgalParamNBegin{certify_error_bound}
     \cgalParamDescription{whether to compute `certified_error_bound`, a proved upper bound of
       the distance from the output to the level set (see below); costs about as much as the
@@ -135,12 +163,21 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
 `minimum_edge_length` and `maximum_edge_length` also bound the size of the octree leaves.
 
 \returns the statistics of the run. `error_bound` is the largest per-triangle a-priori bound:
-  for a triangle with longest edge \f$ e \f$ and the largest certified curvature bound
-  \f$ \kappa \f$ of the octree leaves near it,
-  \f$ (1 - \sqrt{1 - e^2\kappa^2/3})/\kappa \f$ if \f$ e\kappa < \sqrt{3} \f$, else the
-  covering radius \f$ e/\sqrt{3} \f$ (every point of the triangle is that close to a vertex,
-  whatever the curvature; also used where no certified bound is known, see
-  `covering_radius_faces`); where no leaf near the triangle is clamped by
+  for a triangle with longest edge \f$ e \f$, smallest enclosing circle of radius
+  \f$ r \le e/\sqrt{3} \f$ and the largest certified curvature bound \f$ \kappa \f$ of the
+  octree leaves near it, \f$ (1 - \sqrt{1 - r^2\kappa^2})/\kappa \f$ if \f$ r\kappa < 1 \f$
+  (the text's \f$ (1 - \sqrt{1 - e^2\kappa^2/3})/\kappa \f$ for the equilateral triangle),
+  else the covering radius \f$ e/\sqrt{3} \f$ (every point of the triangle is that close to a
+  vertex, whatever the curvature; also used where no certified bound is known, see
+  `covering_radius_faces`), plus the largest first-order distance of its vertices to the level
+  set. With `max_error` set, the triangles whose bound exceeds it get new guidance samples
+  (`Isosurface_surface::add_curvature_sample()`) at their corners and centroid, of the size
+  that brings the bound below `max_error`, and the surface is meshed again, until no such
+  triangle is left or `error_target_passes` passes are done: then every triangle that is not
+  clamped (`clamped_faces`: near a leaf whose ideal size the minimum edge length clamps, or
+  needing edges below it) has a bound at most `max_error` unless `faces_above_max_error` is
+  larger than the clamped ones above it (`unclamped_error_bound` is the largest bound of the
+  unclamped triangles). Where no leaf near the triangle is clamped by
   `minimum_edge_length`, \f$ e\,\xi(\rho) \f$ (eq. 4.14) when smaller. Eq. 4.14 alone,
   \f$ e_{\max}\,\xi(\rho) \f$, is not a bound where the minimum edge length clamps the field
   (the edges then subtend more than \f$ \rho \f$). With `certify_error_bound(true)`,
@@ -175,29 +212,85 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
       choose_parameter(get_parameter(np, internal_np::visitor_v), Default_visitor());
   internal::Visitor_ref<std::remove_reference_t<decltype(internal::unwrap(user_visitor))>> visitor{
       internal::unwrap(user_visitor)};
+  // the user's error target, and the smaller one the guidance field and the octree are built for
+  const double max_error = choose_parameter(get_parameter(np, internal_np::max_error_v), 0.);
+  if (!(max_error >= 0 && max_error < std::numeric_limits<double>::infinity()))
+    throw Meshing_error(Error_code::INVALID_PARAMETER, "max_error must be finite and >= 0");
+  const double field_error = internal::field_max_error(max_error);
+  const auto np_field = parameters::max_error(field_error, np);
+
   visitor.start_phase(Phase::CURVATURE);
-  const Isosurface_surface<Field> surface = internal::make_isosurface_surface(f, isovalue, np);
+  Isosurface_surface<Field> surface = internal::make_isosurface_surface(f, isovalue, np_field);
   Isosurface_statistics stats;
   internal::fill_isosurface_statistics(surface, stats);
   visitor.end_phase(Phase::CURVATURE, stats.time_curvature);
 
-  clear(out);
-  Polygon_mesh_output<TriangleMesh> output(out);
-  const Meshing_statistics ms = mesh_surface(surface, output, np);
-  static_cast<Meshing_statistics&>(stats) = ms;
-  internal::fill_isosurface_statistics(surface, stats);
-  stats.time_total += stats.time_curvature;
-
-  internal::finish_statistics<K>(stats, out, rho);
-  // the a-priori bound per triangle, with the certified curvature bounds of the octree where
-  // the minimum edge length clamps the field (see internal/Isosurface_error_bound.h)
   const double lmin = choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.);
-  const double max_error = choose_parameter(get_parameter(np, internal_np::max_error_v), 0.);
-  const internal::Isosurface_a_priori_bound ap = internal::isosurface_a_priori_error_bound(
-      surface, out, rho, lmin, max_error, stats.error_bound);
-  stats.error_bound = ap.bound;
-  stats.clamped_faces = ap.clamped_faces;
-  stats.covering_radius_faces = ap.covering_radius_faces;
+  const int max_passes =
+      max_error > 0 ? choose_parameter(get_parameter(np, internal_np::error_target_passes_v), 2)
+                    : 0;
+  if (max_passes < 0 || max_passes > 20)
+    throw Meshing_error(Error_code::INVALID_PARAMETER,
+                        "error_target_passes must be in [0, 20], got " +
+                            std::to_string(max_passes));
+  const double size_factor = 2. * std::sin(rho / 2.);
+  double earlier_passes = 0; // seconds of the passes whose output was refined
+  for (int pass = 0;; ++pass) {
+    const auto t0 = std::chrono::steady_clock::now();
+    clear(out);
+    Polygon_mesh_output<TriangleMesh> output(out);
+    const Meshing_statistics ms = mesh_surface(surface, output, np_field);
+    static_cast<Meshing_statistics&>(stats) = ms;
+    internal::finish_statistics<K>(stats, out, rho);
+    // the a-priori bound per triangle, with the certified curvature bounds of the octree where
+    // the minimum edge length clamps the field (see internal/Isosurface_error_bound.h); with an
+    // error target, triangles above it that the field can shrink get new guidance samples
+    // (their vertices and centroid, at the size error_target_size()) and the surface is meshed
+    // again, up to `error_target_passes` times
+    const bool refine = pass < max_passes;
+    std::size_t above = 0, refined = 0;
+    const internal::Isosurface_a_priori_bound ap = internal::isosurface_a_priori_error_bound(
+        surface, out, rho, lmin, field_error, stats.error_bound,
+        [&](const auto&, internal::Isosurface_triangle_bound& t,
+            const std::array<std::array<double, 3>, 3>& p) {
+          if (!(max_error > 0 && t.bound > max_error))
+            return;
+          ++above;
+          if (t.clamped)
+            return;
+          const double L = internal::error_target_size(t, max_error);
+          if (!(L >= lmin) || !(L > 0)) { // the minimum edge length (or the vertices) clamp it
+            t.clamped = true;
+            return;
+          }
+          if (!refine || !std::isfinite(L))
+            return;
+          ++refined;
+          const double k = internal::curvature_of_size(L, size_factor, field_error);
+          for (int i = 0; i < 4; ++i) {
+            std::array<double, 3> c;
+            for (int a = 0; a < 3; ++a)
+              c[a] = i < 3 ? p[i][a] : (p[0][a] + p[1][a] + p[2][a]) / 3.;
+            surface.add_curvature_sample(typename K::Point_3(typename K::FT(c[0]),
+                                                             typename K::FT(c[1]),
+                                                             typename K::FT(c[2])),
+                                         typename K::FT(k));
+          }
+        });
+    stats.error_bound = ap.bound;
+    stats.clamped_faces = ap.clamped_faces;
+    stats.covering_radius_faces = ap.covering_radius_faces;
+    stats.unclamped_error_bound = ap.unclamped_bound;
+    stats.faces_above_max_error = above;
+    stats.error_target_passes = std::size_t(pass);
+    if (refined == 0)
+      break;
+    earlier_passes += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  internal::fill_isosurface_statistics(surface, stats);
+  stats.time_error_target = earlier_passes;
+  stats.time_total += stats.time_curvature + earlier_passes;
+
   if (choose_parameter(get_parameter(np, internal_np::certify_error_bound_v), false)) {
     const auto t0 = std::chrono::steady_clock::now();
     const internal::Isosurface_certified_distance cd =

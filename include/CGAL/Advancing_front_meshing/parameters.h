@@ -22,6 +22,7 @@
   X(maximum_edge_length_t, maximum_edge_length_v, maximum_edge_length)                             \
   X(max_error_t, max_error_v, max_error)                                                           \
   X(certify_error_bound_t, certify_error_bound_v, certify_error_bound)                             \
+  X(error_target_passes_t, error_target_passes_v, error_target_passes)                             \
   X(curvature_ring_size_t, curvature_ring_size_v, curvature_ring_size)                             \
   X(edge_flips_t, edge_flips_v, edge_flips)                                                        \
   X(vertex_relocation_t, vertex_relocation_v, vertex_relocation)                                   \

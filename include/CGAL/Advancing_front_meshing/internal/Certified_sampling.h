@@ -194,12 +194,10 @@ public:
                          Certified_sampling_statistics& st) const {
     CGAL_assertion(CGAL::FPU_get_cw() == CGAL_FE_UPWARD);
     const double inf = std::numeric_limits<double>::infinity();
-    struct Node {
-      CGAL::Bbox_3 box;
-      int depth;
-      double ancestor_kappa; // the smallest finite bound of an ancestor (a superset), or inf
-    };
-    std::vector<Node> stack;
+    // one stack per thread, reused by every root cell (most root cells are rejected at once:
+    // an allocation per cell cost as much as their rejection)
+    static thread_local std::vector<Node> stack;
+    stack.clear();
     stack.push_back(
         Node{CGAL::Bbox_3(bounds_[0][c[0]], bounds_[1][c[1]], bounds_[2][c[2]],
                           bounds_[0][c[0] + 1], bounds_[1][c[1] + 1], bounds_[2][c[2] + 1]),
@@ -267,6 +265,12 @@ public:
   }
 
 private:
+  struct Node {
+    CGAL::Bbox_3 box;
+    int depth;
+    double ancestor_kappa; // the smallest finite bound of an ancestor (a superset), or inf
+  };
+
   static void emit(std::vector<Certified_leaf>& out, Certified_sampling_statistics& st,
                    const Certified_leaf& leaf, int depth) {
     out.push_back(leaf);

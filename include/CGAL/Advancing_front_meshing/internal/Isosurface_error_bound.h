@@ -12,18 +12,23 @@
 //    e kappa <= 2 sin(rho/2). Where the guidance field is clamped by the minimum edge length this
 //    fails: on skull_2.9.inr (minimum edge = one voxel) the level set has radii of curvature of
 //    1-2 units against 3.65-unit edges, e kappa reaches 2-6 and the measured distance (0.52% of
-//    the diagonal) exceeded e_max xi(rho) (0.25%). So each triangle T (longest edge e) gets
-//      B(e, k) = (1 - sqrt(1 - e^2 k^2 / 3)) / k     if e k < sqrt(3),     e / sqrt(3) otherwise,
-//    with k the largest certified curvature bound of the octree leaves near T (the sagitta of a
-//    sphere of radius 1/k over the circumcircle of radius at most e/sqrt(3); the second case is
-//    the covering radius of T: every point of T is within e/sqrt(3) of a vertex, which lies on
-//    S, whatever the curvature, and B is continuous at e k = sqrt(3)). Where the field is not
-//    clamped near T (every leaf near T has a certified bound k whose ideal size is at least the
-//    minimum edge), the text's e xi(rho) is used when it is smaller. Near T: leaves meeting the
-//    bounding box of T grown by e/sqrt(3) + the largest first-order distance of its vertices.
-//    A leaf without a certified curvature bound (uncertified, or certified by the minimum size
-//    alone) counts as infinite curvature. The bound is still a model (an osculating sphere) where
-//    e k < sqrt(3); the covering-radius case is a proof of the mesh-to-surface side.
+//    the diagonal) exceeded e_max xi(rho) (0.25%). So each triangle T (longest edge e, smallest
+//    enclosing circle of radius r <= e/sqrt(3)) gets
+//      B(e, k) = (1 - sqrt(1 - r^2 k^2)) / k     if r k < 1,     e / sqrt(3) otherwise,
+//    with k the largest certified curvature bound of the octree leaves near T (the depth under T
+//    of a sphere of radius 1/k through its vertices: at the circumcentre if T is not obtuse, at
+//    the midpoint of the longest edge otherwise; for the equilateral triangle this is the text's
+//    (1 - sqrt(1 - e^2 k^2 / 3)) / k; the second case is the covering radius of T: every point
+//    of T is within e/sqrt(3) of a vertex, which lies on S, whatever the curvature). Where the
+//    field is not clamped near T (every leaf near T has a certified bound k whose ideal size is
+//    at least the minimum edge), the text's e xi(rho) is used when it is smaller. Near T: leaves
+//    meeting the bounding box of T grown by m + the largest first-order distance of its
+//    vertices, first with m = e/sqrt(3), then with m = the bound found, until it no longer
+//    decreases (the surface within b of T has curvature <= k, whose bound is b). A leaf without
+//    a certified curvature bound (uncertified, or certified by the minimum size alone) counts as
+//    infinite curvature. The leaves are kept in a bounding-box hierarchy whose nodes hold the
+//    largest kappa below them (Octree_leaf_tree). The bound is still a model (an osculating
+//    sphere) where r k < 1; the covering-radius case is a proof of the mesh-to-surface side.
 //
 // 2. The certified a-posteriori distance (certified_isosurface_distance()): a proved upper bound
 //    of max_{x in mesh} dist(x, S) (one-sided: mesh to surface), by interval arithmetic. Each
@@ -60,6 +65,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
 
+#include <boost/container_hash/hash.hpp>
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
@@ -69,6 +75,7 @@
 #include <limits>
 #include <queue>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -77,79 +84,187 @@ namespace internal {
 
 // ------------------------------------------------------------------------- a-priori bound
 
-// B(e, k) above: the per-triangle bound for longest edge e and curvature bound k (k may be
-// infinite); round-to-nearest mode, with a relative margin of a few ulps
-inline double triangle_sagitta_bound(double e, double k) {
+// B(e, k) above: the per-triangle bound for longest edge e, smallest enclosing radius r
+// (<= e / sqrt(3)) and curvature bound k (k may be infinite); round-to-nearest mode, with a
+// relative margin of a few ulps. The sagitta uses r: a sphere of radius 1/k through the three
+// vertices is deepest under the triangle at the centre of its circumcircle (radius r) if the
+// triangle is not obtuse, else at the midpoint of the longest edge, a chord of length e = 2r of
+// a circle of the sphere; either way the depth is (1 - sqrt(1 - r^2 k^2)) / k, which is the
+// text's (1 - sqrt(1 - e^2 k^2 / 3)) / k for the equilateral triangle (r = e / sqrt(3)). Where
+// r k >= 1 the covering radius e / sqrt(3) is used.
+inline double triangle_sagitta_bound(double e, double r, double k) {
   const double cover = e / std::sqrt(3.);
   if (!(k < std::numeric_limits<double>::infinity()))
     return cover;
   if (!(k > 0))
     return 0.;
-  const double a = e * e * k * k / 3.;
+  r = (std::min)(r, cover);
+  const double a = r * r * k * k;
   if (!(a < 1))
     return cover;
   // 1 - sqrt(1 - a) = a / (1 + sqrt(1 - a)) without cancellation
-  return (std::min)(cover, e * e * k / 3. / (1. + std::sqrt(1. - a)) * (1 + 1e-12));
+  return (std::min)(cover, r * r * k / (1. + std::sqrt(1. - a)) * (1 + 1e-12));
 }
 
-// Leaves (box, kappa, kappa_is_bound) binned by root cell, for box queries.
-template <class Leaf>
-class Octree_leaf_index {
+// the bound above for an equilateral triangle (r = e / sqrt(3))
+inline double triangle_sagitta_bound(double e, double k) {
+  return triangle_sagitta_bound(e, e / std::sqrt(3.), k);
+}
+
+// the radius of the smallest circle enclosing the triangle (p0, p1, p2): half the longest edge if
+// the triangle is right or obtuse, else its circumradius; round-to-nearest mode, rounded up by a
+// relative 1e-12 (degenerate triangles: half the longest edge)
+inline double enclosing_radius(const std::array<double, 3>& p0, const std::array<double, 3>& p1,
+                               const std::array<double, 3>& p2) {
+  const std::array<double, 3>* p[3] = {&p0, &p1, &p2};
+  double l2[3]; // l2[i]: squared length of the edge opposite p[i]
+  for (int i = 0; i < 3; ++i) {
+    const std::array<double, 3>& a = *p[(i + 1) % 3];
+    const std::array<double, 3>& b = *p[(i + 2) % 3];
+    l2[i] = 0;
+    for (int d = 0; d < 3; ++d)
+      l2[i] += (a[d] - b[d]) * (a[d] - b[d]);
+  }
+  const double m = (std::max)({l2[0], l2[1], l2[2]});
+  const double half = 0.5 * std::sqrt(m) * (1 + 1e-12);
+  if (m >= l2[0] + l2[1] + l2[2] - m) // right or obtuse (by the law of cosines)
+    return half;
+  // circumradius R = abc / (4 area), 16 area^2 = 2(a2 b2 + b2 c2 + c2 a2) - (a4 + b4 + c4)
+  const double a16 = 2 * (l2[0] * l2[1] + l2[1] * l2[2] + l2[2] * l2[0]) -
+                     (l2[0] * l2[0] + l2[1] * l2[1] + l2[2] * l2[2]);
+  if (!(a16 > 0))
+    return half;
+  const double R = std::sqrt(l2[0] * l2[1] * l2[2] / a16) * (1 + 1e-12);
+  return (std::max)(half, R);
+}
+
+// The octree leaves (box, kappa, whether kappa is a bound, whether the leaf's ideal size is
+// clamped by the minimum size) in a bounding-box hierarchy whose nodes keep the largest kappa
+// and the two flags of their subtree, for the box queries of the a-priori bound: a query box that
+// contains a node takes the node's summary without visiting its leaves.
+class Octree_leaf_tree {
 public:
-  Octree_leaf_index(const std::vector<Leaf>& leaves, const CGAL::Bbox_3& domain,
-                    const std::array<std::size_t, 3>& cells)
-      : leaves_(leaves), domain_(domain), n_(cells) {
-    for (std::size_t i = 0; i < leaves.size(); ++i) {
-      std::array<std::size_t, 3> c;
-      for (int a = 0; a < 3; ++a)
-        c[a] = cell_of(0.5 * (leaves[i].box.min(a) + leaves[i].box.max(a)), a);
-      bins_[key(c)].push_back(i);
+  struct Item {
+    CGAL::Bbox_3 box;
+    double kappa;
+    bool is_bound, is_clamped;
+  };
+  // the summary of the leaves meeting a box
+  struct Summary {
+    bool found = false;       // some leaf meets the box
+    bool any_unbound = false; // some leaf meeting it has no certified curvature bound
+    bool any_clamped = false; // some leaf meeting it is clamped (or has no bound)
+    double kappa = 0;         // the largest kappa of those leaves
+    void add(double k, bool bound, bool clamped) {
+      found = true;
+      any_unbound = any_unbound || !bound;
+      any_clamped = any_clamped || clamped;
+      kappa = (std::max)(kappa, k);
+    }
+  };
+
+  explicit Octree_leaf_tree(std::vector<Item> items) : items_(std::move(items)) {
+    if (!items_.empty()) {
+      nodes_.reserve(2 * items_.size() / 4 + 2);
+      build(0, items_.size());
     }
   }
-  // calls fn(leaf) for every leaf whose box meets `q` (a leaf may be reported once per bin it is
-  // stored in: once)
-  template <class Fn>
-  void for_each(const CGAL::Bbox_3& q, Fn&& fn) const {
-    std::array<std::size_t, 3> lo, hi;
-    for (int a = 0; a < 3; ++a) {
-      // leaves are binned by their centre: widen by one cell for leaves straddling a boundary
-      lo[a] = cell_of(q.min(a), a);
-      hi[a] = cell_of(q.max(a), a);
-      lo[a] = lo[a] > 0 ? lo[a] - 1 : 0;
-      hi[a] = (std::min)(n_[a] - 1, hi[a] + 1);
+
+  Summary query(const CGAL::Bbox_3& q) const {
+    Summary s;
+    if (nodes_.empty())
+      return s;
+    std::size_t stack[128];
+    std::size_t top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& n = nodes_[stack[--top]];
+      if (!meets(n.box, q))
+        continue;
+      if (contains(q, n.box)) {
+        s.found = true;
+        s.any_unbound = s.any_unbound || n.any_unbound;
+        s.any_clamped = s.any_clamped || n.any_clamped;
+        s.kappa = (std::max)(s.kappa, n.kappa);
+      } else if (n.left == npos) {
+        for (std::size_t i = n.begin; i < n.end; ++i)
+          if (meets(items_[i].box, q))
+            s.add(items_[i].kappa, items_[i].is_bound, items_[i].is_clamped);
+      } else {
+        CGAL_assertion(top + 2 <= 128);
+        stack[top++] = n.left;
+        stack[top++] = n.right;
+      }
+      if (s.any_unbound) // the curvature is then unknown whatever the other leaves are
+        break;
     }
-    std::array<std::size_t, 3> c;
-    for (c[2] = lo[2]; c[2] <= hi[2]; ++c[2])
-      for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1])
-        for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0]) {
-          const auto it = bins_.find(key(c));
-          if (it == bins_.end())
-            continue;
-          for (std::size_t i : it->second) {
-            const Leaf& l = leaves_[i];
-            bool meets = true;
-            for (int a = 0; a < 3 && meets; ++a)
-              meets = l.box.min(a) <= q.max(a) && l.box.max(a) >= q.min(a);
-            if (meets)
-              fn(l);
-          }
-        }
+    return s;
   }
 
 private:
-  std::size_t cell_of(double x, int a) const {
-    const double t = (x - domain_.min(a)) / (domain_.max(a) - domain_.min(a)) * double(n_[a]);
-    if (!(t > 0))
-      return 0;
-    return (std::min)(n_[a] - 1, std::size_t(t));
+  static constexpr std::size_t npos = std::size_t(-1);
+  struct Node {
+    CGAL::Bbox_3 box;
+    double kappa;
+    bool any_unbound, any_clamped;
+    std::size_t left, right, begin, end;
+  };
+  static bool meets(const CGAL::Bbox_3& a, const CGAL::Bbox_3& b) {
+    for (int d = 0; d < 3; ++d)
+      if (a.min(d) > b.max(d) || a.max(d) < b.min(d))
+        return false;
+    return true;
   }
-  std::size_t key(const std::array<std::size_t, 3>& c) const {
-    return c[0] + n_[0] * (c[1] + n_[1] * c[2]);
+  static bool contains(const CGAL::Bbox_3& outer, const CGAL::Bbox_3& inner) {
+    for (int d = 0; d < 3; ++d)
+      if (inner.min(d) < outer.min(d) || inner.max(d) > outer.max(d))
+        return false;
+    return true;
   }
-  const std::vector<Leaf>& leaves_;
-  CGAL::Bbox_3 domain_;
-  std::array<std::size_t, 3> n_;
-  std::unordered_map<std::size_t, std::vector<std::size_t>> bins_;
+  // the node of items [b, e) (depth <= ~log2(n): median splits)
+  std::size_t build(std::size_t b, std::size_t e) {
+    const std::size_t id = nodes_.size();
+    nodes_.push_back(Node{items_[b].box, 0., false, false, npos, npos, b, e});
+    CGAL::Bbox_3 box = items_[b].box;
+    double k = 0;
+    bool ub = false, cl = false;
+    double clo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                     std::numeric_limits<double>::max()};
+    double chi[3] = {-clo[0], -clo[1], -clo[2]};
+    for (std::size_t i = b; i < e; ++i) {
+      box += items_[i].box;
+      k = (std::max)(k, items_[i].kappa);
+      ub = ub || !items_[i].is_bound;
+      cl = cl || items_[i].is_clamped;
+      for (int d = 0; d < 3; ++d) {
+        const double c = 0.5 * (items_[i].box.min(d) + items_[i].box.max(d));
+        clo[d] = (std::min)(clo[d], c);
+        chi[d] = (std::max)(chi[d], c);
+      }
+    }
+    nodes_[id].box = box;
+    nodes_[id].kappa = k;
+    nodes_[id].any_unbound = ub;
+    nodes_[id].any_clamped = cl;
+    if (e - b <= 4)
+      return id;
+    int axis = 0;
+    for (int d = 1; d < 3; ++d)
+      if (chi[d] - clo[d] > chi[axis] - clo[axis])
+        axis = d;
+    const std::size_t mid = b + (e - b) / 2;
+    std::nth_element(items_.begin() + b, items_.begin() + mid, items_.begin() + e,
+                     [axis](const Item& x, const Item& y) {
+                       return x.box.min(axis) + x.box.max(axis) < y.box.min(axis) + y.box.max(axis);
+                     });
+    const std::size_t l = build(b, mid);
+    const std::size_t r = build(mid, e);
+    nodes_[id].left = l;
+    nodes_[id].right = r;
+    return id;
+  }
+  std::vector<Item> items_;
+  std::vector<Node> nodes_;
 };
 
 /// the result of isosurface_a_priori_error_bound()
@@ -157,6 +272,17 @@ struct Isosurface_a_priori_bound {
   double bound = 0;                      // max over the triangles of their bound
   std::size_t clamped_faces = 0;         // triangles near a leaf whose ideal size is clamped
   std::size_t covering_radius_faces = 0; // triangles bounded by e / sqrt(3) (no curvature bound)
+  double unclamped_bound = 0;            // max over the triangles that are not clamped
+};
+
+// the bound of one triangle (Isosurface_a_priori_accumulator::add_triangle())
+struct Isosurface_triangle_bound {
+  double bound = 0;      // the a-priori bound of the triangle (b + the vertices' distance)
+  double kappa = 0;      // the curvature bound it uses (infinite: none)
+  double edge = 0;       // its longest edge
+  double radius = 0;     // the radius of its smallest enclosing circle
+  bool clamped = false;  // near a leaf whose ideal size is clamped (or without a bound)
+  bool covering = false; // bounded by the covering radius
 };
 
 // The a-priori bound of the top of this file, one triangle at a time (the streaming tools feed it
@@ -168,72 +294,103 @@ public:
   typedef typename Surface::Octree_leaf Leaf;
   Isosurface_a_priori_accumulator(const Surface& surface, double rho, double min_size,
                                   double max_error)
-      : surface_(surface),
-        index_(surface.octree_leaves(), surface.domain(), surface.field().root_cells()),
-        size_factor_(2. * std::sin(rho / 2.)), min_size_(min_size), max_error_(max_error) {}
+      : surface_(surface), size_factor_(2. * std::sin(rho / 2.)), min_size_(min_size),
+        max_error_(max_error), tree_(items(surface.octree_leaves())) {}
 
-  void add_triangle(const std::array<double, 3>& p0, const std::array<double, 3>& p1,
-                    const std::array<double, 3>& p2) {
+  // the triangle (p0, p1, p2), its vertices' first-order distances to the level set computed
+  Isosurface_triangle_bound add_triangle(const std::array<double, 3>& p0,
+                                         const std::array<double, 3>& p1,
+                                         const std::array<double, 3>& p2) {
     const std::array<double, 3>* p[3] = {&p0, &p1, &p2};
-    double e2 = 0, dv = 0;
+    double dv[3];
+    for (int i = 0; i < 3; ++i)
+      dv[i] = distance(*p[i]);
+    return add_triangle(p0, p1, p2, dv[0], dv[1], dv[2]);
+  }
+  // the triangle (p0, p1, p2) with the first-order distances d0, d1, d2 of its vertices to the
+  // level set (distance() of each; a mesh shares them between its triangles)
+  Isosurface_triangle_bound add_triangle(const std::array<double, 3>& p0,
+                                         const std::array<double, 3>& p1,
+                                         const std::array<double, 3>& p2, double d0, double d1,
+                                         double d2) {
+    const Isosurface_triangle_bound t = triangle_bound(p0, p1, p2, d0, d1, d2);
+    add(t);
+    return t;
+  }
+  // the bound of the triangle (p0, p1, p2) (vertex distances d0, d1, d2), not accumulated
+  Isosurface_triangle_bound triangle_bound(const std::array<double, 3>& p0,
+                                           const std::array<double, 3>& p1,
+                                           const std::array<double, 3>& p2, double d0, double d1,
+                                           double d2) const {
+    const std::array<double, 3>* p[3] = {&p0, &p1, &p2};
+    double e2 = 0;
     for (int i = 0; i < 3; ++i) {
       double s = 0;
       for (int a = 0; a < 3; ++a)
         s += ((*p[i])[a] - (*p[(i + 1) % 3])[a]) * ((*p[i])[a] - (*p[(i + 1) % 3])[a]);
       e2 = (std::max)(e2, s);
-      const double d =
-          surface_.distance_estimate(typename Surface::Point_3((*p[i])[0], (*p[i])[1], (*p[i])[2]));
-      dv = (std::max)(dv, std::isfinite(d) ? d : 0.);
     }
+    const double dv = (std::max)({0., d0, d1, d2});
     const double e = std::sqrt(e2);
+    const double r = enclosing_radius(p0, p1, p2);
+    const double cover = e / std::sqrt(3.);
     // the curvature bound of the leaves meeting the box of the triangle grown by m: first by
-    // the covering radius (no part of S nearer to the triangle can matter), then by the bound
-    // found (a fixed point: the surface within b of the triangle has curvature <= k(b + dv))
+    // the covering radius (no part of S farther from the triangle can matter), then by the bound
+    // found, until it no longer decreases (the greatest fixed point below the covering radius:
+    // the surface within b of the triangle has curvature <= k(b + dv), whose bound is b)
     bool clamped = false;
-    double b = (std::numeric_limits<double>::max)();
-    for (int pass = 0; pass < 2; ++pass) {
-      const double m = (pass == 0 ? e / std::sqrt(3.) : b) + dv;
+    double b = (std::numeric_limits<double>::max)(), kb = 0;
+    for (int pass = 0; pass < 8; ++pass) {
+      const double m = (pass == 0 ? cover : b) + dv;
       double lo[3], hi[3];
       for (int a = 0; a < 3; ++a) {
         lo[a] = (std::min)({p0[a], p1[a], p2[a]}) - m;
         hi[a] = (std::max)({p0[a], p1[a], p2[a]}) + m;
       }
-      double k = 0;
-      bool found = false, certain = true;
-      clamped = false;
-      index_.for_each(CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]), [&](const Leaf& l) {
-        found = true;
-        if (!l.kappa_is_bound) {
-          certain = false;
-          clamped = true;
-          return;
-        }
-        k = (std::max)(k, l.kappa);
-        if (l.kappa > 0 && unclamped_size(l.kappa) < min_size_ * (1 + 1e-9))
-          clamped = true;
-      });
-      if (!found || !certain)
-        k = std::numeric_limits<double>::infinity();
-      const double bk = triangle_sagitta_bound(e, k);
-      if (pass == 0 && !(e * k < std::sqrt(3.)))
-        ++r_.covering_radius_faces;
+      const Octree_leaf_tree::Summary s =
+          tree_.query(CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]));
+      const double k =
+          !s.found || s.any_unbound ? std::numeric_limits<double>::infinity() : s.kappa;
+      const double bk = triangle_sagitta_bound(e, r, k);
       if (!(bk < b))
         break;
       b = bk;
+      kb = k;
+      clamped = s.any_clamped;
     }
-    if (clamped) {
+    Isosurface_triangle_bound t;
+    t.bound = b + dv;
+    t.kappa = kb;
+    t.edge = e;
+    t.radius = r;
+    t.clamped = clamped;
+    t.covering = !(b < cover);
+    return t;
+  }
+  // accumulates the bound of one triangle (from triangle_bound(), `clamped` possibly set by the
+  // caller)
+  void add(const Isosurface_triangle_bound& t) {
+    if (t.covering)
+      ++r_.covering_radius_faces;
+    if (t.clamped) {
       ++r_.clamped_faces;
-      clamped_bound_ = (std::max)(clamped_bound_, b + dv);
+      clamped_bound_ = (std::max)(clamped_bound_, t.bound);
     } else {
-      free_bound_ = (std::max)(free_bound_, b + dv);
+      free_bound_ = (std::max)(free_bound_, t.bound);
     }
+  }
+  // the first-order distance |f - a| / |grad f| of p to the level set (0 where not finite)
+  double distance(const std::array<double, 3>& p) const {
+    const double d = surface_.distance_estimate(typename Surface::Point_3(p[0], p[1], p[2]));
+    return std::isfinite(d) ? d : 0.;
   }
   // the result, with emax_xi = e_max xi(rho) (eq. 4.14, e_max the longest edge of the mesh or
   // of the fronts), which bounds the triangles where the field is not clamped when smaller:
   // max over those of min(b, emax_xi) = min(max b, emax_xi)
   Isosurface_a_priori_bound result(double emax_xi) const {
     Isosurface_a_priori_bound r = r_;
-    r.bound = (std::max)(clamped_bound_, (std::min)(free_bound_, emax_xi));
+    r.unclamped_bound = (std::min)(free_bound_, emax_xi);
+    r.bound = (std::max)(clamped_bound_, r.unclamped_bound);
     return r;
   }
 
@@ -247,32 +404,104 @@ private:
     }
     return l;
   }
+  std::vector<Octree_leaf_tree::Item> items(const std::vector<Leaf>& leaves) const {
+    std::vector<Octree_leaf_tree::Item> it;
+    it.reserve(leaves.size());
+    for (const Leaf& l : leaves) {
+      const bool clamped =
+          !l.kappa_is_bound || (l.kappa > 0 && unclamped_size(l.kappa) < min_size_ * (1 + 1e-9));
+      it.push_back(Octree_leaf_tree::Item{l.box, l.kappa, l.kappa_is_bound, clamped});
+    }
+    return it;
+  }
   const Surface& surface_;
-  Octree_leaf_index<Leaf> index_;
   double size_factor_, min_size_, max_error_;
+  Octree_leaf_tree tree_;
   double clamped_bound_ = 0, free_bound_ = 0;
   Isosurface_a_priori_bound r_;
 };
 
-// the a-priori bound of the mesh `out` of `surface` (see Isosurface_a_priori_accumulator)
+// the a-priori bound of the mesh `out` of `surface` (see Isosurface_a_priori_accumulator); the
+// vertices' distances to the level set are computed once each. `on_face(f, t, p)` is called for
+// every face f with its bound t (which it may change, e.g. set t.clamped) and its corners p before
+// t is accumulated.
+template <class Surface, class TriangleMesh, class OnFace>
+Isosurface_a_priori_bound isosurface_a_priori_error_bound(const Surface& surface,
+                                                          const TriangleMesh& out, double rho,
+                                                          double min_size, double max_error,
+                                                          double emax_xi, OnFace&& on_face) {
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  Isosurface_a_priori_accumulator<Surface> acc(surface, rho, min_size, max_error);
+  auto vpm = get(CGAL::vertex_point, out);
+  std::unordered_map<vertex_descriptor, std::pair<std::array<double, 3>, double>,
+                     boost::hash<vertex_descriptor>>
+      vd;
+  vd.reserve(num_vertices(out));
+  for (auto v : vertices(out)) {
+    const auto& q = get(vpm, v);
+    const std::array<double, 3> p{
+        {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+    vd.emplace(v, std::make_pair(p, acc.distance(p)));
+  }
+  for (auto f : faces(out)) {
+    const auto h = halfedge(f, out);
+    const auto& a = vd.at(source(h, out));
+    const auto& b = vd.at(target(h, out));
+    const auto& c = vd.at(target(next(h, out), out));
+    Isosurface_triangle_bound t =
+        acc.triangle_bound(a.first, b.first, c.first, a.second, b.second, c.second);
+    const std::array<std::array<double, 3>, 3> p{{a.first, b.first, c.first}};
+    on_face(f, t, p);
+    acc.add(t);
+  }
+  return acc.result(emax_xi);
+}
+
+// the same without a per-face callback
 template <class Surface, class TriangleMesh>
 Isosurface_a_priori_bound
 isosurface_a_priori_error_bound(const Surface& surface, const TriangleMesh& out, double rho,
                                 double min_size, double max_error, double emax_xi) {
-  Isosurface_a_priori_accumulator<Surface> acc(surface, rho, min_size, max_error);
-  auto vpm = get(CGAL::vertex_point, out);
-  for (auto f : faces(out)) {
-    const auto h = halfedge(f, out);
-    std::array<std::array<double, 3>, 3> p;
-    const auto c0 = source(h, out), c1 = target(h, out), c2 = target(next(h, out), out);
-    const decltype(c0) c[3] = {c0, c1, c2};
-    for (int i = 0; i < 3; ++i) {
-      const auto& q = get(vpm, c[i]);
-      p[i] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
-    }
-    acc.add_triangle(p[0], p[1], p[2]);
+  return isosurface_a_priori_error_bound(
+      surface, out, rho, min_size, max_error, emax_xi,
+      [](const auto&, Isosurface_triangle_bound&, const std::array<std::array<double, 3>, 3>&) {});
+}
+
+// With an error target delta: the ideal size a new guidance sample near the triangle t (bound
+// t.bound > delta) should ask for so that the triangles meshed there next get a bound <= delta:
+// e* is the longest edge of an equilateral triangle whose bound with t's curvature bound and
+// vertex distance is delta; the triangle was t.edge / e* too long, and the triangulator is assumed
+// to overshoot the guidance field by the same factor again, so the size is e* (e* / t.edge),
+// times 0.9. 0 if no positive size can reach delta (the vertex distance alone exceeds it).
+inline double error_target_size(const Isosurface_triangle_bound& t, double delta) {
+  const double dv = t.bound - triangle_sagitta_bound(t.edge, t.radius, t.kappa);
+  const double d = delta - (std::max)(0., dv);
+  if (!(d > 0))
+    return 0.;
+  double es; // equilateral: r = e / sqrt(3)
+  if (!(t.kappa < std::numeric_limits<double>::infinity()))
+    es = std::sqrt(3.) * d; // covering radius e / sqrt(3) <= d
+  else if (!(t.kappa > 0))
+    return std::numeric_limits<double>::infinity();
+  else if (d * t.kappa < 1)
+    es = std::sqrt(3. * d * (2. / t.kappa - d)); // (1 - sqrt(1 - r^2 k^2)) / k = d
+  else
+    es = (std::max)(std::sqrt(3.) * d, std::sqrt(3.) / t.kappa);
+  return 0.9 * es * (std::min)(1., es / t.edge);
+}
+
+// the curvature whose ideal size in a guidance field (2 sin(rho/2) = size_factor, error target
+// delta >= 0) is at most L: the larger of size_factor / L and the inverse of
+// sqrt(3 delta (2 - delta k) / k) (6 delta / (L^2 + 3 delta^2) if that is < 1 / delta, else
+// 3 delta / L^2), with a relative margin
+inline double curvature_of_size(double L, double size_factor, double delta) {
+  double k = size_factor / L;
+  if (delta > 0) {
+    const double L2 = L * L;
+    k = (std::max)(k,
+                   L2 > 3 * delta * delta ? 6 * delta / (L2 + 3 * delta * delta) : 3 * delta / L2);
   }
-  return acc.result(emax_xi);
+  return k * (1 + 1e-9);
 }
 
 // ------------------------------------------------------------------ certified distance
