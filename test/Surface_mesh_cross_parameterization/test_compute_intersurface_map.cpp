@@ -234,6 +234,27 @@ void test_kept_path_constraints(const std::string& pair, const Mesh& a, const Me
                 << os.on_path_split_accepted << " of " << os.on_path_split_attempted << ")"
                 << std::endl;
       CHECK(map.certify().is_valid(), name << ": certificate");
+      // the share of the largest term of sum L2^2 (one meta triangle): a sliver left by a split
+      // at a kept path dominates it
+      double l2_sum = 0, l2_max = 0;
+      {
+        const auto& mm = map.refined_map().meta_mesh();
+        for (std::size_t t = 0; t < mm.triangle_capacity(); ++t)
+          if (mm.triangle(int(t)).alive) {
+            const double l2 = mm.l2_squared(int(t));
+            l2_sum += l2;
+            l2_max = std::max(l2_max, l2);
+          }
+      }
+      std::cout << "    largest meta triangle: " << l2_max / l2_sum
+                << " of sum L2^2; charts with a flat piece of the other mesh: "
+                << os.flat_piece_accepted << " moves accepted of " << os.flat_piece_attempted
+                << std::endl;
+      if (zigzag)
+        // (measured cactus vs hand: kept 0.027, dropped 0.0017; 0.52 when the splits at the
+        // paths took their first valid placement and the charts with a flat piece were refused)
+        CHECK(l2_max <= 0.1 * l2_sum,
+              name << ": one meta triangle holds " << l2_max / l2_sum << " of sum L2^2");
       if (keep) {
         CHECK(d.first <= 1e-9, name << ": the paths map onto each other (drift " << d.first << ")");
         CHECK(d.second == 0, name << ": " << d.second << " meta edges on one path only");
@@ -260,6 +281,13 @@ void test_kept_path_constraints(const std::string& pair, const Mesh& a, const Me
         CHECK(2 * os.on_path_split_accepted >= one_face,
               name << ": only " << os.on_path_split_accepted << " moves of the " << one_face
                    << " path vertices with a one-face side accepted");
+        // faces of one mesh with their three corners on a kept path (a zigzag's teeth) lie
+        // along the other mesh's path, flat in the charts of the vertices there: these charts
+        // keep the points of the face's third edge (Local_chart::pin_flat_pieces()) and move
+        if (zigzag)
+          CHECK(os.flat_piece_accepted > 0,
+                name << ": no move accepted of the " << os.flat_piece_attempted
+                     << " charts with a flat piece");
       } else
         CHECK(d.first > 1e-6, name << ": the paths drift (" << d.first << "), the test cannot fail");
     } catch (const std::exception& e) {
@@ -269,10 +297,11 @@ void test_kept_path_constraints(const std::string& pair, const Mesh& a, const Me
   if (efficiency[0] >= 0 && efficiency[1] >= 0) {
     std::cout << "  keeping the paths: efficiency " << efficiency[0] << " -> " << efficiency[1]
               << ", time " << seconds[0] << " -> " << seconds[1] << " s" << std::endl;
-    // zigzag paths (measured cactus vs hand: kept 0.0021, dropped 0.34; 3.8e-5 kept when the
-    // vertices with a one-face side could not move)
+    // zigzag paths (measured cactus vs hand: kept 0.135, dropped 0.341; kept 0.0021 when the
+    // splits at the paths took their first valid placement and the charts with a flat piece
+    // were refused, 3.8e-5 when the vertices with a one-face side could not move either)
     if (zigzag)
-      CHECK(efficiency[1] >= 1e-3 * efficiency[0],
+      CHECK(efficiency[1] >= 0.2 * efficiency[0],
             pair << ": zigzag paths kept: efficiency " << efficiency[1] << " against "
                  << efficiency[0] << " dropped");
   }

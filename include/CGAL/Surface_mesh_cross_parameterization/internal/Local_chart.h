@@ -84,12 +84,14 @@ public:
     int b_vertex;
     bool structural, is_free;
     bool on_line = false; // on the boundary line of a half-disk chart (v on a boundary of A)
+    bool pinned = false;  // a point of an edge of B kept in a flat piece (pin_flat_pieces())
     Pt c;
   };
   struct Piece {
     face_descriptor g;
     std::vector<int> poly;
     std::vector<char> on_bnd; // edge (poly[j], poly[j+1]) lies on the neighbourhood boundary
+    std::vector<int> cycle;   // the boundary cycle before the reduction to structural vertices
   };
   struct Tau {
     std::array<int, 3> n;
@@ -131,6 +133,7 @@ public:
   int virt = -1, virt_meta = -1;
   double vt = 0;
   std::vector<int> split;
+  int pinned = 0; // nodes pinned by pin_flat_pieces()
 
   int next_w(int i) const { return (i + 1) % nw; }
 
@@ -279,6 +282,11 @@ public:
       return false;
     if (!make_pieces())
       return false;
+    if (mm_.has_kept_paths() && pin_flat_pieces()) {
+      pieces.clear();
+      if (!make_pieces())
+        return false;
+    }
     // mean-value weights of the free vertices of B (on B's geometry)
     std::unordered_map<long, int> succ_index;
     for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
@@ -293,6 +301,10 @@ public:
         continue;
       free_nodes.push_back(int(u));
       std::vector<std::pair<int, double>> nb;
+      if (nodes[u].pinned) { // (not relaxed: it stays where its A-location puts it)
+        mv.push_back(nb);
+        continue;
+      }
       vertex_descriptor bu(nodes[u].b_vertex);
       const Point_3& pu = mm_.point(o, bu);
       for (halfedge_descriptor hin : halfedges_around_target(halfedge(bu, B), B)) {
@@ -559,10 +571,49 @@ public:
         }
         if (P.poly.size() < 3)
           return false;
+        P.cycle = cyc;
         pieces.push_back(P);
       }
     }
     return true;
+  }
+
+  // A piece of B whose structural vertices all lie on one line of the chart: on one link edge
+  // (the same boundary edge), or on the line of a kept path of A (the x-axis). This is the
+  // image of a face of B with its three corners on a kept path of B (a "tooth": two of its edges
+  // on the path), mapped along the path of A: its area on A lies between that line and its third
+  // edge, which bends at the kinks and crossings inside N(v). Reduced to its structural vertices
+  // it is flat, no ear is valid and the chart is refused, so that no vertex of A whose
+  // neighbourhood holds the whole tooth could ever move (the tooth stays the sliver the vertex
+  // split made it). The points of B's edges on its boundary cycle (inside N(v), off the line)
+  // are then kept as vertices of the pieces, pinned where they lie in the chart (not relaxed):
+  // in the rebuild they are moved to their new A-location like free vertices of B (their
+  // location on B, on the edge, is unchanged). True if a node was pinned (the pieces must then
+  // be rebuilt).
+  bool pin_flat_pieces() {
+    auto on_axis = [&](int n) {
+      return line && (nodes[n].on_line || n == wnode[0] || n == wnode[jb < nw ? jb : nw - 1]);
+    };
+    bool any = false;
+    for (const Piece& P : pieces) {
+      unsigned long long common = ~0ULL;
+      bool axis = line;
+      for (int n : P.poly) {
+        common &= boundary_edges(n);
+        axis = axis && on_axis(n);
+      }
+      if (common == 0 && !axis)
+        continue;
+      for (int n : P.cycle) {
+        Node& nd = nodes[n];
+        if (nd.structural || nd.boundary || nd.on_line || nd.b_vertex >= 0 || n == vnode)
+          continue;
+        nd.structural = nd.is_free = nd.pinned = true;
+        ++pinned;
+        any = true;
+      }
+    }
+    return any;
   }
 
   void set_chart(bool make_convex) {
@@ -658,7 +709,12 @@ public:
       col[free_nodes[j]] = j;
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
-    for (int j = 0; j < n; ++j)
+    for (int j = 0; j < n; ++j) {
+      if (nodes[free_nodes[j]].pinned) {
+        M(j, j) = 1;
+        rhs(j, 0) = nodes[free_nodes[j]].c.x;
+        rhs(j, 1) = nodes[free_nodes[j]].c.y;
+      }
       for (const auto& e : mv[j]) {
         M(j, j) += e.second;
         auto it = col.find(e.first);
@@ -669,8 +725,11 @@ public:
           rhs(j, 1) += e.second * nodes[e.first].c.y;
         }
       }
+    }
     Eigen::MatrixXd X = M.partialPivLu().solve(rhs);
     for (int j = 0; j < n; ++j) {
+      if (nodes[free_nodes[j]].pinned)
+        continue;
       if (!std::isfinite(X(j, 0)) || !std::isfinite(X(j, 1)))
         return false;
       nodes[free_nodes[j]].c = Pt{X(j, 0), X(j, 1)};

@@ -80,6 +80,9 @@ public:
     // triangles), and the accepted moves among them
     std::size_t on_path_split_attempted = 0, on_path_split_accepted = 0;
     std::size_t ear_tau_splits = 0; // boundary ear splits whose chord held no vertex of B
+    // charts with a flat piece of the other mesh (a face with its three corners on a kept path,
+    // see Local_chart::pin_flat_pieces()), and the accepted moves among them
+    std::size_t flat_piece_attempted = 0, flat_piece_accepted = 0;
   };
 
 private:
@@ -100,6 +103,7 @@ public:
     }
     stats_.on_path_attempted += C.on_path;
     stats_.on_path_split_attempted += C.virt >= 0;
+    stats_.flat_piece_attempted += C.pinned > 0;
     double e_old = 0;
     for (int t : C.old_tris)
       e_old += mm_.l2_squared(t);
@@ -156,6 +160,7 @@ public:
     ++stats_.accepted;
     stats_.on_path_accepted += C.on_path;
     stats_.on_path_split_accepted += C.virt >= 0;
+    stats_.flat_piece_accepted += C.pinned > 0;
     if (C.on_path) {
       std::vector<char>& moved = path_moved_[s];
       if (moved.size() <= std::size_t(v))
@@ -224,22 +229,53 @@ public:
     // first keep the image of t (only v is placed), then, unless t is fixed, place both
     // 0: geometric chart (1-ring unfolding), v where it lies in space; 1-4: convex chart, v at
     // the mean of its neighbours (perturbed); 5-8: convex chart, Tutte placement of t and v
-    for (int attempt = 0; attempt < 18; ++attempt) {
+    auto run = [&](int attempt, bool dry) {
       const int a = attempt % 9;
       split_strict_ = attempt < 9;
-#ifdef CGAL_SMCP_DEBUG_SPLIT
-      std::size_t before[40];
-      std::copy(stats_.split_fail, stats_.split_fail + 40, before);
-#endif
+      split_dry_run_ = dry;
       const bool ok = split_vertex(s, t, v, a == 0 ? 0 : (a - 1) % 4, t_is_fixed || a < 5, a == 0);
       split_strict_ = true;
-      if (ok)
-        return true;
+      split_dry_run_ = false;
+      return ok;
+    };
+    // A split at a kept path (t on one): every placement is tried without being committed and
+    // the valid one of least distortion (sum of L2^2 over the new meta triangles) is made, the
+    // strict ones first. The first valid one may be a sliver that no later optimization
+    // repairs: a path ear (v split off along the path, its face (t, wb, v) on the path) bends
+    // the path of the other mesh by less than the distance of the nearest node to it, measured
+    // on zigzag paths at 1e-3 .. 1e-17 of the chord, with single meta triangles of L2^2 up to
+    // 6e11 right after the split. (Only maps with kept paths: the others are unchanged.) Else,
+    // the first valid placement.
+    if (mm_.has_kept_paths() && !mm_.kept_neighbours(s, t).empty()) {
+      for (int phase = 0; phase < 2; ++phase) {
+        int best_attempt = -1;
+        double best = std::numeric_limits<double>::infinity();
+        for (int attempt = 9 * phase; attempt < 9 * phase + 9; ++attempt)
+          if (run(attempt, true) && split_dry_energy_ < best) {
+            best = split_dry_energy_;
+            best_attempt = attempt;
+          }
+        if (best_attempt >= 0) {
+          if (run(best_attempt, false))
+            return true;
+          break; // (cannot happen: the same placement again; then the first valid one below)
+        }
+      }
+    }
+    {
+      for (int attempt = 0; attempt < 18; ++attempt) {
 #ifdef CGAL_SMCP_DEBUG_SPLIT
-      for (int q = 0; q < 40; ++q)
-        if (stats_.split_fail[q] != before[q])
-          std::cerr << "  attempt " << attempt << " fails " << q << std::endl;
+        std::size_t before[40];
+        std::copy(stats_.split_fail, stats_.split_fail + 40, before);
 #endif
+        if (run(attempt, false))
+          return true;
+#ifdef CGAL_SMCP_DEBUG_SPLIT
+        for (int q = 0; q < 40; ++q)
+          if (stats_.split_fail[q] != before[q])
+            std::cerr << "  attempt " << attempt << " fails " << q << std::endl;
+#endif
+      }
     }
 #ifdef CGAL_SMCP_DEBUG_SPLIT
     std::cerr << "split failed:";
@@ -1272,6 +1308,8 @@ private:
   mutable std::vector<std::pair<int, int>> old_chain_;
   mutable double old_area_[2] = {0, 0};
   bool split_strict_ = true;
+  bool split_dry_run_ = false;  // split_vertex(..., attempt, ...): check the patch, do not commit
+  double split_dry_energy_ = 0; // the distortion of the patch of the last dry run
   bool split_t_fixed_ = false;
   Statistics stats_;
   std::vector<char> path_moved_[2]; // per mesh vertex: inside a kept path and moved

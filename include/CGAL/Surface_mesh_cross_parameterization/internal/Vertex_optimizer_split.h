@@ -1142,6 +1142,7 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
         break;
   }
   // checks: orientation on both meshes, boundary chain, areas
+  double e_new = 0; // the distortion of the new patch (for split_dry_run_)
   {
     std::multiset<std::pair<int, int>> ne, oe;
     double area_new[2] = {0, 0}, area_old_o = 0, area_faces = 0;
@@ -1162,6 +1163,7 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
         return split_fail(22);
       area_new[0] += d.area1;
       area_new[1] += d.area2;
+      e_new += symmetric_l2_squared(d, mm_.mesh_area(0), mm_.mesh_area(1));
       for (int j = 0; j < 3; ++j)
         ne.insert({P.tris[q][j], P.tris[q][(j + 1) % 3]});
     }
@@ -1241,6 +1243,10 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
     if (!(std::abs(area_new[s] - area_faces) <= 1e-9 * area_faces) ||
         !(std::abs(area_new[o] - area_old_o) <= 1e-9 * area_old_o))
       return split_fail(24);
+  }
+  if (split_dry_run_) { // a candidate of split_vertex(s, t, v, fixed): checked, not committed
+    split_dry_energy_ = e_new;
+    return true;
   }
   // commit
   std::set<int> referenced;
