@@ -115,6 +115,19 @@ inline long grid_floor(double x) {
 // the cell keys, the coarse cells and the cell walk of a query on one level.
 namespace grid_cells {
 
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+struct Probe_counters {
+  std::uint64_t queries = 0, levels = 0, probes = 0, items = 0, scans = 0, coarse = 0;
+};
+inline Probe_counters& probe_counters() {
+  static Probe_counters c;
+  return c;
+}
+#define CGAL_AFM_GRID_COUNT(name, n) (grid_cells::probe_counters().name += (n))
+#else
+#define CGAL_AFM_GRID_COUNT(name, n) ((void)0)
+#endif
+
 constexpr int kLevels = 48;
 constexpr long kCoarse = 8; // fine cells per coarse cell and dimension
 
@@ -149,7 +162,9 @@ inline void visit_cells(const Grid_cell_map& level, const Grid_cell_map& coarse_
                         const Visit& visit) {
   const double ncells =
       double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
+  CGAL_AFM_GRID_COUNT(levels, 1);
   if (ncells > double(level.size())) {
+    CGAL_AFM_GRID_COUNT(scans, 1);
     level.for_each(visit);
     return;
   }
@@ -158,6 +173,7 @@ inline void visit_cells(const Grid_cell_map& level, const Grid_cell_map& coarse_
       for (long y = a[1]; y <= b[1]; ++y)
         for (long z = a[2]; z <= b[2]; ++z) {
           const std::uint32_t slot = level.find(cell_key(x, y, z));
+          CGAL_AFM_GRID_COUNT(probes, 1);
           if (slot != Grid_cell_map::none)
             visit(slot);
         }
@@ -175,6 +191,7 @@ inline void visit_cells(const Grid_cell_map& level, const Grid_cell_map& coarse_
     for (long y = clo[1]; y <= chi[1]; ++y)
       for (long z = clo[2]; z <= chi[2]; ++z) {
         const std::uint32_t cslot = coarse_level.find(cell_key(x, y, z));
+        CGAL_AFM_GRID_COUNT(coarse, 1);
         if (cslot == Grid_cell_map::none || !occupied(cslot))
           continue;
         const long c[3] = {x, y, z};
@@ -293,7 +310,9 @@ public:
       qlo[d] = float_round_down(q[d]);
       qhi[d] = float_round_up(q[d + 3]);
     }
+    CGAL_AFM_GRID_COUNT(queries, 1);
     auto visit = [&](const std::vector<Item>& items) {
+      CGAL_AFM_GRID_COUNT(items, items.size());
       for (const Item& it : items) // (non-short-circuit: one branch per item)
         if ((it.lo[0] <= qhi[0]) & (it.hi[0] >= qlo[0]) & (it.lo[1] <= qhi[1]) &
             (it.hi[1] >= qlo[1]) & (it.lo[2] <= qhi[2]) & (it.hi[2] >= qlo[2]))

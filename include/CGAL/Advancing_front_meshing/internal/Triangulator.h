@@ -25,14 +25,35 @@
 // counters are printed to std::cerr at the end of run())
 #ifdef CGAL_AFM_PROFILE_TRIANGULATOR
 #include <iostream>
+#include <map>
+#include <set>
+#include <string>
 #define CGAL_AFM_COUNT(name, n) (prof_.name += (n))
+#define CGAL_AFM_EVENT(key) (++prof_.events[key])
+#define CGAL_AFM_EVENT_N(key, n) (prof_.events[key] += (n))
+#include <x86intrin.h>
+#define CGAL_AFM_TIMER(key) Prof_timer prof_timer_##__LINE__(prof_.cycles[key])
+#define CGAL_AFM_TIMER2(var, key) Prof_timer var(prof_.cycles[key])
 #else
 #define CGAL_AFM_COUNT(name, n) ((void)0)
+#define CGAL_AFM_EVENT(key) ((void)0)
+#define CGAL_AFM_EVENT_N(key, n) ((void)0)
+#define CGAL_AFM_TIMER(key) ((void)0)
+#define CGAL_AFM_TIMER2(var, key) ((void)0)
 #endif
 
 namespace CGAL {
 namespace Advancing_front_meshing {
 namespace internal {
+
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+struct Prof_timer {
+  std::uint64_t& acc;
+  std::uint64_t t0;
+  explicit Prof_timer(std::uint64_t& a) : acc(a), t0(__rdtsc()) {}
+  ~Prof_timer() { acc += __rdtsc() - t0; }
+};
+#endif
 
 // Calls v.progress(...) when the visitor has it.
 template <class V>
@@ -240,6 +261,10 @@ public:
               << prof_.mo_tris / double(std::max<std::uint64_t>(1, prof_.mo)) << " preds/test "
               << prof_.mo_pred / double(std::max<std::uint64_t>(1, prof_.mo)) << " | field evals "
               << prof_.field / F << "\n";
+    for (const auto& ev : prof_.events)
+      std::cerr << "  " << ev.first << " " << ev.second / F << "\n";
+    for (const auto& ev : prof_.cycles)
+      std::cerr << "  cycles " << ev.first << " " << ev.second / F << " per face\n";
 #endif
   }
 
@@ -393,6 +418,7 @@ private:
            area_radius_ * area_radius_;
   }
   void push(const Entry& en) {
+    CGAL_AFM_EVENT(en.cls == FREE ? "push free" : en.cls == CONNECT ? (en.target >= 0 ? "push connect target" : "push connect deferred") : "push retry");
     if (in_area(en.fe))
       heap_.push(en);
     else
@@ -652,6 +678,7 @@ private:
   }
 
   void emit_triangle(int a, int b, int c) {
+    CGAL_AFM_TIMER("emit_triangle");
     add_adjacency(a, b);
     add_adjacency(b, c);
     add_adjacency(c, a);
@@ -690,6 +717,7 @@ private:
   bool triangle_valid(const std::array<Point_3, 3>& P, const std::array<int, 3>& vid,
                       const std::array<int, 3>& fe, const Vector_3& normal, double gbar,
                       double clearance, bool check_sectors = true, int skip_front = -1) {
+    CGAL_AFM_TIMER("triangle_valid");
     for (int i = 0; i < 3; ++i) {
       if (fe[i] < 0 || !check_sectors)
         continue;
@@ -701,7 +729,7 @@ private:
         if (vid[j] >= 0 && (vid[j] == nv || vid[j] == pv))
           continue;
         if (!in_sector(fe[i], P[j]))
-          return false;
+          return CGAL_AFM_EVENT("tv fail sector"), false;
       }
     }
     // combinatorics: a directed edge x -> y of the triangle either is new or is the front
@@ -715,10 +743,10 @@ private:
       if (fe[i] >= 0 && fes_[fes_[fe[i]].next].v == y &&
           (fe[(i + 1) % 3] < 0 || fes_[fe[i]].next == fe[(i + 1) % 3]))
         continue;
-      return false;
+      return CGAL_AFM_EVENT("tv fail combinatorics"), false;
     }
     if (!pred_.positive_triangle(P[0], P[1], P[2], P[0] + normal))
-      return false;
+      return CGAL_AFM_EVENT("tv fail orientation"), false;
     // the triangle must face the way the surface does at each existing corner: a connection
     // across a thin part of the surface (the two sides have opposite normals) would make a
     // tunnel that no fence sees
@@ -726,8 +754,9 @@ private:
       const Vector_3 nt = CGAL::cross_product(P[1] - P[0], P[2] - P[0]);
       for (int i = 0; i < 3; ++i)
         if (vid[i] >= 0 && !(CGAL::to_double(nt * verts_[vid[i]].n) > 0))
-          return false;
+          return CGAL_AFM_EVENT("tv fail normals"), false;
     }
+    CGAL_AFM_EVENT("tv grid query");
 
     std::array<double, 6> tb = bbox_of(P[0], P[1], P[2]);
     const int new_corner = (vid[0] < 0) ? 0 : (vid[1] < 0) ? 1 : (vid[2] < 0) ? 2 : -1;
@@ -748,10 +777,24 @@ private:
     // the nearby front edges: an edge whose fence box (at full height) is farther from the
     // triangle's box than every clearance distance can neither be too close nor have its fence
     // crossed
+    CGAL_AFM_TIMER2(tq, "tv grid query+loop");
     candidates_.clear();
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+    const grid_cells::Probe_counters pc0 = grid_cells::probe_counters();
+#endif
     grid_.query({{tb[0] - margin, tb[1] - margin, tb[2] - margin, tb[3] + margin,
                   tb[4] + margin, tb[5] + margin}},
                 [&](int f) { candidates_.push_back(f); });
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+    {
+      const grid_cells::Probe_counters& pc = grid_cells::probe_counters();
+      CGAL_AFM_EVENT_N("tgrid levels", pc.levels - pc0.levels);
+      CGAL_AFM_EVENT_N("tgrid probes", pc.probes - pc0.probes);
+      CGAL_AFM_EVENT_N("tgrid coarse probes", pc.coarse - pc0.coarse);
+      CGAL_AFM_EVENT_N("tgrid items tested", pc.items - pc0.items);
+      CGAL_AFM_EVENT_N("tgrid items found", candidates_.size());
+    }
+#endif
     CGAL_AFM_COUNT(tv, 1);
     CGAL_AFM_COUNT(tv_edges, candidates_.size());
     bool new_side[3]; // the new edges, tested against the front in the tangent plane
@@ -780,20 +823,20 @@ private:
         const int x = vid[i], y = vid[(i + 1) % 3];
         if (new_side[i] && x != u && x != w && y != u && y != w &&
             crossing_.crosses(P[i], P[(i + 1) % 3], U.p, W.p, U.n, W.n, crossing_height))
-          return false;
+          return CGAL_AFM_EVENT("tv fail crossing"), false;
       }
       if (new_corner >= 0 && clearance > 0) {
         const Point_3& p = P[new_corner];
         if (shared_u < 0 && dist(p, U.p) < opt_.vertex_clearance * clearance * gbar)
-          return false;
+          return CGAL_AFM_EVENT("tv fail clearance"), false;
         if (shared_u < 0 && shared_w < 0 &&
             seg_dist(p, U.p, W.p) < opt_.edge_clearance * clearance * gbar)
-          return false;
+          return CGAL_AFM_EVENT("tv fail clearance"), false;
         if (shared_u < 0)
           for (int i = 0; i < 3; ++i)
             if (i != new_corner &&
                 seg_dist(U.p, p, P[i]) < opt_.new_edge_clearance * clearance * gbar)
-              return false;
+              return CGAL_AFM_EVENT("tv fail clearance"), false;
       }
       // a new edge of a connection must not pass (almost) through a front vertex: the fences
       // of its two front edges meet at the vertex, and a segment through the gap between them
@@ -801,7 +844,7 @@ private:
       if (new_corner < 0 && shared_u < 0)
         for (int i = 0; i < 3; ++i)
           if (new_edge[i] && seg_dist(U.p, P[i], P[(i + 1) % 3]) < connection_clearance)
-            return false;
+            return CGAL_AFM_EVENT("tv fail conn clearance"), false;
       const double sag = fence_sag(u, w);
       const double hu = sag * fence_height(u), hw = sag * fence_height(w);
       const Point_3 f0 = U.p - hu * U.n, f1 = W.p - hw * W.n, f2 = W.p + hw * W.n,
@@ -813,7 +856,7 @@ private:
       CGAL_AFM_COUNT(tv_fence, 1);
       if (shared_u < 0 && shared_w < 0) {
         if (pred_.triangle_fence_intersection(P[0], P[1], P[2], f0, f1, f2, f3))
-          return false;
+          return CGAL_AFM_EVENT("tv fail fence"), false;
       } else {
         // one shared corner s: the opposite side of the triangle must not cross the fence, and
         // the fence post at the other end must not pierce the triangle
@@ -821,14 +864,17 @@ private:
         const Point_3& o1 = P[(s + 1) % 3];
         const Point_3& o2 = P[(s + 2) % 3];
         if (pred_.segment_fence_intersection(o1, o2, f0, f1, f2, f3))
-          return false;
+          return CGAL_AFM_EVENT("tv fail fence"), false;
         const Point_3 post0 = shared_u >= 0 ? f1 : f0;
         const Point_3 post1 = shared_u >= 0 ? f2 : f3;
         if (pred_.segment_triangle_intersection(post0, post1, P[0], P[1], P[2]))
-          return false;
+          return CGAL_AFM_EVENT("tv fail fence"), false;
       }
     }
-    return !meets_output(P, vid);
+    if (meets_output(P, vid))
+      return CGAL_AFM_EVENT("tv fail meets_output"), false;
+    CGAL_AFM_EVENT("tv ok");
+    return true;
   }
 
   // Intersection guard: does the candidate triangle meet an output triangle improperly? The
@@ -837,6 +883,7 @@ private:
   // vertex must be disjoint; triangles sharing one vertex must not have the opposite side of
   // one meet the other.
   bool meets_output(const std::array<Point_3, 3>& P, const std::array<int, 3>& vid) {
+    CGAL_AFM_TIMER("meets_output");
     const std::array<double, 6> tb = bbox_of(P[0], P[1], P[2]);
     bool hit = false;
     CGAL_AFM_COUNT(mo, 1);
@@ -895,7 +942,8 @@ private:
 
   // ---------------------------------------------------------------- candidates
   struct Cand {
-    double score;
+    double score; // quality of the triangle and of the small fronts it forces
+    float key;    // quality of the triangle (the entry key of the connection)
     int f;
   };
   struct Free_candidate {
@@ -910,6 +958,26 @@ private:
     Vector_3 n;
   };
 
+  // Is an output vertex other than a and b (vertex ids) closer than r to x, a point at
+  // distance d_a from a? (g is (1 - 1/eta)-Lipschitz: such a vertex v has
+  // |g(v) - g(a)| <= (1 - 1/eta) (r + d_a); vgrid_ holds vertices at 0.25 g(v))
+  bool near_output_vertex(const Point_3& x, double r, int a, int b, double d_a) {
+    bool near = false;
+    const std::array<double, 3> px = arr(x);
+    CGAL_AFM_COUNT(vq, 1);
+    const double ga = verts_[a].g;
+    const double spread = 1.01 * (1.0 - 1.0 / opt_.eta) * (r + d_a) + 1e-12 * ga;
+    vgrid_.query(
+        {{px[0] - r, px[1] - r, px[2] - r, px[0] + r, px[1] + r, px[2] + r}},
+        [&](int v) {
+          CGAL_AFM_COUNT(vq_items, 1);
+          if (!near && v != a && v != b && dist(verts_[v].p, x) < r)
+            near = true;
+        },
+        0.25 * (ga - spread), 0.25 * (ga + spread));
+    return near;
+  }
+
   // The free triangle of edge fa -> next(fa), scaled by `scale`; false on interference.
   // A failure that no later step can undo (the tentative vertex cannot be placed, or lands
   // too close to an output vertex: output vertices are never removed) is remembered for the
@@ -920,16 +988,19 @@ private:
                      : (scale == 0.75 && clearance == 0.8) ? 1
                                                           : -1;
     FE& e = fes_[fa];
+    CGAL_AFM_EVENT(slot == 0 ? "free call s0" : slot == 1 ? "free call s1" : "free call relaxed");
     if (slot >= 0 && e.free_dead[slot] == e.edge_stamp)
-      return false;
+      return CGAL_AFM_EVENT("free dead skip"), false;
     bool permanent = false;
     const bool ok = free_candidate_impl(fa, scale, clearance, slot, fc, permanent);
     if (!ok && permanent && slot >= 0)
       e.free_dead[slot] = e.edge_stamp;
+    CGAL_AFM_EVENT(ok ? "free ok" : permanent ? "free fail placement" : "free fail tv");
     return ok;
   }
   bool free_candidate_impl(int fa, double scale, double clearance, int slot, Free_candidate& fc,
                            bool& permanent) {
+    CGAL_AFM_TIMER("free_candidate_impl");
     permanent = true;
     CGAL_AFM_COUNT(free_cand, 1);
     const FE& a = fes_[fa];
@@ -963,7 +1034,12 @@ private:
     if (ce && ce->fe == fa && ce->slot == slot && ce->stamp == a.edge_stamp) {
       q = ce->q;
       nq = ce->n;
+      CGAL_AFM_EVENT("proj cache hit");
     } else {
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+      if (slot >= 0 && !prof_.projected.insert((std::uint64_t(fa) << 34) | (std::uint64_t(slot) << 32) | a.edge_stamp).second)
+        CGAL_AFM_EVENT("proj repeated (cache evicted)");
+#endif
       const Vector_3 axis = (vb.p - va.p) / l;
       const Point_3 c = va.p + x * axis;
       Vector_3 left = CGAL::cross_product(nbar, axis);
@@ -971,21 +1047,30 @@ private:
         return false;
       left = unit(left);
       const Point_3 t = c + std::sqrt(r2) * left;
+      // The new vertex must not land in the meshed region behind the fronts (below): nor may
+      // the tentative point, by a slightly smaller distance, which rejects most of the edges
+      // whose free triangle would fail that test (a front across a gap narrower than the
+      // triangle) before their projection
+      if (near_output_vertex(t, kTentativeClearance * opt_.interior_clearance * 0.5 * (da + db),
+                             a.v, fes_[fb].v, da))
+        return CGAL_AFM_EVENT("place fail near vertex (tentative)"), false;
       CGAL_AFM_COUNT(proj, 1);
+      CGAL_AFM_TIMER2(tp, "projection");
       if (!surface_.project_on_ring(va.p, vb.p, FT(da), FT(db), t, nbar, q, nq)) {
+        CGAL_AFM_EVENT("proj ring failed");
         if (!surface_.project(t, q, nq))
-          return false;
+          return CGAL_AFM_EVENT("place fail project"), false;
         // the fallback does not preserve edge lengths: keep the free-triangle ratio bound
         const double e1 = dist(q, va.p), e2 = dist(q, vb.p);
         const double mx = std::max(l, std::max(e1, e2)), mn = std::min(l, std::min(e1, e2));
         if (!(mx <= opt_.eta * mn))
-          return false;
+          return CGAL_AFM_EVENT("place fail ratio"), false;
       }
       nq = unit(nq);
       if (!(CGAL::to_double(nq * (va.n + vb.n)) > 0))
-        return false;
+        return CGAL_AFM_EVENT("place fail normal"), false;
       if (!(CGAL::to_double(nq * nbar) > 0.2))
-        return false;
+        return CGAL_AFM_EVENT("place fail normal"), false;
       if (ce)
         *ce = Projection_cache_entry{fa, a.edge_stamp, slot, q, nq};
     }
@@ -995,25 +1080,8 @@ private:
     // the new vertex must not land in the meshed region behind the fronts, which has no fences
     // (a fold of the input can carry a projected point over a fence): no output vertex other
     // than a and b may be that close
-    {
-      bool near = false;
-      const double r = opt_.interior_clearance * gbar;
-      const std::array<double, 3> pq = arr(q);
-      // g is (1 - 1/eta)-Lipschitz: a vertex v within r of q has
-      // |g(v) - g(a)| <= (1 - 1/eta) (r + |q - a|); vgrid_ holds vertices at 0.25 g(v)
-      CGAL_AFM_COUNT(vq, 1);
-      const double spread = 1.01 * (1.0 - 1.0 / opt_.eta) * (r + dist(q, va.p)) + 1e-12 * va.g;
-      vgrid_.query(
-          {{pq[0] - r, pq[1] - r, pq[2] - r, pq[0] + r, pq[1] + r, pq[2] + r}},
-          [&](int v) {
-            CGAL_AFM_COUNT(vq_items, 1);
-            if (!near && v != a.v && v != fes_[fb].v && dist(verts_[v].p, q) < r)
-              near = true;
-          },
-          0.25 * (va.g - spread), 0.25 * (va.g + spread));
-      if (near)
-        return false;
-    }
+    if (near_output_vertex(q, opt_.interior_clearance * gbar, a.v, fes_[fb].v, dist(q, va.p)))
+      return CGAL_AFM_EVENT("place fail near vertex"), false;
     permanent = false;
     return triangle_valid({{va.p, vb.p, q}}, {{a.v, fes_[fb].v, -1}}, {{fa, fb, -1}}, nbar + nq,
                           gbar, clearance);
@@ -1023,6 +1091,16 @@ private:
   // (with `allow_merge` false, only vertices of the same front: the relaxed tests of a stuck
   // triangulation must not join two fronts, which could bridge two free regions)
   int connection_candidate(int fa, double radius_scale, bool allow_merge = true) {
+    connection_candidates(fa, radius_scale, allow_merge);
+    score_connection_candidates(fa);
+    return first_valid_connection(fa);
+  }
+  // Lists the connection candidates (a, b, v) of edge fa -> next(fa) in conn_cands_ (not yet
+  // scored, see score_connection_candidates()). Returns the largest key (triangle quality) of
+  // a candidate, an upper bound of the key of the connection first_valid_connection() will
+  // find, or -1 if there is no candidate.
+  float connection_candidates(int fa, double radius_scale, bool allow_merge) {
+    CGAL_AFM_TIMER("connection_candidates");
     const FE& a = fes_[fa];
     const int fb = a.next;
     const Vertex& va = verts_[a.v];
@@ -1036,8 +1114,36 @@ private:
     std::vector<Cand>& cands = conn_cands_;
     cands.clear();
     near_.clear();
-    grid_.query({{mid[0] - R, mid[1] - R, mid[2] - R, mid[0] + R, mid[1] + R, mid[2] + R}},
-                [&](int f) { near_.push_back(f); });
+    float bound = -1.0f;
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+    const grid_cells::Probe_counters pc0 = grid_cells::probe_counters();
+#endif
+    // the candidates lie in the half ball on the left of the edge: query its bounding box
+    // (padded: the side test below decides)
+    std::array<double, 6> qb;
+    {
+      const Vector_3 side = unit(CGAL::cross_product(edge_normal(fa), vb.p - va.p));
+      const double d[3] = {CGAL::to_double(side.x()), CGAL::to_double(side.y()),
+                           CGAL::to_double(side.z())};
+      const double pad = 1e-6 * R;
+      for (int i = 0; i < 3; ++i) {
+        // the extent of {x : |x - mid| <= R, (x - mid).side >= 0} along axis i
+        const double disk = R * std::sqrt(std::max(0.0, 1.0 - d[i] * d[i]));
+        qb[i] = mid[i] - (d[i] <= 0 ? R : disk) - pad;
+        qb[i + 3] = mid[i] + (d[i] >= 0 ? R : disk) + pad;
+      }
+    }
+    grid_.query(qb, [&](int f) { near_.push_back(f); });
+#ifdef CGAL_AFM_PROFILE_TRIANGULATOR
+    {
+      const grid_cells::Probe_counters& pc = grid_cells::probe_counters();
+      CGAL_AFM_EVENT_N("cgrid levels", pc.levels - pc0.levels);
+      CGAL_AFM_EVENT_N("cgrid probes", pc.probes - pc0.probes);
+      CGAL_AFM_EVENT_N("cgrid coarse probes", pc.coarse - pc0.coarse);
+      CGAL_AFM_EVENT_N("cgrid items tested", pc.items - pc0.items);
+      CGAL_AFM_EVENT_N("cgrid scans", pc.scans - pc0.scans);
+    }
+#endif
     CGAL_AFM_COUNT(conn_cand, 1);
     CGAL_AFM_COUNT(conn_near, near_.size());
     const Vector_3 nbar = edge_normal(fa);
@@ -1053,25 +1159,58 @@ private:
         continue;
       if (!(CGAL::to_double(CGAL::cross_product(vb.p - va.p, pv - va.p) * nbar) > 0))
         continue;
-      double q = quality(va.p, vb.p, pv);
+      const double q = quality(va.p, vb.p, pv);
       if (!(q > 0.02))
         continue;
-      q = std::min(q, forced_quality(fa, g));
-      if (!(q > 0.02))
-        continue;
-      cands.push_back(Cand{q, g});
+      const float key = static_cast<float>(q);
+      cands.push_back(Cand{q, key, g});
+      bound = std::max(bound, key);
     }
+    CGAL_AFM_EVENT("conn cands listed");
+    CGAL_AFM_EVENT_N("conn cands", cands.size());
+    return bound;
+  }
+  // scores the candidates listed by connection_candidates() for edge fa by the worst of their
+  // triangle and the small fronts it forces (forced_quality()), keeps those above 0.02 and
+  // sorts them, best first
+  void score_connection_candidates(int fa) {
+    CGAL_AFM_TIMER("score_connection_candidates");
+    std::vector<Cand>& cands = conn_cands_;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < cands.size(); ++i) {
+      Cand c = cands[i];
+      c.score = std::min(c.score, forced_quality(fa, c.f));
+      if (c.score > 0.02)
+        cands[n++] = c;
+    }
+    cands.resize(n);
     std::sort(cands.begin(), cands.end(),
               [](const Cand& x, const Cand& y) { return x.score > y.score; });
+  }
+  // the first valid one of the (at most 12) best candidates listed by connection_candidates()
+  // for edge fa; returns its FE (its key in `key`) or -1
+  int first_valid_connection(int fa, float* key = nullptr) {
+    CGAL_AFM_TIMER("first_valid_connection");
+    const FE& a = fes_[fa];
+    const int fb = a.next;
+    const Vertex& va = verts_[a.v];
+    const Vertex& vb = verts_[fes_[fb].v];
+    const Vector_3 nbar = edge_normal(fa);
     int tried = 0;
-    for (const Cand& c : cands) {
+    for (const Cand& c : conn_cands_) {
       if (++tried > 12)
         break;
+      CGAL_AFM_EVENT("conn tv");
       const Vertex& vv = verts_[fes_[c.f].v];
       if (triangle_valid({{va.p, vb.p, vv.p}}, {{a.v, fes_[fb].v, fes_[c.f].v}}, {{fa, fb, c.f}},
                          nbar + unit(vv.n), 0.5 * (va.g + vb.g), 0.0))
-        return c.f;
+      {
+        if (key)
+          *key = c.key;
+        return CGAL_AFM_EVENT(tried == 1 ? "conn found 1st" : "conn found later"), c.f;
+      }
     }
+    CGAL_AFM_EVENT("conn none");
     return -1;
   }
 
@@ -1650,6 +1789,7 @@ private:
 
   // ---------------------------------------------------------------- main loop
   void main_loop() {
+    CGAL_AFM_TIMER("main_loop");
     std::size_t stuck = 0;
     area_disabled_ = opt_.area_factor <= 0;
     std::uint64_t ops_at_last_move = ops_;
@@ -1676,8 +1816,10 @@ private:
       Entry en = heap_.top();
       heap_.pop();
       const int fa = en.fe;
-      if (!fes_[fa].alive || fes_[fa].heap_stamp != en.stamp)
+      if (!fes_[fa].alive || fes_[fa].heap_stamp != en.stamp) {
+        CGAL_AFM_EVENT(en.cls == FREE ? "pop stale free" : en.cls == CONNECT ? "pop stale connect" : "pop stale retry");
         continue;
+      }
       CGAL_AFM_COUNT(pops[en.cls], 1);
       const int front = fes_[fa].front;
       if (!fronts_[front].alive)
@@ -1695,10 +1837,12 @@ private:
               triangle_valid({{va.p, vb.p, vv.p}}, {{fes_[fa].v, fes_[fb].v, fes_[fv].v}},
                              {{fa, fb, fv}}, va.n + vb.n + vv.n, 0.5 * (va.g + vb.g), 0.0)) {
             do_connect(fa, fv);
+            CGAL_AFM_EVENT("connect target done");
             stuck = 0;
             continue;
           }
         }
+        CGAL_AFM_EVENT("connect target invalid");
         // stale: evaluate again below as a free edge
       }
       int relax = 0;
@@ -1739,61 +1883,83 @@ private:
       // (a deferred connection entry behaves as the free entry it replaces: the smaller free
       // triangle is only tried by stale connections and retries)
       const bool deferred = en.cls == CONNECT && en.target < 0;
+      CGAL_AFM_EVENT(en.cls == FREE ? "main free eval" : deferred ? "main deferred eval" : en.cls == CONNECT ? "main stale-connect eval" : "main retry eval");
       if (free_candidate(fa, scale, clearance, fc) ||
           (relax == 0 && en.cls != FREE && !deferred && free_candidate(fa, 0.75, 0.8, fc))) {
+        CGAL_AFM_EVENT(en.cls == FREE ? "free done (free entry)" : "free done (other entry)");
         do_free(fa, fc);
         stuck = 0;
         continue;
       }
-      if (en.cls == FREE && fes_[fa].conn_key < 2.0f) {
-        // No free triangle, and the edge was searched for a connection before: it waits for
-        // a connection, searched again only when its entry reaches the top of the heap (all
-        // free triangles are built first, and an edge is touched again and again by its
-        // advancing neighbours meanwhile), keyed by the quality of its last connection
-        // candidate. (The first search is done now, as the reference does.)
-        Entry c = en;
-        c.cls = CONNECT;
-        c.key = fes_[fa].conn_key;
-        c.target = -1;
-        c.seq = seq_++;
-        push(c);
-        continue;
-      }
-      const int fv =
-          connection_candidate(fa, relax == 0 ? 1.0 : (relax == 1 ? 2.0 : 4.0), relax == 0);
-      if (fv >= 0) {
-        if (en.cls == FREE) {
+      if (en.cls == FREE) {
+        // No free triangle: the edge waits for a connection, searched only when its entry
+        // reaches the top of the heap (all free triangles are built first, and an edge is
+        // touched again and again by its advancing neighbours meanwhile), keyed by an upper
+        // bound of the quality of its connection: the best candidate triangle of a search
+        // without validity tests, done now the first time, or the last search's result.
+        if (fes_[fa].conn_key >= 2.0f) {
+          CGAL_AFM_EVENT("conn bound (free entry)");
+          const float bound = connection_candidates(fa, 1.0, true);
+          if (bound > 0)
+            fes_[fa].conn_key = bound;
+        }
+        if (fes_[fa].conn_key < 2.0f) {
           Entry c = en;
           c.cls = CONNECT;
-          const Vertex& va = verts_[fes_[fa].v];
-          const Vertex& vb = verts_[fes_[fes_[fa].next].v];
-          c.key = static_cast<float>(quality(va.p, vb.p, verts_[fes_[fv].v].p));
-          fes_[fa].conn_key = c.key;
-          c.target = fv;
+          c.key = fes_[fa].conn_key;
+          c.target = -1;
           c.seq = seq_++;
           push(c);
           continue;
         }
-        if (deferred) {
-          // a deferred entry: connect now unless a better connection waits
-          const Vertex& va = verts_[fes_[fa].v];
-          const Vertex& vb = verts_[fes_[fes_[fa].next].v];
-          const float q = static_cast<float>(quality(va.p, vb.p, verts_[fes_[fv].v].p));
-          fes_[fa].conn_key = q;
+      } else if (deferred) {
+        // a deferred entry: connect now unless a better connection waits (a candidate whose
+        // key cannot beat the best waiting entry is not validated: the entry waits again,
+        // keyed by the bound)
+        CGAL_AFM_EVENT("conn search (deferred)");
+        const float bound = connection_candidates(fa, 1.0, true);
+        if (bound > 0) {
           while (!heap_.empty() && !entry_valid(heap_.top()))
             heap_.pop();
-          if (!heap_.empty() && heap_.top().cls == CONNECT && heap_.top().key > q) {
-            Entry c = en;
-            c.key = q;
-            c.target = fv;
-            c.seq = seq_++;
+          const float waiting =
+              !heap_.empty() && heap_.top().cls == CONNECT ? heap_.top().key : -1.0f;
+          Entry c = en;
+          c.seq = seq_++;
+          if (waiting > bound) {
+            CGAL_AFM_EVENT("deferred: bound loses, re-pushed");
+            fes_[fa].conn_key = bound;
+            c.key = bound;
             push(c);
             continue;
           }
+          float q = 0;
+          score_connection_candidates(fa);
+          const int fv = first_valid_connection(fa, &q);
+          if (fv >= 0) {
+            fes_[fa].conn_key = q;
+            if (waiting > q) {
+              CGAL_AFM_EVENT("deferred: better waits, re-pushed");
+              c.key = q;
+              c.target = fv;
+              push(c);
+              continue;
+            }
+            CGAL_AFM_EVENT("connect done (search)");
+            do_connect(fa, fv);
+            stuck = 0;
+            continue;
+          }
         }
-        do_connect(fa, fv);
-        stuck = 0;
-        continue;
+      } else {
+        CGAL_AFM_EVENT("conn search (other)");
+        const int fv =
+            connection_candidate(fa, relax == 0 ? 1.0 : (relax == 1 ? 2.0 : 4.0), relax == 0);
+        if (fv >= 0) {
+          CGAL_AFM_EVENT("connect done (search)");
+          do_connect(fa, fv);
+          stuck = 0;
+          continue;
+        }
       }
       // nothing possible now: retry later
       Entry r = en;
@@ -1830,6 +1996,10 @@ private:
   // (vertices and triangles: Overlap_grid cells of 4x and 2x the level's item size; 1x for
   // the triangles tests fewer boxes but probes more cells and was slower)
   static constexpr double kFrontCells = 4.0, kVertexCells = 4.0, kTriangleCells = 2.0;
+  // the clearance of the tentative free vertex from the output vertices, in units of the
+  // clearance of the projected one (on armadillo rho 0.5, 0.9 rejects 77% of the projected
+  // vertices that fail, and 0.1% of the rejected ones would have passed)
+  static constexpr double kTentativeClearance = 0.9;
   Front_grid grid_;  // front edges (their fence boxes)
   Overlap_grid vgrid_; // all output vertices (at the level of their guidance value)
   Overlap_grid tgrid_; // all output triangles, for the intersection guard
@@ -1843,9 +2013,13 @@ private:
     std::uint64_t pops[3] = {0, 0, 0}, free_cand = 0, conn_cand = 0, conn_near = 0, tv = 0,
                   tv_edges = 0, tv_fence = 0, mo = 0, mo_tris = 0, mo_pred = 0, field = 0,
                   proj = 0, vq = 0, vq_items = 0;
+    std::map<std::string, std::uint64_t> events; // per-face counts of named events
+    std::set<std::uint64_t> projected;
+    std::map<std::string, std::uint64_t> cycles; // inclusive rdtsc cycles
   } prof_;
 #endif
   std::vector<int> candidates_, near_;
+
   std::vector<Cand> conn_cands_;
   // tentative free vertices that passed the placement tests, by (front element, scale slot)
   std::vector<Projection_cache_entry> projection_cache_ =
