@@ -180,7 +180,15 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
   unclamped triangles). Where no leaf near the triangle is clamped by
   `minimum_edge_length`, \f$ e\,\xi(\rho) \f$ (eq. 4.14) when smaller. Eq. 4.14 alone,
   \f$ e_{\max}\,\xi(\rho) \f$, is not a bound where the minimum edge length clamps the field
-  (the edges then subtend more than \f$ \rho \f$). With `certify_error_bound(true)`,
+  (the edges then subtend more than \f$ \rho \f$). The a-priori bound is a bound under the
+  model it comes from, not a proof: it assumes that the level set near each triangle is one
+  sheet joining its corners inside the leaves whose curvature bound it uses (two sheets or
+  components closer than the triangle's size, e.g. two parallel planes with one triangle
+  spanning them, break it), and the vertex distance it adds is the first-order estimate
+  \f$ |f - a| / |\nabla f| \f$. With `max_error` set, the guidance field and the octree are
+  built for `max_error / 2.5` (the fronts' edges exceed the field by up to about 1.6 and the
+  bound grows with the square of the edge), and each pass after the first reports its phases
+  to the visitor again. With `certify_error_bound(true)`,
   `certified_error_bound` is a proved upper bound of the distance from every point of `out` to
   the level set (one-sided: mesh to surface), by interval arithmetic on the field (Taylor
   enclosures of \f$ f - a \f$ over pieces of the triangles and a lower bound of a directional
@@ -226,13 +234,14 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
   visitor.end_phase(Phase::CURVATURE, stats.time_curvature);
 
   const double lmin = choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.);
-  const int max_passes =
-      max_error > 0 ? choose_parameter(get_parameter(np, internal_np::error_target_passes_v), 2)
-                    : 0;
-  if (max_passes < 0 || max_passes > 20)
+  // validated even without max_error (where it has no effect)
+  const int passes_parameter =
+      choose_parameter(get_parameter(np, internal_np::error_target_passes_v), 2);
+  if (passes_parameter < 0 || passes_parameter > 20)
     throw Meshing_error(Error_code::INVALID_PARAMETER,
                         "error_target_passes must be in [0, 20], got " +
-                            std::to_string(max_passes));
+                            std::to_string(passes_parameter));
+  const int max_passes = max_error > 0 ? passes_parameter : 0;
   const double size_factor = 2. * std::sin(rho / 2.);
   double earlier_passes = 0; // seconds of the passes whose output was refined
   for (int pass = 0;; ++pass) {

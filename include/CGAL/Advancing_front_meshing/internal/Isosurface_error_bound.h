@@ -490,15 +490,16 @@ inline double error_target_size(const Isosurface_triangle_bound& t, double delta
   return 0.9 * es * (std::min)(1., es / t.edge);
 }
 
-// the curvature whose ideal size in a guidance field (2 sin(rho/2) = size_factor, error target
-// delta >= 0) is at most L: the larger of size_factor / L and the inverse of
-// sqrt(3 delta (2 - delta k) / k) (6 delta / (L^2 + 3 delta^2) if that is < 1 / delta, else
-// 3 delta / L^2), with a relative margin
+// the smallest curvature whose ideal size in a guidance field (2 sin(rho/2) = size_factor, error
+// target delta >= 0) is at most L: the ideal size is the smaller of size_factor / k and
+// sqrt(3 delta (2 - min(1, delta k)) / k), both decreasing in k, so it is at most L from the
+// smaller of their inverses, size_factor / L and 6 delta / (L^2 + 3 delta^2) (if that is
+// < 1 / delta, else 3 delta / L^2); with a relative margin
 inline double curvature_of_size(double L, double size_factor, double delta) {
   double k = size_factor / L;
   if (delta > 0) {
     const double L2 = L * L;
-    k = (std::max)(k,
+    k = (std::min)(k,
                    L2 > 3 * delta * delta ? 6 * delta / (L2 + 3 * delta * delta) : 3 * delta / L2);
   }
   return k * (1 + 1e-9);
