@@ -111,7 +111,8 @@ const char* usage_text =
     "\n"
     "options:\n"
     "  --rho R         angle subtended by an ideal edge on the osculating circle, in (0, 2pi/3]\n"
-    "                  (default 0.5); smaller gives smaller triangles and a smaller error\n"
+    "                  (default 0.5; 2.0944 is taken as 2pi/3); smaller gives smaller triangles\n"
+    "                  and a smaller error\n"
     "  --eta E         maximum ratio of adjacent edge lengths, in (1, 2) (default 1.2)\n"
     "  --no-flips      do not improve the worst triangles by edge flips behind the fronts\n"
     "  --stream        stream the triangles to OUTPUT (.sma, Isenburg-Lindstrom streaming mesh)\n"
@@ -228,6 +229,9 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
     s << v;
     return s.str();
   };
+  // 2.0944 is 2pi/3 rounded as the usage shows it: values up to it mean 2pi/3
+  if (opt.rho > 2 * pi / 3 && opt.rho <= 2.0944)
+    opt.rho = 2 * pi / 3;
   if (!(opt.rho > 0 && opt.rho <= 2 * pi / 3 + 1e-12))
     throw Usage_error{"--rho must be in (0, 2pi/3] = (0, 2.0944], got " + str(opt.rho)};
   if (!(opt.eta > 1 && opt.eta < 2))

@@ -218,6 +218,8 @@ endif()
 # ---------------------------------------------------------------------------------------------
 expect_success(good_off "${_o}" FALSE "${_good}" "${_o}")
 expect_success(good_max_error "${_o}" TRUE "${_good}" "${_o}" --rho 2 --max-error-pct 0.5 --quiet)
+# 2.0944, 2pi/3 as the usage rounds it (and the manual's commands use it), is accepted
+expect_success(good_rho_rounded_max "${_o}" TRUE "${_good}" "${_o}" --rho 2.0944 --max-error-pct 0.5 --quiet)
 if(EXISTS "${_o}")
   file(READ "${_o}" _head LIMIT 16)
   if(NOT _head MATCHES "^OFF")

@@ -3,7 +3,8 @@
 // Author(s): The Advancing_front_meshing team
 //
 // benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] [--timeout S]
-//                  [--delta-rho R] [--no-equal-error] [--scaling MODEL]
+//                  [--delta-rho R] [--delta-eta E] [--no-equal-error] [--scaling MODEL]
+//                  [--save DIR]
 //
 // Speed, memory and quality of CGAL::Advancing_front_meshing::remesh() against two CGAL peers,
 // in the same run, on the same machine:
@@ -15,7 +16,8 @@
 //      make_mesh_3 with facet criteria only: facet_angle 25, no facet_size, facet_distance
 //      searched over up to 4 trials so that its two-sided Hausdorff error matches (1)'s);
 //      closed inputs only;
-//  (4) this package with the absolute error target max_error (rho --delta-rho, default 1.0),
+//  (4) this package with the absolute error target max_error (rho --delta-rho, default 1.0,
+//      eta --delta-eta, default 1.4),
 //      max_error searched (up to 5 trials) so that its Hausdorff error is at most that of the
 //      matched Mesh_3 run of (3): the equal-error comparison (faces, q(0.5%), time).
 // --scaling MODEL instead remeshes one input (e.g. bunny00-1.2M) with this package at rho 1,
@@ -413,12 +415,23 @@ double hausdorff(const Mesh& a, const Mesh& b, double diag) {
   return PMP::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(a, b, 1e-4 * diag);
 }
 
+std::string save_dir; // --save DIR: every measured output mesh goes to DIR/<model>_<k>.off
+int saved_meshes = 0;
+
 void measure(Row& row, const Run& run, const Model& model) {
   row.n = run.n;
   row.ok = run.n.ok != 0;
   row.message = run.message;
   if (!row.ok)
     return;
+  if (!save_dir.empty()) {
+    const std::string file =
+        save_dir + "/" + model.name + "_" + std::to_string(++saved_meshes) + ".off";
+    if (CGAL::IO::write_polygon_mesh(file, run.output, CGAL::parameters::stream_precision(17)))
+      std::cerr << " (saved " << file << ")";
+    else
+      std::cerr << " (could not write " << file << ")";
+  }
   row.q = AFM::compute_quality(run.output);
   if (!model.skip_hausdorff)
     row.hausdorff = hausdorff(model.mesh, run.output, model.diag);
@@ -466,7 +479,8 @@ void print_row(std::ostream& out, const Row& r, const Model& m) {
 struct Options {
   std::string data_dir;
   double rho = 0.5, eta = 1.25;
-  double delta_rho = 1.0;   // rho of the max_error runs
+  double delta_rho = 1.0;   // rho of the max_error runs (2.094 = 2pi/3: see the README)
+  double delta_eta = 1.4;   // eta of the max_error runs (session 8 measurements, README)
   bool equal_error = true;  // run this package with max_error at Mesh_3's error
   bool big = false;
   std::string scaling; // model of the scaling table (empty: the comparison tables)
@@ -480,7 +494,8 @@ Row run_this(const Model& model, const Options& opt, double max_error = 0) {
   Row row;
   row.model = model.name;
   row.is_this = true;
-  const double rho = max_error > 0 ? opt.delta_rho : opt.rho, eta = opt.eta;
+  const double rho = max_error > 0 ? opt.delta_rho : opt.rho,
+               eta = max_error > 0 ? opt.delta_eta : opt.eta;
   row.method = "this package (rho " + fixed(rho, 2) + ", eta " + fixed(eta, 2) +
                (max_error > 0 ? ", max_error " + fixed(100 * max_error / model.diag, 3) + "%" : "") +
                ")";
@@ -727,7 +742,8 @@ std::string load_average() {
 
 const char* usage =
     "usage: benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] "
-    "[--timeout S] [--delta-rho R] [--no-equal-error] [--scaling MODEL]\n"
+    "[--timeout S] [--delta-rho R] [--delta-eta E] [--no-equal-error] [--scaling MODEL]\n"
+    "       [--save DIR]\n"
     "  DATA_DIR   directory holding CGAL's meshes (bunny00.off, armadillo.off, ...)\n"
     "  --rho R    this package's rho (default 0.5)\n"
     "  --eta E    this package's eta (default 1.25)\n"
@@ -735,9 +751,13 @@ const char* usage =
     "  --models   comma-separated subset of the models (default: all seven)\n"
     "  --timeout  seconds allowed for one method run (default 900)\n"
     "  --delta-rho R  rho of the runs with max_error at Mesh_3's error (default 1.0)\n"
+    "  --delta-eta E  eta of those runs (default 1.4: fewer faces at equal error than 1.25 on\n"
+    "                 bunny00, armadillo and bear, q(0.5%) still above 0.6)\n"
     "  --no-equal-error  skip those runs\n"
     "  --scaling MODEL   only this package on MODEL (a model name or bunny00-1.2M) at rho 1,\n"
-    "                    1/2, 1/4, 1/8: time per output face of each phase\n";
+    "                    1/2, 1/4, 1/8: time per output face of each phase\n"
+    "  --save DIR        write every measured output mesh to DIR/<model>_<k>.off (k counts the\n"
+    "                    runs; standard error names each file after its run)\n";
 
 
 // reads the model `name` (bunny00-1.2M: bunny00 split 1-to-4 twice) from opt.data_dir
@@ -822,6 +842,8 @@ int main(int argc, char** argv) {
         opt.rho = std::stod(value());
       else if (a == "--delta-rho")
         opt.delta_rho = std::stod(value());
+      else if (a == "--delta-eta")
+        opt.delta_eta = std::stod(value());
       else if (a == "--no-equal-error")
         opt.equal_error = false;
       else if (a == "--eta")
@@ -830,6 +852,8 @@ int main(int argc, char** argv) {
         opt.big = true;
       else if (a == "--scaling")
         opt.scaling = value();
+      else if (a == "--save")
+        save_dir = value();
       else if (a == "--timeout")
         opt.timeout = unsigned(std::stoul(value()));
       else if (a == "--models") {
@@ -967,6 +991,7 @@ int main(int argc, char** argv) {
   }
   if (opt.equal_error) {
     out << "\nAt Mesh_3's error (this package with max_error, rho " << fixed(opt.delta_rho, 2)
+        << ", eta " << fixed(opt.delta_eta, 2)
         << ", searched to at most the Hausdorff error of the matched Mesh_3 row):\n\n";
     out << "| model | Mesh_3 faces | Mesh_3 Hausdorff % | this faces | this Hausdorff % "
            "| faces this/Mesh_3 | q(0.5%) this | q(0.5%) Mesh_3 | min angle this | time this/Mesh_3 |\n";
