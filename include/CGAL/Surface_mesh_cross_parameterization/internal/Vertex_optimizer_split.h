@@ -60,7 +60,8 @@ bool Vertex_optimizer<Mesh>::split_vertex(int s, vertex_descriptor t, vertex_des
                                         int attempt, bool keep_t, bool geometric) {
   const int o = 1 - s;
   auto split_fail = [&](int r) {
-    ++stats_.split_fail[std::min(r, 39)];
+    if (!split_dry_run_) // a dry run (a trial placement) is not a failed split
+      ++stats_.split_fail[std::min(r, 39)];
     return false;
   };
   const Mesh& A = mm_.mesh(s);
