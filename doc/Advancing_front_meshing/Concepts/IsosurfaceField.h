@@ -48,6 +48,13 @@ public:
   /// (xx, xy, xz, yy, yz, zz)
   void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& gradient,
                 std::array<double, 6>& hessian) const;
+  /// *Optional.* \f$ f(p) \f$ and \f$ \nabla f(p) \f$ only, with the values the full
+  /// `evaluate()` gives. When a model has it, `Isosurface_surface` calls it wherever the Hessian
+  /// is not needed (normals, distance estimates, the normal at a root of the ring projection);
+  /// otherwise it calls the full `evaluate()`. `Implicit_function` and `Regular_grid_volume`
+  /// have it.
+  void evaluate(const std::array<double, 3>& p, double& f,
+                std::array<double, 3>& gradient) const;
   /// @}
 
   /// \name Certified enclosures (round-upward mode)

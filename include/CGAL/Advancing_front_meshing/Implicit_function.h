@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -76,6 +77,8 @@ public:
 
   const Inner& value() const { return a_.value(); }
   const Inner& derivative(int k) const { return a_.derivatives()(k); }
+  // 0: the value, 1 + k: the derivative along k (as Taylor_jet::coefficient())
+  const Inner& coefficient(int n) const { return n == 0 ? value() : derivative(n - 1); }
   const Eigen_scalar& eigen() const { return a_; }
 
   friend Autodiff_number operator+(const Autodiff_number& x, const Autodiff_number& y) {
@@ -251,6 +254,14 @@ inline int hessian_index(int i, int j) {
 // every mixed derivative once per ordering of its indices: here the order-3 product takes 84
 // products of coefficients instead of 343 for three nested levels of 3 derivatives (5 times
 // faster on the built-in functions, see the documentation of Implicit_function).
+//
+// Structural zeros. Each jet carries a bit mask of the coefficients that may be nonzero (a
+// constant has only its value, a variable its value and one first-order coefficient, x * x no
+// mixed or third-order terms, ...). A product only forms the terms whose two factors are both
+// present: the skipped terms are products with an exact zero, whose sum leaves the other terms
+// unchanged, so the coefficients are those of the full product (up to the sign of zeros), at a
+// fraction of the cost (for the genus-2 function the order-3 interval evaluation forms 68 instead
+// of 420 products).
 // ----------------------------------------------------------------------------------------------
 template <int N>
 struct Taylor_jet_layout {
@@ -258,6 +269,9 @@ struct Taylor_jet_layout {
   static constexpr int terms = N == 1 ? 7 : N == 2 ? 28 : 84; // pairs with degree sum <= N
   std::array<std::array<int, 3>, size> exponent{};
   std::array<std::array<unsigned char, 3>, terms> product{}; // (i, j, k): c_k += a_i b_j
+  std::array<std::array<std::array<signed char, N + 1>, N + 1>, N + 1> table{}; // index(a, b, c)
+  std::array<std::array<signed char, size>, size> target{}; // k with c_k += a_i b_j, or -1
+  std::array<std::uint32_t, size> partners{}; // bit j: degree(i) + degree(j) <= N
 
   constexpr Taylor_jet_layout() {
     int n = 0;
@@ -270,7 +284,7 @@ struct Taylor_jet_layout {
           ++n;
         }
     int t = 0;
-    for (int i = 0; i < size; ++i)
+    for (int i = 0; i < size; ++i) {
       for (int j = 0; j < size; ++j) {
         const int e0 = exponent[i][0] + exponent[j][0], e1 = exponent[i][1] + exponent[j][1],
                   e2 = exponent[i][2] + exponent[j][2];
@@ -281,6 +295,23 @@ struct Taylor_jet_layout {
         product[t][2] = static_cast<unsigned char>(index(e0, e1, e2));
         ++t;
       }
+    }
+    for (int a = 0; a <= N; ++a)
+      for (int b = 0; b <= N; ++b)
+        for (int c = 0; c <= N; ++c)
+          table[a][b][c] = static_cast<signed char>(index(a, b, c));
+    for (int i = 0; i < size; ++i) {
+      partners[i] = 0;
+      for (int j = 0; j < size; ++j) {
+        target[i][j] = -1;
+        const int e0 = exponent[i][0] + exponent[j][0], e1 = exponent[i][1] + exponent[j][1],
+                  e2 = exponent[i][2] + exponent[j][2];
+        if (e0 + e1 + e2 <= N) {
+          target[i][j] = static_cast<signed char>(index(e0, e1, e2));
+          partners[i] |= std::uint32_t(1) << j;
+        }
+      }
+    }
   }
   constexpr int index(int a, int b, int c) const {
     for (int n = 0; n < size; ++n)
@@ -302,12 +333,16 @@ public:
     for (T& x : c_)
       x = T(0);
   }
-  Taylor_jet(double v) : Taylor_jet() { c_[0] = T(v); }
+  Taylor_jet(double v) : Taylor_jet() {
+    c_[0] = T(v);
+    mask_ = 1;
+  }
   Taylor_jet(int v) : Taylor_jet(double(v)) {}
   template <class X,
             class = std::enable_if_t<std::is_same<X, T>::value && !std::is_arithmetic<X>::value>>
   Taylor_jet(const X& v) : Taylor_jet() {
     c_[0] = v;
+    mask_ = 1;
   }
 
   // the variable number k (0: x, 1: y, 2: z) of value v
@@ -315,6 +350,7 @@ public:
     Taylor_jet r;
     r.c_[0] = v;
     r.c_[1 + k] = T(1);
+    r.mask_ = 1u | (1u << (1 + k));
     return r;
   }
 
@@ -324,22 +360,43 @@ public:
   T derivative(int a, int b, int c) const {
     static const double factorial[4] = {1, 1, 2, 6};
     const double m = factorial[a] * factorial[b] * factorial[c];
-    const T& x = c_[layout.index(a, b, c)];
+    const T& x = c_[layout.table[a][b][c]];
     return m == 1 ? x : x * m;
   }
 
   friend Taylor_jet operator+(const Taylor_jet& x, const Taylor_jet& y) {
     Taylor_jet r(x);
-    return r += y;
+    r += y;
+    return r;
   }
   friend Taylor_jet operator-(const Taylor_jet& x, const Taylor_jet& y) {
     Taylor_jet r(x);
-    return r -= y;
+    r -= y;
+    return r;
   }
+  // the truncated Cauchy product, term by term in the order of layout.product (so every
+  // coefficient is summed in the same order); over intervals the terms with a structurally zero
+  // factor are skipped
   friend Taylor_jet operator*(const Taylor_jet& x, const Taylor_jet& y) {
     Taylor_jet r;
-    for (const auto& t : layout.product)
-      r.c_[t[2]] += x.c_[t[0]] * y.c_[t[1]];
+    if constexpr (std::is_arithmetic<T>::value) {
+      // doubles: all the terms, unrolled (cheaper than skipping)
+      dense_product(x, y, r, std::make_index_sequence<Taylor_jet_layout<N>::terms>());
+      r.mask_ = (std::uint32_t(1) << size) - 1; // (a superset of the nonzero coefficients)
+      return r;
+    }
+    std::uint32_t rm = 0;
+    for (std::uint32_t mx = x.mask_; mx != 0; mx &= mx - 1) {
+      const int i = lowest_bit(mx);
+      const T& xi = x.c_[i];
+      for (std::uint32_t my = y.mask_ & layout.partners[i]; my != 0; my &= my - 1) {
+        const int j = lowest_bit(my);
+        const int k = layout.target[i][j];
+        r.c_[k] += xi * y.c_[j];
+        rm |= std::uint32_t(1) << k;
+      }
+    }
+    r.mask_ = rm;
     return r;
   }
   friend Taylor_jet operator/(const Taylor_jet& x, const Taylor_jet& y) { return x * inverse(y); }
@@ -347,6 +404,7 @@ public:
     Taylor_jet r;
     for (int n = 0; n < size; ++n)
       r.c_[n] = -x.c_[n];
+    r.mask_ = x.mask_;
     return r;
   }
   friend Taylor_jet operator+(const Taylor_jet& x) { return x; }
@@ -354,30 +412,35 @@ public:
   friend Taylor_jet operator+(const Taylor_jet& x, double c) {
     Taylor_jet r(x);
     r.c_[0] += c;
+    r.mask_ |= 1u;
     return r;
   }
   friend Taylor_jet operator+(double c, const Taylor_jet& x) { return x + c; }
   friend Taylor_jet operator-(const Taylor_jet& x, double c) {
     Taylor_jet r(x);
     r.c_[0] -= c;
+    r.mask_ |= 1u;
     return r;
   }
   friend Taylor_jet operator-(double c, const Taylor_jet& x) {
     Taylor_jet r = -x;
     r.c_[0] += c;
+    r.mask_ |= 1u;
     return r;
   }
   friend Taylor_jet operator*(const Taylor_jet& x, double c) {
     Taylor_jet r;
-    for (int n = 0; n < size; ++n)
-      r.c_[n] = x.c_[n] * c;
+    for (std::uint32_t m = x.mask_; m != 0; m &= m - 1)
+      r.c_[lowest_bit(m)] = x.c_[lowest_bit(m)] * c;
+    r.mask_ = x.mask_;
     return r;
   }
   friend Taylor_jet operator*(double c, const Taylor_jet& x) { return x * c; }
   friend Taylor_jet operator/(const Taylor_jet& x, double c) {
     Taylor_jet r;
-    for (int n = 0; n < size; ++n)
-      r.c_[n] = x.c_[n] / c;
+    for (std::uint32_t m = x.mask_; m != 0; m &= m - 1)
+      r.c_[lowest_bit(m)] = x.c_[lowest_bit(m)] / c;
+    r.mask_ = x.mask_;
     return r;
   }
   friend Taylor_jet operator/(double c, const Taylor_jet& x) { return inverse(x) * c; }
@@ -385,11 +448,13 @@ public:
   Taylor_jet& operator+=(const Taylor_jet& y) {
     for (int n = 0; n < size; ++n)
       c_[n] += y.c_[n];
+    mask_ |= y.mask_;
     return *this;
   }
   Taylor_jet& operator-=(const Taylor_jet& y) {
     for (int n = 0; n < size; ++n)
       c_[n] -= y.c_[n];
+    mask_ |= y.mask_;
     return *this;
   }
   Taylor_jet& operator*=(const Taylor_jet& y) { return *this = *this * y; }
@@ -420,18 +485,35 @@ public:
   }
 
 private:
+  template <std::size_t... t>
+  static void dense_product(const Taylor_jet& x, const Taylor_jet& y, Taylor_jet& r,
+                            std::index_sequence<t...>) {
+    ((r.c_[layout.product[t][2]] += x.c_[layout.product[t][0]] * y.c_[layout.product[t][1]]), ...);
+  }
+  static int lowest_bit(std::uint32_t m) {
+#if defined(__GNUC__) || defined(__clang__)
+    return __builtin_ctz(m);
+#else
+    int i = 0;
+    while (!((m >> i) & 1u))
+      ++i;
+    return i;
+#endif
+  }
   Taylor_jet scaled(const T& c) const {
     Taylor_jet r;
-    for (int n = 0; n < size; ++n)
-      r.c_[n] = c_[n] * c;
+    for (std::uint32_t m = mask_; m != 0; m &= m - 1)
+      r.c_[lowest_bit(m)] = c_[lowest_bit(m)] * c;
+    r.mask_ = mask_;
     return r;
   }
   // sum_k series[k] w^k (k <= N) with w = (x - x0) / x0, by Horner's rule
   static Taylor_jet composed(const Taylor_jet& x, const double* series) {
     const T inv0 = T(1) / x.c_[0];
     Taylor_jet w;
-    for (int n = 1; n < size; ++n)
-      w.c_[n] = x.c_[n] * inv0;
+    w.mask_ = x.mask_ & ~1u;
+    for (std::uint32_t m = w.mask_; m != 0; m &= m - 1)
+      w.c_[lowest_bit(m)] = x.c_[lowest_bit(m)] * inv0;
     Taylor_jet r(series[N]);
     for (int k = N - 1; k >= 0; --k)
       r = r * w + series[k];
@@ -444,6 +526,7 @@ private:
   }
 
   std::array<T, size> c_;
+  std::uint32_t mask_ = 0; // bit n clear: c_[n] is exactly zero
 };
 
 } // namespace internal
@@ -519,8 +602,12 @@ public:
   /// @}
 
 private:
+  typedef internal::Taylor_jet<double, 1> D1;
   typedef internal::Taylor_jet<double, 2> D2;
   typedef internal::Autodiff_number<Interval> I1;
+  // first order over intervals: the same sums as I1 for +, -, * (so the same enclosures for the
+  // built-in functions), without Eigen's temporaries (about twice as fast)
+  typedef internal::Taylor_jet<Interval, 1> J1;
   typedef internal::Taylor_jet<Interval, 2> I2;
   typedef internal::Taylor_jet<Interval, 3> I3;
 
@@ -602,6 +689,23 @@ public:
       }
     }
   }
+
+  /// \f$ f(p) \f$ and \f$ \nabla f(p) \f$ only: the values `evaluate()` gives, differentiated
+  /// once instead of twice (about half the cost)
+  void evaluate(const std::array<double, 3>& p, double& value,
+                std::array<double, 3>& gradient) const {
+    if constexpr (internal::Has_gradient<Functor, double>::value) {
+      value = f_(p[0], p[1], p[2]);
+      const auto g = f_.gradient(p[0], p[1], p[2]);
+      for (int i = 0; i < 3; ++i)
+        gradient[i] = double(g[i]);
+    } else {
+      const D1 r = f_(D1::variable(p[0], 0), D1::variable(p[1], 1), D1::variable(p[2], 2));
+      value = r.value();
+      for (int i = 0; i < 3; ++i)
+        gradient[i] = r.coefficient(1 + i);
+    }
+  }
   /// @}
 
   /// \name Certified enclosures (round-upward mode)
@@ -613,10 +717,10 @@ public:
     Box X;
     std::array<double, 3> c;
     make_box(box, X, c);
-    const I1 r = f_(I1::variable(X[0], 0), I1::variable(X[1], 1), I1::variable(X[2], 2));
+    const J1 r = f_(J1::variable(X[0], 0), J1::variable(X[1], 1), J1::variable(X[2], 2));
     std::array<Interval, 3> G;
     for (int i = 0; i < 3; ++i)
-      G[i] = internal::sanitize(r.derivative(i));
+      G[i] = internal::sanitize(r.coefficient(1 + i));
     if constexpr (internal::Has_gradient<Functor, Interval>::value) {
       const auto g = f_.gradient(X[0], X[1], X[2]);
       for (int i = 0; i < 3; ++i)
@@ -741,10 +845,37 @@ private:
     return Interval(l, u);
   }
 
+  // The natural interval gradients over the boxes evaluated during one monotone_gradient():
+  // the faces, edges and corners it restricts to repeat (the corners of the different gradient
+  // components and the centres of point boxes coincide), and the same evaluation gives the
+  // same enclosure, so each box is evaluated once.
+  struct Gradient_memo {
+    int size = 0;
+    std::array<Box, 12> box;
+    std::array<std::array<Interval, 3>, 12> gradient;
+  };
+  static bool same_box(const Box& a, const Box& b) {
+    for (int k = 0; k < 3; ++k)
+      if (!(a[k].inf() == b[k].inf() && a[k].sup() == b[k].sup()))
+        return false;
+    return true;
+  }
+  const std::array<Interval, 3>& natural_gradient(const Box& X, Gradient_memo& memo) const {
+    for (int e = 0; e < memo.size; ++e)
+      if (same_box(memo.box[e], X))
+        return memo.gradient[e];
+    const J1 r = f_(J1::variable(X[0], 0), J1::variable(X[1], 1), J1::variable(X[2], 2));
+    const int e = memo.size < int(memo.box.size()) ? memo.size++ : int(memo.box.size()) - 1;
+    memo.box[e] = X;
+    for (int k = 0; k < 3; ++k)
+      memo.gradient[e][k] = r.coefficient(1 + k);
+    return memo.gradient[e];
+  }
+
   // enclosure of the gradient component i over the box X, whose Hessian row is in H
-  Interval gradient_on(const Box& X, int i, const std::array<Interval, 6>& H) const {
-    const I1 r = f_(I1::variable(X[0], 0), I1::variable(X[1], 1), I1::variable(X[2], 2));
-    Interval n = internal::sanitize(r.derivative(i));
+  Interval gradient_on(const Box& X, int i, const std::array<Interval, 6>& H,
+                       Gradient_memo& memo) const {
+    Interval n = internal::sanitize(natural_gradient(X, memo)[i]);
     std::array<double, 3> c;
     Box C;
     for (int k = 0; k < 3; ++k) {
@@ -752,8 +883,7 @@ private:
                         (std::max)(X[k].inf(), X[k].inf() + 0.5 * (X[k].sup() - X[k].inf())));
       C[k] = Interval(c[k]);
     }
-    const I1 rc = f_(I1::variable(C[0], 0), I1::variable(C[1], 1), I1::variable(C[2], 2));
-    Interval m = rc.derivative(i);
+    Interval m = natural_gradient(C, memo)[i];
     for (int k = 0; k < 3; ++k)
       m += H[internal::hessian_index(i, k)] * (X[k] - c[k]);
     return internal::intersect(n, internal::sanitize(m));
@@ -761,6 +891,7 @@ private:
 
   void monotone_gradient(const Box& X, const std::array<Interval, 6>& H,
                          std::array<Interval, 3>& G) const {
+    Gradient_memo memo;
     for (int i = 0; i < 3; ++i) {
       const std::array<Interval, 3> row = {{H[internal::hessian_index(i, 0)],
                                             H[internal::hessian_index(i, 1)],
@@ -768,7 +899,7 @@ private:
       Box lo, hi;
       if (!monotone_faces(X, row, lo, hi))
         continue;
-      const Interval a = gradient_on(lo, i, H), b = gradient_on(hi, i, H);
+      const Interval a = gradient_on(lo, i, H, memo), b = gradient_on(hi, i, H, memo);
       const double l = (std::max)(G[i].inf(), a.inf()), u = (std::min)(G[i].sup(), b.sup());
       if (l <= u)
         G[i] = Interval(l, u);

@@ -24,6 +24,7 @@
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -131,6 +132,15 @@ double brent_root(Function&& h, double a, double b, double fa, double fb, double
   return b;
 }
 
+// whether a field has the optional member evaluate(p, f, gradient) (value and gradient only)
+template <class Field, class = void>
+struct Has_gradient_evaluation : std::false_type {};
+template <class Field>
+struct Has_gradient_evaluation<
+    Field, std::void_t<decltype(std::declval<const Field&>().evaluate(
+               std::declval<const std::array<double, 3>&>(), std::declval<double&>(),
+               std::declval<std::array<double, 3>&>()))>> : std::true_type {};
+
 // disjoint-set forest
 class Iso_union_find {
 public:
@@ -181,6 +191,12 @@ The normal is \f$ s\,\nabla f/|\nabla f| \f$ with \f$ s = -1 \f$ if `positive_in
 radius of the geometry tensor \f$ G = P H P / |\nabla f| \f$ (eq. 4.2-4.4). `project()` follows
 the gradient with a safeguarded Newton iteration; `project_on_ring()` finds the root of
 \f$ f(r(\theta)) - a \f$ on the ring of admissible positions (Section 4.2.2) with Brent's method.
+
+Where the Hessian is not needed (`normal()`, `distance_estimate()`, the normal at a root of
+`project_on_ring()`), a field with the optional member
+`void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& gradient) const`
+(`Implicit_function`, `Regular_grid_volume`, `Builtin_field` have it) is asked for the value and
+the gradient only; it must give the values of the full `evaluate()`.
 
 All points are clamped into \f$ D \f$ before the field is evaluated. The field must outlive the
 surface (it is referenced, not copied). The object is immutable after construction apart from
@@ -351,8 +367,7 @@ public:
   Vector_3 normal(const Point_3& p) const {
     double f;
     P3 g;
-    std::array<double, 6> H;
-    evaluate(coordinates(p), f, g, H);
+    evaluate(coordinates(p), f, g);
     const P3 n = unit_normal(g);
     return Vector_3(FT(n[0]), FT(n[1]), FT(n[2]));
   }
@@ -431,8 +446,7 @@ public:
   double distance_estimate(const Point_3& p) const {
     double f;
     P3 g;
-    std::array<double, 6> H;
-    evaluate(coordinates(p), f, g, H);
+    evaluate(coordinates(p), f, g);
     const double gn = internal::iso_norm(g);
     return gn > 0 ? std::abs(f - a_) / gn : std::numeric_limits<double>::infinity();
   }
@@ -479,6 +493,16 @@ private:
   }
   void evaluate(const P3& p, double& f, P3& g, std::array<double, 6>& H) const {
     field_->evaluate(clamp(p), f, g, H);
+  }
+  // f and the gradient only: the field's evaluate(p, f, g) if it has one (same values, no
+  // Hessian), else the full evaluation
+  void evaluate(const P3& p, double& f, P3& g) const {
+    if constexpr (internal::Has_gradient_evaluation<Field>::value) {
+      field_->evaluate(clamp(p), f, g);
+    } else {
+      std::array<double, 6> H;
+      field_->evaluate(clamp(p), f, g, H);
+    }
   }
   double value(const P3& p) const { return field_->value(clamp(p)) - a_; }
   P3 unit_normal(const P3& g) const {
@@ -944,8 +968,7 @@ private:
           const P3 z = ring(dir * root);
           double f;
           P3 gz;
-          std::array<double, 6> H;
-          evaluate(z, f, gz, H);
+          evaluate(z, f, gz);
           if (internal::iso_dot(unit_normal(gz), nh) > 0 && in_domain(z, slack)) {
             if (root < best) {
               best = root;

@@ -15,8 +15,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -98,8 +100,12 @@ enum class Spline_kind {
 /// enclosures in our measurements, so `bound()` does not compute it.
 ///
 /// A box given with a cell is intersected with the cell (the root-cell boundaries a caller
-/// computes may differ from the grid planes by rounding). Nothing is cached: all member
-/// functions are `const`, reentrant and thread-safe (`set_spline()` excepted).
+/// computes may differ from the grid planes by rounding). All member functions are `const`,
+/// reentrant and thread-safe (`set_spline()` excepted). The enclosures keep, per thread, the
+/// samples of the last cell and the set-up of the last box of `bound_value_sharp()`, which
+/// `bound()` reuses on the same box (the certified octree asks for both on each node, and for all
+/// the nodes of a grid cell in a row); this changes no result. Point evaluations read the samples
+/// in place.
 ///
 /// \tparam Value the sample type: an arithmetic type (`unsigned char`, `short`,
 /// `unsigned short`, `int`, `float`, `double`, ...). Samples are converted to `double`
@@ -182,6 +188,7 @@ public:
     }
     kind_ = kind;
     tension_ = tension;
+    id_ = new_id(); // other results: not those cached under the old number
   }
   /// @}
 
@@ -220,9 +227,7 @@ public:
     std::array<std::size_t, 3> cell;
     std::array<double, 3> uvw;
     locate(p, cell, uvw);
-    internal::Spline_stencil st;
-    fetch(cell, st, false);
-    return internal::value_stencil(basis_, st, uvw);
+    return internal::value_samples(basis_, grid_samples(cell), uvw);
   }
 
   void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& gradient,
@@ -233,12 +238,23 @@ public:
     evaluate_local(cell, uvw, f, gradient, hessian);
   }
 
+  /// f(p) and its gradient only (the values `evaluate()` gives, without the Hessian; about half
+  /// its cost)
+  void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& gradient) const {
+    std::array<std::size_t, 3> cell;
+    std::array<double, 3> uvw;
+    locate(p, cell, uvw);
+    internal::evaluate_samples(basis_, grid_samples(cell), uvw, f, gradient);
+    gradient[0] *= 1 / s_[0];
+    gradient[1] *= 1 / s_[1];
+    gradient[2] *= 1 / s_[2];
+  }
+
   /// An enclosure of f over `box` (in the cell `cell`), from the samples only (see the class
   /// documentation). Requires the rounding mode upward.
   Interval bound_value(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell) const {
     check_rounding();
-    internal::Spline_stencil st;
-    fetch(cell, st, true);
+    const internal::Spline_stencil& st = cached_stencil(cell);
     const double lo[3] = {box.xmin(), box.ymin(), box.zmin()};
     const double hi[3] = {box.xmax(), box.ymax(), box.zmax()};
     double u0[3], u1[3];
@@ -279,11 +295,13 @@ public:
   Interval bound_value_sharp(const CGAL::Bbox_3& box,
                              const std::array<std::size_t, 3>& cell) const {
     check_rounding();
-    internal::Spline_stencil st;
-    fetch(cell, st, true);
-    internal::Volume_axis ax[3];
-    setup_axes(box, cell, ax);
-    return internal::volume_value_enclosure(st, ax);
+    Enclosure_cache& c = cache();
+    const internal::Spline_stencil& st = cached_stencil(cell);
+    setup_axes(box, cell, c.ax);
+    internal::volume_value_tensor(st, c.ax, c.value);
+    c.has_box = true;
+    c.box = box;
+    return internal::volume_value_enclosure(c.value, c.ax);
   }
 
   /// Enclosures of f, its gradient and its Hessian over `box` (in the cell `cell`). Requires
@@ -315,9 +333,7 @@ public:
   void evaluate_local(const std::array<std::size_t, 3>& cell, const std::array<double, 3>& uvw,
                       double& f, std::array<double, 3>& gradient,
                       std::array<double, 6>& hessian) const {
-    internal::Spline_stencil st;
-    fetch(cell, st, false);
-    internal::evaluate_stencil(basis_, st, uvw, f, gradient, hessian);
+    internal::evaluate_samples(basis_, grid_samples(cell), uvw, f, gradient, hessian);
     const double ix = 1 / s_[0], iy = 1 / s_[1], iz = 1 / s_[2];
     gradient[0] *= ix;
     gradient[1] *= iy;
@@ -339,8 +355,12 @@ public:
                          std::array<Interval, 20>& E,
                          internal::Volume_bound_details* details = nullptr) const {
     check_rounding();
-    internal::Spline_stencil st;
-    fetch(cell, st, true);
+    Enclosure_cache& c = cache();
+    const internal::Spline_stencil& st = cached_stencil(cell);
+    if (c.has_box && c.box == box) { // the set-up of bound_value_sharp() on the same box
+      internal::volume_enclosures(basis_, st, c.ax, details != nullptr, E, details, &c.value);
+      return;
+    }
     internal::Volume_axis ax[3];
     setup_axes(box, cell, ax);
     internal::volume_enclosures(basis_, st, ax, details != nullptr, E, details);
@@ -380,11 +400,89 @@ private:
                   internal::Volume_axis ax[3]) const {
     const double lo[3] = {box.xmin(), box.ymin(), box.zmin()};
     const double hi[3] = {box.xmax(), box.ymax(), box.zmax()};
+    Enclosure_cache& c = cache();
+    if (c.axes_owner != id_) {
+      for (int j = 0; j < 3; ++j)
+        c.axis_count[j] = c.axis_next[j] = 0;
+      c.axes_owner = id_;
+    }
     for (int j = 0; j < 3; ++j) {
       double u0, u1;
       internal::volume_local_range(lo[j], hi[j], o_[j], s_[j], cell[j], u0, u1);
+      // the set-up depends on the local range only (and on the basis and the spacing: the
+      // volume): sibling octree nodes share it
+      bool found = false;
+      for (int e = 0; e < c.axis_count[j] && !found; ++e)
+        if (c.axis[j][e].u0 == u0 && c.axis[j][e].u1 == u1) {
+          ax[j] = c.axis[j][e];
+          found = true;
+        }
+      if (found)
+        continue;
       internal::setup_volume_axis(basis_, u0, u1, s_[j], ax[j]);
+      const int e = c.axis_next[j];
+      c.axis[j][e] = ax[j];
+      c.axis_next[j] = (e + 1) % Enclosure_cache::axis_entries;
+      c.axis_count[j] = (std::max)(c.axis_count[j], e + 1);
     }
+  }
+
+  // the 4x4x4 samples around a cell, read in place (clamped at the borders)
+  struct Grid_samples {
+    const Value* data;
+    std::size_t ix[4], iy[4], iz[4]; // offsets along x, y, z
+    double operator()(int a, int b, int c) const {
+      return static_cast<double>(data[ix[a] + iy[b] + iz[c]]);
+    }
+  };
+  Grid_samples grid_samples(const std::array<std::size_t, 3>& cell) const {
+    Grid_samples g;
+    g.data = data_.data();
+    const std::size_t sy = n_[0], sz = n_[0] * n_[1];
+    for (int a = 0; a < 4; ++a) {
+      g.ix[a] = clamp_index(cell[0], a, n_[0]);
+      g.iy[a] = sy * clamp_index(cell[1], a, n_[1]);
+      g.iz[a] = sz * clamp_index(cell[2], a, n_[2]);
+    }
+    return g;
+  }
+
+  // Per thread, the samples (with their range) of the last cell whose enclosures were asked for,
+  // and the per-axis set-up and value tensor of the last box of bound_value_sharp(): the
+  // certified octree asks for bound_value(), bound_value_sharp() and bound() on each node in
+  // turn, and for all the nodes of a root cell (a grid cell) in a row. A volume is identified by
+  // a number unique to its data and reconstruction (copies share it: same results).
+  struct Enclosure_cache {
+    std::uint64_t owner = 0; // 0: empty
+    std::array<std::size_t, 3> cell{{0, 0, 0}};
+    internal::Spline_stencil st;
+    bool has_box = false;
+    CGAL::Bbox_3 box;
+    internal::Volume_axis ax[3];
+    internal::Volume_tensor value;
+    // the last per-axis set-ups (by local range) of the volume `axes_owner`
+    static constexpr int axis_entries = 16;
+    std::uint64_t axes_owner = 0;
+    internal::Volume_axis axis[3][axis_entries];
+    int axis_count[3] = {0, 0, 0}, axis_next[3] = {0, 0, 0};
+  };
+  static Enclosure_cache& cache() {
+    static thread_local Enclosure_cache c;
+    return c;
+  }
+  const internal::Spline_stencil& cached_stencil(const std::array<std::size_t, 3>& cell) const {
+    Enclosure_cache& c = cache();
+    if (c.owner != id_ || c.cell != cell) {
+      fetch(cell, c.st, true);
+      c.owner = id_;
+      c.cell = cell;
+      c.has_box = false;
+    }
+    return c.st;
+  }
+  static std::uint64_t new_id() {
+    static std::atomic<std::uint64_t> next(1);
+    return next.fetch_add(1);
   }
 
   void fetch(const std::array<std::size_t, 3>& cell, internal::Spline_stencil& st,
@@ -426,6 +524,7 @@ private:
   Spline_kind kind_ = Spline_kind::B_SPLINE;
   double tension_ = 0.5;
   internal::Spline_basis basis_;
+  std::uint64_t id_ = 0;
 };
 
 } // namespace Advancing_front_meshing

@@ -271,6 +271,10 @@ public:
                 std::array<double, 6>& h) const {
     p_->evaluate(p, f, g, h);
   }
+  /// f and its gradient only (see `Implicit_function::evaluate()`)
+  void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& g) const {
+    p_->evaluate(p, f, g);
+  }
   Interval bound_value(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell) const {
     return p_->bound_value(box, cell);
   }
@@ -293,6 +297,8 @@ private:
     virtual double value(const std::array<double, 3>& p) const = 0;
     virtual void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& g,
                           std::array<double, 6>& h) const = 0;
+    virtual void evaluate(const std::array<double, 3>& p, double& f,
+                          std::array<double, 3>& g) const = 0;
     virtual Interval bound_value(const CGAL::Bbox_3& box,
                                  const std::array<std::size_t, 3>& cell) const = 0;
     virtual void bound(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell, Interval& F,
@@ -312,6 +318,10 @@ private:
     void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& g,
                   std::array<double, 6>& h) const override {
       field.evaluate(p, f, g, h);
+    }
+    void evaluate(const std::array<double, 3>& p, double& f,
+                  std::array<double, 3>& g) const override {
+      field.evaluate(p, f, g);
     }
     Interval bound_value(const CGAL::Bbox_3& box,
                          const std::array<std::size_t, 3>& cell) const override {

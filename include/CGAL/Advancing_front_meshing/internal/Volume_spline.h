@@ -131,8 +131,13 @@ struct Spline_stencil {
   double min_value, max_value;
 };
 
+// The point evaluations below read the 4x4x4 samples through `sample(a, b, c)` (a along x), so
+// that a volume can evaluate straight from its grid (no copy into a Spline_stencil); the
+// arithmetic, and so the result, does not depend on where the samples come from.
+
 // f, gradient and Hessian (xx, xy, xz, yy, yz, zz) in local units (per unit of u, v, w).
-inline void evaluate_stencil(const Spline_basis& s, const Spline_stencil& st,
+template <class Samples>
+inline void evaluate_samples(const Spline_basis& s, const Samples& sample,
                              const std::array<double, 3>& uvw, double& f, std::array<double, 3>& g,
                              std::array<double, 6>& h) {
   double wx[3][4], wy[3][4], wz[3][4];
@@ -142,13 +147,15 @@ inline void evaluate_stencil(const Spline_basis& s, const Spline_stencil& st,
   // contract along x: X[d][b][c]
   double X[3][4][4];
   for (int b = 0; b < 4; ++b)
-    for (int c = 0; c < 4; ++c)
+    for (int c = 0; c < 4; ++c) {
+      const double p[4] = {sample(0, b, c), sample(1, b, c), sample(2, b, c), sample(3, b, c)};
       for (int d = 0; d < 3; ++d) {
         double acc = 0;
         for (int a = 0; a < 4; ++a)
-          acc += st.p[a][b][c] * wx[d][a];
+          acc += p[a] * wx[d][a];
         X[d][b][c] = acc;
       }
+    }
   // along y: Y[dx][dy][c] for dx + dy <= 2
   double Y[3][3][4];
   for (int dx = 0; dx < 3; ++dx)
@@ -170,7 +177,49 @@ inline void evaluate_stencil(const Spline_basis& s, const Spline_stencil& st,
   h = {{Z(2, 0, 0), Z(1, 1, 0), Z(1, 0, 1), Z(0, 2, 0), Z(0, 1, 1), Z(0, 0, 2)}};
 }
 
-inline double value_stencil(const Spline_basis& s, const Spline_stencil& st,
+// f and gradient only, by the same sums as evaluate_samples() (so the same values), without the
+// second derivatives.
+template <class Samples>
+inline void evaluate_samples(const Spline_basis& s, const Samples& sample,
+                             const std::array<double, 3>& uvw, double& f,
+                             std::array<double, 3>& g) {
+  double wx[3][4], wy[3][4], wz[3][4];
+  basis_weights(s, uvw[0], wx[0], wx[1], wx[2]);
+  basis_weights(s, uvw[1], wy[0], wy[1], wy[2]);
+  basis_weights(s, uvw[2], wz[0], wz[1], wz[2]);
+  double X[2][4][4];
+  for (int b = 0; b < 4; ++b)
+    for (int c = 0; c < 4; ++c) {
+      const double p[4] = {sample(0, b, c), sample(1, b, c), sample(2, b, c), sample(3, b, c)};
+      for (int d = 0; d < 2; ++d) {
+        double acc = 0;
+        for (int a = 0; a < 4; ++a)
+          acc += p[a] * wx[d][a];
+        X[d][b][c] = acc;
+      }
+    }
+  // Y[dx][dy][c] for dx + dy <= 1
+  double Y[2][2][4];
+  for (int dx = 0; dx < 2; ++dx)
+    for (int dy = 0; dx + dy < 2; ++dy)
+      for (int c = 0; c < 4; ++c) {
+        double acc = 0;
+        for (int b = 0; b < 4; ++b)
+          acc += X[dx][b][c] * wy[dy][b];
+        Y[dx][dy][c] = acc;
+      }
+  auto Z = [&](int dx, int dy, int dz) {
+    double acc = 0;
+    for (int c = 0; c < 4; ++c)
+      acc += Y[dx][dy][c] * wz[dz][c];
+    return acc;
+  };
+  f = Z(0, 0, 0);
+  g = {{Z(1, 0, 0), Z(0, 1, 0), Z(0, 0, 1)}};
+}
+
+template <class Samples>
+inline double value_samples(const Spline_basis& s, const Samples& sample,
                             const std::array<double, 3>& uvw) {
   double wx[4], wy[4], wz[4];
   basis_values(s, uvw[0], wx);
@@ -182,12 +231,29 @@ inline double value_stencil(const Spline_basis& s, const Spline_stencil& st,
     for (int b = 0; b < 4; ++b) {
       double fx = 0;
       for (int a = 0; a < 4; ++a)
-        fx += st.p[a][b][c] * wx[a];
+        fx += sample(a, b, c) * wx[a];
       fy += fx * wy[b];
     }
     f += fy * wz[c];
   }
   return f;
+}
+
+// the samples of a Spline_stencil
+struct Stencil_samples {
+  const Spline_stencil& st;
+  double operator()(int a, int b, int c) const { return st.p[a][b][c]; }
+};
+
+inline void evaluate_stencil(const Spline_basis& s, const Spline_stencil& st,
+                             const std::array<double, 3>& uvw, double& f, std::array<double, 3>& g,
+                             std::array<double, 6>& h) {
+  evaluate_samples(s, Stencil_samples{st}, uvw, f, g, h);
+}
+
+inline double value_stencil(const Spline_basis& s, const Spline_stencil& st,
+                            const std::array<double, 3>& uvw) {
+  return value_samples(s, Stencil_samples{st}, uvw);
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -400,9 +466,9 @@ inline void volume_value_tensor(const Spline_stencil& st, const Volume_axis ax[3
 // An enclosure of f alone over the box ax[0] x ax[1] x ax[2]: the hull of its 64 Bernstein
 // coefficients (Taylor ranges along thin axes), i.e. the value enclosure of
 // volume_enclosures() without the derivatives (about a tenth of its cost). Rounding mode upward.
-inline Volume_interval volume_value_enclosure(const Spline_stencil& st, const Volume_axis ax[3]) {
-  Volume_tensor t;
-  volume_value_tensor(st, ax, t);
+inline Volume_interval volume_value_enclosure(const Volume_tensor& value_tensor,
+                                              const Volume_axis ax[3]) {
+  Volume_tensor t = value_tensor;
   for (int j = 0; j < 3; ++j)
     if (ax[j].thin)
       reduce_thin_axis(t, j, ax[j].D);
@@ -471,17 +537,23 @@ inline void volume_local_range(double x0, double x1, double origin, double s, st
 // Enclosures of all partial derivatives of order <= 3 (physical units, indices as in
 // volume_derivatives()) over the box ax[0] x ax[1] x ax[2] of the cell with samples `st`.
 // Requires the rounding mode upward.
+// `value_tensor`, if not null, is volume_value_tensor(st, ax) computed before (by
+// bound_value_sharp() on the same box).
 inline void volume_enclosures(const Spline_basis& basis, const Spline_stencil& st,
                               const Volume_axis ax[3], bool with_basis_form,
                               std::array<Volume_interval, 20>& E,
-                              Volume_bound_details* details = nullptr) {
+                              Volume_bound_details* details = nullptr,
+                              const Volume_tensor* value_tensor = nullptr) {
   typedef Volume_interval I;
   const auto& DER = volume_derivatives();
   const bool any_thin = ax[0].thin || ax[1].thin || ax[2].thin;
 
   // --- power form in the Bernstein basis of the box: T[0] = Zx (x) Zy (x) Zz . p
   Volume_tensor T[20];
-  volume_value_tensor(st, ax, T[0]);
+  if (value_tensor)
+    T[0] = *value_tensor;
+  else
+    volume_value_tensor(st, ax, T[0]);
   // derivatives, each from a derivative of one order less
   I scale[20];
   scale[0] = I(1);
