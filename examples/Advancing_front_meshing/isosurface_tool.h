@@ -376,11 +376,15 @@ Result run(const Options& opt, const Field& field, double isovalue, const NamedP
     // the final triangles' e_max, times xi(rho)
     result.stats.max_edge_length =
         (std::max)(result.stats.max_edge_length, result.quality.max_edge);
-    const AFM::internal::Isosurface_a_priori_bound ap = bound.result(
-        result.stats.max_edge_length * CGAL::to_double(AFM::Guidance_field<K>::xi(K::FT(opt.rho))));
+    const AFM::internal::Isosurface_a_priori_bound ap = bound.result();
+    result.stats.text_error_bound =
+        result.stats.max_edge_length * CGAL::to_double(AFM::Guidance_field<K>::xi(K::FT(opt.rho)));
     result.stats.error_bound = ap.bound;
     result.stats.clamped_faces = ap.clamped_faces;
     result.stats.covering_radius_faces = ap.covering_radius_faces;
+    result.stats.unclamped_error_bound = ap.unclamped_bound;
+    result.stats.proved_faces = ap.proved_faces;
+    result.stats.unproved_error_bound = ap.unproved_bound;
     os.flush();
     if (!os)
       throw Run_error{"error while writing '" + opt.output + "'"};

@@ -28,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -437,6 +438,50 @@ static double sampled_error(const Mesh& m, const Field& field, double isovalue) 
   return worst;
 }
 
+// The one-sheet certificate per triangle (internal API, as mesh_isosurface() runs it): every
+// triangle it proves has its 28 sampled points within its proved bound; the count is returned.
+template <class Field>
+static std::size_t check_proved_bounds(const std::string& tag, const Field& field, double isovalue,
+                                       bool positive_inside, double rho, double max_error,
+                                       const Mesh& m, double min_edge = 0) {
+  const double field_error = AFM::internal::field_max_error(max_error);
+  const AFM::Isosurface_surface<Field> surface(field, isovalue, positive_inside, rho, min_edge,
+                                               1e300, 10, field_error);
+  std::size_t proved = 0, bad = 0;
+  double worst_ratio = 0;
+  AFM::internal::isosurface_a_priori_error_bound(
+      surface, m, rho, min_edge, field_error, true,
+      [&](const auto& f, AFM::internal::Isosurface_triangle_bound& t,
+          const std::array<std::array<double, 3>, 3>& p) {
+        (void)f;
+        if (!t.proved)
+          return;
+        ++proved;
+        double worst = 0;
+        for (int i = 0; i <= 6; ++i)
+          for (int j = 0; i + j <= 6; ++j) {
+            const double u = i / 6., v = j / 6., w = 1 - u - v;
+            std::array<double, 3> x;
+            for (int a = 0; a < 3; ++a)
+              x[a] = w * p[0][a] + u * p[1][a] + v * p[2][a];
+            double val;
+            std::array<double, 3> g;
+            std::array<double, 6> hh;
+            field.evaluate(x, val, g, hh);
+            worst = std::max(worst, std::abs(val - isovalue) /
+                                        std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
+          }
+        if (!(worst <= t.proved_bound * (1 + 1e-9)))
+          ++bad;
+        if (t.proved_bound > 0)
+          worst_ratio = std::max(worst_ratio, worst / t.proved_bound);
+      });
+  CHECK(bad == 0, tag << ": " << bad << " proved triangles with a sampled error above their bound");
+  std::cout << tag << ": " << proved << " of " << num_faces(m)
+            << " triangles proved, largest sampled error / proved bound " << worst_ratio << "\n";
+  return proved;
+}
+
 template <class Field>
 static void check_isosurface(const std::string& name, const Field& field, double isovalue,
                              bool positive_inside, const IF::Expected_topology& expected,
@@ -538,12 +583,32 @@ static void check_isosurface(const std::string& name, const Field& field, double
   CHECK(q.q_median >= ex.min_median, tag << ": median q " << q.q_median);
   // statistics
   CHECK(st.faces == num_faces(m) && st.vertices == num_vertices(m), tag << ": counts");
-  // no minimum edge length: the field is clamped nowhere, and the per-triangle bound is at most
-  // the text's e_max xi(rho) (the sampled error is checked against it above)
+  // no minimum edge length: the field is clamped nowhere. The text's e_max xi(rho) is reported
+  // apart and no longer caps the bound (it trusts eq. 4.14 where triangles exceed the field:
+  // the bound is what the per-triangle construction gives, checked against the sampled error
+  // above, and never above the covering radius e_max / sqrt(3) plus the vertex distances)
   const double text_bound = st.max_edge_length * AFM::Guidance_field<K>::xi(rho);
   CHECK(st.clamped_faces == 0, tag << ": " << st.clamped_faces << " clamped faces");
-  CHECK(st.error_bound <= text_bound * (1 + 1e-12) && st.error_bound > 0,
-        tag << ": error bound " << st.error_bound << " <= e_max xi(rho) " << text_bound);
+  CHECK(st.text_error_bound == text_bound,
+        tag << ": text_error_bound " << st.text_error_bound << " is e_max xi(rho) " << text_bound);
+  CHECK(st.error_bound > 0 && st.error_bound <= (st.max_edge_length / std::sqrt(3.) +
+                                                 (std::max)(d_in, d_border) * diag) *
+                                                    (1 + 1e-9),
+        tag << ": error bound " << st.error_bound << " within the covering radius");
+  // the one-sheet certificate (certify_error_bound(true)): some triangles are proved on every
+  // closed surface at rho 0.5 (measured: 50% on the sphere to 98% on the ellipsoid; at rho 1
+  // almost none, the tilt e kappa over a triangle being too large for the margin), each proved
+  // triangle's sampled error is within its proved bound (check_proved_bounds()), and the
+  // statistics agree
+  if (expected.boundary_loops == 0 && rho < 0.75)
+    CHECK(st.proved_faces > 0, tag << ": no triangle proved");
+  CHECK(st.proved_faces <= st.faces && (st.proved_faces == 0) == (st.proved_error_bound == 0) &&
+            (st.proved_faces == st.faces) == (st.unproved_error_bound == 0),
+        tag << ": proved statistics " << st.proved_faces << " " << st.proved_error_bound << " "
+            << st.unproved_error_bound);
+  CHECK(worst_error <= (std::max)(st.proved_error_bound, st.unproved_error_bound) * (1 + 1e-6),
+        tag << ": error " << worst_error << " above both the proved and the unproved bound");
+  check_proved_bounds(tag, field, isovalue, positive_inside, rho, ex.max_error, m);
   CHECK(st.octree_leaves > 0 && st.samples >= st.octree_leaves,
         tag << ": samples (octree leaves and boundary-curve samples)");
   CHECK(st.seeds >= (expected.boundary_loops == 0 ? 1u : 0u), tag << ": seeds");
@@ -716,6 +781,61 @@ static void test_clamped_bound() {
             << st.certified_error_bound << "\n";
 }
 
+// ------------------------------------------------------------------ one-sheet certificate
+// The a-priori bound is a model: two parallel planes z = 0 and z = h (level set of z (z - h)),
+// curvature 0, a triangle spanning them: the model reports about 0, the true distance of its
+// middle is about h/2. The one-sheet certificate must refuse it (grad f . n changes sign over
+// its box) and prove a triangle lying in one plane (with a bound of about 0).
+struct Two_planes {
+  template <class T>
+  T operator()(const T& x, const T& y, const T& z) const {
+    (void)x;
+    (void)y;
+    return z * (z - 0.2);
+  }
+};
+static void test_one_sheet_certificate() {
+  typedef AFM::Implicit_function<Two_planes> Field;
+  const Field field(Two_planes(), CGAL::Bbox_3(-1, -1, -0.5, 1, 1, 0.5), {{4, 4, 4}});
+  AFM::Isosurface_surface<Field> surface(field, 0, false, 0.5, 0, 1e300, 10);
+  AFM::internal::Isosurface_a_priori_accumulator<AFM::Isosurface_surface<Field>> acc(surface, 0.5,
+                                                                                     0, 0, true);
+  auto bound = [&](const std::array<double, 3>& a, const std::array<double, 3>& b,
+                   const std::array<double, 3>& c) {
+    const std::array<AFM::internal::Isosurface_vertex_proof, 3> vp = {
+        {acc.vertex_proof(a), acc.vertex_proof(b), acc.vertex_proof(c)}};
+    return acc.triangle_bound(a, b, c, acc.distance(a), acc.distance(b), acc.distance(c), &vp);
+  };
+  // spanning the planes (its point at height h/2 is h/2 = 0.1 from both)
+  const AFM::internal::Isosurface_triangle_bound across =
+      bound({{0, 0, 0}}, {{0.15, 0.05, 0.2}}, {{0.3, 0, 0}});
+  CHECK(across.bound < 0.05 && !across.proved, "two planes, spanning triangle: model bound "
+                                                   << across.bound << " (below the true 0.1), "
+                                                   << (across.proved ? "" : "not ") << "proved");
+  // in the plane z = 0, oriented along grad f (downwards there)
+  const AFM::internal::Isosurface_triangle_bound flat =
+      bound({{0, 0, 0}}, {{0.15, 0.26, 0}}, {{0.3, 0, 0}});
+  CHECK(flat.proved && flat.proved_bound >= 0 && flat.proved_bound < 1e-9,
+        "two planes, flat triangle: " << (flat.proved ? "" : "not ") << "proved, bound "
+                                      << flat.proved_bound);
+  // the same triangle lifted by 0.01 off the plane: proved, and its bound holds (0.01)
+  const AFM::internal::Isosurface_triangle_bound lifted =
+      bound({{0, 0, 0.01}}, {{0.15, 0.26, 0.01}}, {{0.3, 0, 0.01}});
+  CHECK(lifted.proved && lifted.proved_bound >= 0.01 && lifted.proved_bound < 0.015,
+        "two planes, lifted triangle: " << (lifted.proved ? "" : "not ") << "proved, bound "
+                                        << lifted.proved_bound);
+  std::cout << "one-sheet certificate: spanning triangle model bound " << across.bound
+            << " (true 0.1) not proved; flat triangle proved " << flat.proved_bound
+            << "; lifted by 0.01 proved " << lifted.proved_bound << "\n";
+  // the refinement samples are input, as in Guidance_field::add_curvature_sample()
+  expect_throw("add_curvature_sample with a negative curvature", AFM::Error_code::INVALID_INPUT,
+               [&] { surface.add_curvature_sample(Point(0, 0, 0), -1); });
+  expect_throw(
+      "add_curvature_sample at a point that is not finite", AFM::Error_code::INVALID_INPUT, [&] {
+        surface.add_curvature_sample(Point(std::numeric_limits<double>::quiet_NaN(), 0, 0), 1);
+      });
+}
+
 // ------------------------------------------------------------------ certified distance, exact
 // The certified distance against the exact one: a mesh of the unit sphere scaled by 1.02 and by
 // 0.98 (vertices off the surface, so the vertex certificates and the covering bound work on
@@ -835,6 +955,7 @@ int main(int, char**) {
   test_clamped_bound();
   test_error_target_passes();
   test_certified_distance_exact();
+  test_one_sheet_certificate();
   std::cout << (failures == 0 ? "all checks passed" : "some checks FAILED") << "\n";
   return failures == 0 ? 0 : 1;
 }

@@ -187,7 +187,8 @@ Row run_afm(const std::string& model, const Field& field, double iso, bool insid
          << fmt(st.time_error_target) << " s)";
     r.phases = ph.str();
     error_bound = st.error_bound;
-    r.note = "bound " + fmt(100 * st.error_bound / diag, 3) + "%";
+    r.note = "bound " + fmt(100 * st.error_bound / diag, 3) +
+             "% (eq. 4.14: " + fmt(100 * st.text_error_bound / diag, 3) + "%)";
     if (max_error > 0)
       r.note += " (" + std::to_string(st.faces_above_max_error) + " triangles above the target, " +
                 std::to_string(st.clamped_faces) + " clamped; " +
@@ -195,7 +196,10 @@ Row run_afm(const std::string& model, const Field& field, double iso, bool insid
     if (g_certify)
       r.note += std::string(r.note.empty() ? "" : ", ") + "certified " +
                 fmt(100 * st.certified_error_bound / diag, 3) + "% (" + fmt(st.time_certification) +
-                " s)";
+                " s), one-sheet proof on " + std::to_string(st.proved_faces) + " of " +
+                std::to_string(st.faces) + " triangles (proved bound " +
+                fmt(100 * st.proved_error_bound / diag, 3) + "%, the others' " +
+                fmt(100 * st.unproved_error_bound / diag, 3) + "%)";
   } catch (const std::exception& e) {
     r.failed = true;
     r.note = e.what();

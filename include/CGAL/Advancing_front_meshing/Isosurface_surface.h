@@ -317,14 +317,15 @@ public:
   /// leaves' ones: the guidance field of a later meshing is then at most the ideal size of
   /// `kappa` at `p` (`mesh_isosurface()` adds such samples where a triangle exceeds the error
   /// target `max_error`, and meshes again).
-  /// \throws Meshing_error with `Error_code::INVALID_PARAMETER` if `p` is not finite or `kappa`
-  /// is negative or not finite.
+  /// \throws Meshing_error with `Error_code::INVALID_INPUT` (as
+  /// `Guidance_field::add_curvature_sample()`) if `p` is not finite or `kappa` is negative or not
+  /// finite.
   void add_curvature_sample(const Point_3& p, FT kappa) {
     const P3 c = coordinates(p);
     const double k = CGAL::to_double(kappa);
     if (!(std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) && k >= 0 &&
           std::isfinite(k)))
-      throw Meshing_error(Error_code::INVALID_PARAMETER,
+      throw Meshing_error(Error_code::INVALID_INPUT,
                           "add_curvature_sample: the point and the curvature must be finite and "
                           "the curvature >= 0");
     extra_samples_.emplace_back(c, k);

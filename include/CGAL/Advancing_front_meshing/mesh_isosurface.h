@@ -44,12 +44,30 @@ struct Isosurface_statistics : Meshing_statistics {
   double time_seeds = 0;             ///< seconds spent computing the seeds
   /// triangles near an octree leaf whose ideal size is clamped by `minimum_edge_length` (or
   /// that has no certified curvature bound): eq. 4.14 does not hold there and `error_bound` uses
-  /// the per-triangle bound with the certified curvature
+  /// the per-triangle bound with the certified curvature; with `max_error` set, also the
+  /// triangles above it that a refinement cannot bring below it (they would need edges shorter
+  /// than `minimum_edge_length`, or the distance of their vertices to the level set exceeds
+  /// `max_error / 2`)
   std::size_t clamped_faces = 0;
   /// triangles whose part of `error_bound` is the covering radius \f$ e/\sqrt{3} \f$ (longest
   /// edge \f$ e \f$), no curvature bound \f$ \kappa \f$ with \f$ e\kappa < \sqrt{3} \f$ being
   /// known near them
   std::size_t covering_radius_faces = 0;
+  /// with `certify_error_bound(true)`: the triangles whose one-sheet certificate holds (see
+  /// `mesh_isosurface()`), so that their distance to the level set is at most
+  /// `proved_error_bound`
+  std::size_t proved_faces = 0;
+  /// with `certify_error_bound(true)`: the largest proved a-priori bound of the triangles in
+  /// `proved_faces` (a proof for them; 0 if there are none)
+  double proved_error_bound = 0;
+  /// with `certify_error_bound(true)`: the largest `error_bound` part of the other triangles, a
+  /// bound under its model only (0 if all are proved)
+  double unproved_error_bound = 0;
+  /// eq. 4.14 of the reference, \f$ e_{\max}\,\xi(\rho) \f$ with \f$ e_{\max} \f$ the longest
+  /// edge of the output or of the fronts, for comparison: not a bound where the edges subtend
+  /// more than \f$ \rho \f$ (e.g. where `minimum_edge_length` clamps the field), and no longer a
+  /// cap of `error_bound`
+  double text_error_bound = 0;
   /// the largest a-priori bound of the triangles that are not clamped (see `clamped_faces`): with
   /// `max_error` set, at most `max_error` unless `faces_above_max_error` counts unclamped
   /// triangles that `error_target_passes` passes could not bring below it
@@ -154,8 +172,9 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
   \cgalParamNEnd
   \cgalParamNBegin{certify_error_bound}
     \cgalParamDescription{whether to compute `certified_error_bound`, a proved upper bound of
-      the distance from the output to the level set (see below); costs about as much as the
-      meshing on a volume}
+      the distance from the output to the level set, and to run the one-sheet certificate of the
+      a-priori bound on every triangle (`proved_faces`, `proved_error_bound`; see below); costs
+      about as much as the meshing on a volume}
     \cgalParamType{bool}
     \cgalParamDefault{false}
   \cgalParamNEnd
@@ -177,19 +196,30 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
   clamped (`clamped_faces`: near a leaf whose ideal size the minimum edge length clamps, or
   needing edges below it) has a bound at most `max_error` unless `faces_above_max_error` is
   larger than the clamped ones above it (`unclamped_error_bound` is the largest bound of the
-  unclamped triangles). Where no leaf near the triangle is clamped by
-  `minimum_edge_length`, \f$ e\,\xi(\rho) \f$ (eq. 4.14) when smaller. Eq. 4.14 alone,
-  \f$ e_{\max}\,\xi(\rho) \f$, is not a bound where the minimum edge length clamps the field
-  (the edges then subtend more than \f$ \rho \f$). The a-priori bound is a bound under the
-  model it comes from, not a proof: it assumes that the level set near each triangle is one
-  sheet joining its corners inside the leaves whose curvature bound it uses (two sheets or
-  components closer than the triangle's size, e.g. two parallel planes with one triangle
-  spanning them, break it), and the vertex distance it adds is the first-order estimate
-  \f$ |f - a| / |\nabla f| \f$. With `max_error` set, the guidance field and the octree are
-  built for `max_error / 2.5` (the fronts' edges exceed the field by up to about 1.6 and the
-  bound grows with the square of the edge), and each pass after the first reports its phases
-  to the visitor again. With `certify_error_bound(true)`,
-  `certified_error_bound` is a proved upper bound of the distance from every point of `out` to
+  unclamped triangles). Eq. 4.14, \f$ e_{\max}\,\xi(\rho) \f$, is reported separately
+  (`text_error_bound`) and does not cap `error_bound`: it is not a bound where the edges
+  subtend more than \f$ \rho \f$ (e.g. where the minimum edge length clamps the field).
+  The per-triangle bound above is a bound under the model it comes from: it assumes that the
+  level set near each triangle is one sheet joining its corners inside the leaves whose
+  curvature bound it uses (two sheets or components closer than the triangle's size, e.g. two
+  parallel planes with one triangle spanning them, break it), and the vertex distance it adds
+  is the first-order estimate \f$ |f - a| / |\nabla f| \f$. With `certify_error_bound(true)`,
+  the one-sheet certificate proves a bound per triangle where it holds (`proved_faces`,
+  `proved_error_bound`; `unproved_error_bound` is the largest bound of the other triangles):
+  with \f$ w \f$ the unit normal of the triangle and \f$ N \f$ its bounding box grown by a
+  margin \f$ m \f$, interval enclosures of \f$ \nabla f \f$ give
+  \f$ \nabla f \cdot w \ge D > 0 \f$ and a slope bound
+  \f$ |\nabla f \times w| / (\nabla f \cdot w) \le T \f$ over \f$ N \f$; the level set over
+  the triangle is then one graph along \f$ w \f$ (if, from a vertex, the slope and the
+  curvature keep it inside \f$ N \f$), each vertex is within \f$ h_v = |f(v) - a| / D \f$ of
+  it, its second derivatives are at most \f$ K = \kappa (1 + T^2)^{3/2} \f$, and the triangle
+  is within \f$ \max h_v + K \rho^2 / 2 \f$ of the level set (\f$ \rho \ge r \f$ the radius of a
+  ball enclosing the triangle, plus a rounding residual; \f$ \max h_v + e/\sqrt{3} \f$ where
+  the bound above is the covering radius). With `max_error` set, the guidance field and the
+  octree are built for `max_error / 2.5` (the fronts' edges exceed the field by up to about 1.6
+  and the bound grows with the square of the edge), and each pass after the first reports its
+  phases to the visitor again. With `certify_error_bound(true)`, `certified_error_bound` is a
+  proved upper bound of the distance from every point of `out` to
   the level set (one-sided: mesh to surface), by interval arithmetic on the field (Taylor
   enclosures of \f$ f - a \f$ over pieces of the triangles and a lower bound of a directional
   derivative around them, see `Isosurface_statistics::certified_pieces`); the surface-to-mesh
@@ -242,6 +272,8 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
                         "error_target_passes must be in [0, 20], got " +
                             std::to_string(passes_parameter));
   const int max_passes = max_error > 0 ? passes_parameter : 0;
+  const bool certify =
+      choose_parameter(get_parameter(np, internal_np::certify_error_bound_v), false);
   const double size_factor = 2. * std::sin(rho / 2.);
   double earlier_passes = 0; // seconds of the passes whose output was refined
   for (int pass = 0;; ++pass) {
@@ -257,9 +289,11 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
     // (their vertices and centroid, at the size error_target_size()) and the surface is meshed
     // again, up to `error_target_passes` times
     const bool refine = pass < max_passes;
+    // (the refinement is triggered by the bound that is reported, proved or not)
     std::size_t above = 0, refined = 0;
+    const double text_bound = stats.error_bound; // e_max xi(rho) (finish_statistics())
     const internal::Isosurface_a_priori_bound ap = internal::isosurface_a_priori_error_bound(
-        surface, out, rho, lmin, field_error, stats.error_bound,
+        surface, out, rho, lmin, field_error, certify,
         [&](const auto&, internal::Isosurface_triangle_bound& t,
             const std::array<std::array<double, 3>, 3>& p) {
           if (!(max_error > 0 && t.bound > max_error))
@@ -268,7 +302,9 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
           if (t.clamped)
             return;
           const double L = internal::error_target_size(t, max_error);
-          if (!(L >= lmin) || !(L > 0)) { // the minimum edge length (or the vertices) clamp it
+          // not refinable: the minimum edge length clamps it, or its vertex part exceeds
+          // max_error / 2 (error_target_size() is then 0: refining does not lower that part)
+          if (!(L >= lmin) || !(L > 0)) {
             t.clamped = true;
             return;
           }
@@ -290,6 +326,10 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
     stats.clamped_faces = ap.clamped_faces;
     stats.covering_radius_faces = ap.covering_radius_faces;
     stats.unclamped_error_bound = ap.unclamped_bound;
+    stats.proved_faces = ap.proved_faces;
+    stats.proved_error_bound = ap.proved_bound;
+    stats.unproved_error_bound = certify ? ap.unproved_bound : 0.;
+    stats.text_error_bound = text_bound;
     stats.faces_above_max_error = above;
     stats.error_target_passes = std::size_t(pass);
     if (refined == 0)
@@ -300,7 +340,7 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
   stats.time_error_target = earlier_passes;
   stats.time_total += stats.time_curvature + earlier_passes;
 
-  if (choose_parameter(get_parameter(np, internal_np::certify_error_bound_v), false)) {
+  if (certify) {
     const auto t0 = std::chrono::steady_clock::now();
     const internal::Isosurface_certified_distance cd =
         internal::certified_isosurface_distance(f, isovalue, out);

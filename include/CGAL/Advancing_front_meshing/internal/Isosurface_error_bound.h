@@ -19,16 +19,47 @@
 //    of a sphere of radius 1/k through its vertices: at the circumcentre if T is not obtuse, at
 //    the midpoint of the longest edge otherwise; for the equilateral triangle this is the text's
 //    (1 - sqrt(1 - e^2 k^2 / 3)) / k; the second case is the covering radius of T: every point
-//    of T is within e/sqrt(3) of a vertex, which lies on S, whatever the curvature). Where the
-//    field is not clamped near T (every leaf near T has a certified bound k whose ideal size is
-//    at least the minimum edge), the text's e xi(rho) is used when it is smaller. Near T: leaves
-//    meeting the bounding box of T grown by m + the largest first-order distance of its
-//    vertices, first with m = e/sqrt(3), then with m = the bound found, until it no longer
-//    decreases (the surface within b of T has curvature <= k, whose bound is b). A leaf without
-//    a certified curvature bound (uncertified, or certified by the minimum size alone) counts as
+//    of T is within e/sqrt(3) of a vertex, which lies on S, whatever the curvature), plus the
+//    largest first-order distance |f - a| / |grad f| of its vertices. Near T: leaves meeting the
+//    bounding box of T grown by m + the largest first-order distance of its vertices, first with
+//    m = e/sqrt(3), then with m = the bound found, until it no longer decreases (the surface
+//    within b of T has curvature <= k, whose bound is b). A leaf without a certified curvature
+//    bound (uncertified, or certified by the minimum size alone) counts as
 //    infinite curvature. The leaves are kept in a bounding-box hierarchy whose nodes hold the
-//    largest kappa below them (Octree_leaf_tree). The bound is still a model (an osculating
-//    sphere) where r k < 1; the covering-radius case is a proof of the mesh-to-surface side.
+//    largest kappa below them (Octree_leaf_tree). This bound is a model (an osculating sphere
+//    through the vertices; it fails e.g. for two parallel sheets closer than the triangle), and
+//    the text's e_max xi(rho) is not used at all (it is no bound where e kappa > 2 sin(rho/2)).
+//
+//    The one-sheet certificate (with `prove`; mesh_isosurface() runs it with
+//    certify_error_bound(true)) proves a bound of the mesh-to-surface side where it holds. Let
+//    w be the unit normal of T, N the box of T grown by m, k the largest curvature bound of the
+//    leaves meeting N, and suppose that interval enclosures of grad f (over the root cells
+//    meeting N, then over their parts of the boxes of the four midpoint sub-triangles of T
+//    grown by m, whose union contains the prism below) give grad f . w >= D > 0 and
+//    |grad f x w| / (grad f . w) <= T. Then:
+//    - f is increasing along w in N: each vertex v has a point of S on the line v + t w within
+//      |t| <= h_v = |f(v) - a| / D (|f(v) - a| enclosed by intervals), if h_v + s < m (s: the
+//      distance of the vertices to the plane through v0 normal to w, a rounding residual);
+//    - where the level set in N is a graph t = h(x) along w over the plane of T, |grad h| <= T,
+//      and its normal curvature kappa_n = h_uu / (W (1 + (grad h . u)^2)), W = sqrt(1 +
+//      |grad h|^2), gives |h_uu| <= K = k (1 + T^2)^(3/2) in every unit direction u;
+//    - from v0, where the slope is at most Tv (the same enclosure over the box of radius h_v + s
+//      about v0), |h| <= h_v + s + Tv e + K e^2 / 2 along every segment of T from v0 as long as
+//      the graph exists; if that is below m the graph cannot leave the prism T x [-m, m] (in N),
+//      so by continuity (the root along w is unique in N and depends continuously on x) it exists
+//      over all of T (T is star-shaped from v0);
+//    - the linear interpolation of h at the vertices then errs by at most K rho^2 / 2 (Taylor's
+//      formula with integral remainder summed with the barycentric weights l_i: the error at x is
+//      at most K/2 sum_i l_i |v_i - x|^2 = K/2 (sum_i l_i |v_i - q|^2 - |x - q|^2) <= K rho^2 / 2
+//      for any q with rho >= max_i |v_i - q|, computed with intervals; f only C^1 across the root
+//      cells is enough, h'' being bounded on each piece);
+//    so dist(x, S) <= |h(x)| + s <= max h_v + 2 s + K rho^2 / 2 for every x of T. Where the
+//    model's bound is the covering radius, e / sqrt(3) + the largest certified distance of the
+//    vertices (Isosurface_distance_certifier::point_distance(), computed once per vertex) is the
+//    proof, without the box N. m starts at the vertex part plus e^2 k and grows to the need found,
+//    up to three tries. The proved bound (Isosurface_triangle_bound::proved_bound) is reported
+//    next to the model's (which stays `bound`, the one the error target refines against): it is
+//    above the model's by the factor (1 + T^2)^(3/2) and the radius about q.
 //
 // 2. The certified a-posteriori distance (certified_isosurface_distance()): a proved upper bound
 //    of max_{x in mesh} dist(x, S) (one-sided: mesh to surface), by interval arithmetic. Each
@@ -74,6 +105,7 @@
 #include <cstddef>
 #include <limits>
 #include <queue>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -136,6 +168,48 @@ inline double enclosing_radius(const std::array<double, 3>& p0, const std::array
     return half;
   const double R = std::sqrt(l2[0] * l2[1] * l2[2] / a16) * (1 + 1e-12);
   return (std::max)(half, R);
+}
+
+// the centre of the smallest circle enclosing the triangle (p0, p1, p2): its circumcentre if it
+// is acute, else the midpoint of its longest edge (also for degenerate triangles); round-to-nearest
+// mode, approximate (the one-sheet certificate measures the radius about it with intervals)
+inline std::array<double, 3> enclosing_centre(const std::array<double, 3>& p0,
+                                              const std::array<double, 3>& p1,
+                                              const std::array<double, 3>& p2) {
+  const std::array<double, 3>* p[3] = {&p0, &p1, &p2};
+  double l2[3]; // l2[i]: squared length of the edge opposite p[i]
+  for (int i = 0; i < 3; ++i) {
+    l2[i] = 0;
+    for (int d = 0; d < 3; ++d)
+      l2[i] += ((*p[(i + 1) % 3])[d] - (*p[(i + 2) % 3])[d]) *
+               ((*p[(i + 1) % 3])[d] - (*p[(i + 2) % 3])[d]);
+  }
+  const int i = l2[0] >= l2[1] && l2[0] >= l2[2] ? 0 : l2[1] >= l2[2] ? 1 : 2;
+  std::array<double, 3> mid;
+  for (int d = 0; d < 3; ++d)
+    mid[d] = 0.5 * ((*p[(i + 1) % 3])[d] + (*p[(i + 2) % 3])[d]);
+  if (l2[i] >= l2[0] + l2[1] + l2[2] - l2[i]) // right or obtuse
+    return mid;
+  std::array<double, 3> a, b;
+  for (int d = 0; d < 3; ++d) {
+    a[d] = p1[d] - p0[d];
+    b[d] = p2[d] - p0[d];
+  }
+  auto cross = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+    return std::array<double, 3>{
+        {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]}};
+  };
+  const std::array<double, 3> n = cross(a, b);
+  const double n2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  if (!(n2 > 0))
+    return mid;
+  const double a2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+  const double b2 = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+  const std::array<double, 3> u = cross(b, n), v = cross(n, a);
+  std::array<double, 3> c;
+  for (int d = 0; d < 3; ++d)
+    c[d] = p0[d] + (a2 * u[d] + b2 * v[d]) / (2 * n2);
+  return c;
 }
 
 // The octree leaves (box, kappa, whether kappa is a bound, whether the leaf's ideal size is
@@ -267,61 +341,74 @@ private:
   std::vector<Node> nodes_;
 };
 
+template <class Field>
+class Isosurface_distance_certifier;
+
 /// the result of isosurface_a_priori_error_bound()
 struct Isosurface_a_priori_bound {
   double bound = 0;                      // max over the triangles of their bound
   std::size_t clamped_faces = 0;         // triangles near a leaf whose ideal size is clamped
   std::size_t covering_radius_faces = 0; // triangles bounded by e / sqrt(3) (no curvature bound)
   double unclamped_bound = 0;            // max over the triangles that are not clamped
+  std::size_t proved_faces = 0;          // triangles whose one-sheet certificate held
+  double proved_bound = 0;               // max over those of their proved bound
+  double unproved_bound = 0;             // max over the others of their bound (0: none)
+};
+
+// proved facts about a vertex p of a mesh (Isosurface_a_priori_accumulator::vertex_proof()):
+// upper bounds of |f(p) - a| and of dist(p, S) (infinite: unknown)
+struct Isosurface_vertex_proof {
+  double value = std::numeric_limits<double>::infinity();
+  double distance = std::numeric_limits<double>::infinity();
 };
 
 // the bound of one triangle (Isosurface_a_priori_accumulator::add_triangle())
 struct Isosurface_triangle_bound {
-  double bound = 0;      // the a-priori bound of the triangle (b + the vertices' distance)
-  double kappa = 0;      // the curvature bound it uses (infinite: none)
-  double edge = 0;       // its longest edge
-  double radius = 0;     // the radius of its smallest enclosing circle
-  bool clamped = false;  // near a leaf whose ideal size is clamped (or without a bound)
-  bool covering = false; // bounded by the covering radius
+  double bound = 0;         // the a-priori bound of the triangle (curvature part + vertex part)
+  double kappa = 0;         // the curvature bound it uses (infinite: none)
+  double edge = 0;          // its longest edge
+  double radius = 0;        // the radius of its smallest enclosing circle
+  double offset = 0;        // the vertex part of `bound` (the first-order distance of the vertices)
+  bool clamped = false;     // near a leaf whose ideal size is clamped (or without a bound)
+  bool covering = false;    // bounded by the covering radius
+  bool proved = false;      // the one-sheet certificate held (see the top of the file)
+  double proved_bound = -1; // then: a proved bound of the distance from the triangle to S
 };
 
 // The a-priori bound of the top of this file, one triangle at a time (the streaming tools feed it
 // as the triangles come). `surface` is an Isosurface_surface; `rho`, `min_size` and `max_error`
-// (0: none) are those given to the guidance field. Round-to-nearest mode.
+// (0: none) are those given to the guidance field; `prove`: run the one-sheet certificate on
+// every triangle. Round-to-nearest mode.
 template <class Surface>
 class Isosurface_a_priori_accumulator {
 public:
   typedef typename Surface::Octree_leaf Leaf;
+  typedef std::decay_t<decltype(std::declval<const Surface&>().field())> Field;
   Isosurface_a_priori_accumulator(const Surface& surface, double rho, double min_size,
-                                  double max_error)
+                                  double max_error, bool prove = false)
       : surface_(surface), size_factor_(2. * std::sin(rho / 2.)), min_size_(min_size),
-        max_error_(max_error), tree_(items(surface.octree_leaves())) {}
+        max_error_(max_error), prove_(prove), tree_(items(surface.octree_leaves())),
+        cert_(surface.field(), surface.isovalue()) {}
 
-  // the triangle (p0, p1, p2), its vertices' first-order distances to the level set computed
+  // the triangle (p0, p1, p2), its vertices' distances and values computed
   Isosurface_triangle_bound add_triangle(const std::array<double, 3>& p0,
                                          const std::array<double, 3>& p1,
                                          const std::array<double, 3>& p2) {
-    const std::array<double, 3>* p[3] = {&p0, &p1, &p2};
-    double dv[3];
-    for (int i = 0; i < 3; ++i)
-      dv[i] = distance(*p[i]);
-    return add_triangle(p0, p1, p2, dv[0], dv[1], dv[2]);
-  }
-  // the triangle (p0, p1, p2) with the first-order distances d0, d1, d2 of its vertices to the
-  // level set (distance() of each; a mesh shares them between its triangles)
-  Isosurface_triangle_bound add_triangle(const std::array<double, 3>& p0,
-                                         const std::array<double, 3>& p1,
-                                         const std::array<double, 3>& p2, double d0, double d1,
-                                         double d2) {
-    const Isosurface_triangle_bound t = triangle_bound(p0, p1, p2, d0, d1, d2);
+    const std::array<Isosurface_vertex_proof, 3> vp = {
+        {vertex_proof(p0), vertex_proof(p1), vertex_proof(p2)}};
+    const Isosurface_triangle_bound t =
+        triangle_bound(p0, p1, p2, distance(p0), distance(p1), distance(p2), &vp);
     add(t);
     return t;
   }
-  // the bound of the triangle (p0, p1, p2) (vertex distances d0, d1, d2), not accumulated
-  Isosurface_triangle_bound triangle_bound(const std::array<double, 3>& p0,
-                                           const std::array<double, 3>& p1,
-                                           const std::array<double, 3>& p2, double d0, double d1,
-                                           double d2) const {
+  // the bound of the triangle (p0, p1, p2), not accumulated, with the first-order distances d0,
+  // d1, d2 of its vertices to the level set (distance() of each) and, for the one-sheet
+  // certificate, the vertices' proofs (vertex_proof() of each; none: no proof is attempted); a
+  // mesh shares them between its triangles
+  Isosurface_triangle_bound
+  triangle_bound(const std::array<double, 3>& p0, const std::array<double, 3>& p1,
+                 const std::array<double, 3>& p2, double d0, double d1, double d2,
+                 const std::array<Isosurface_vertex_proof, 3>* vp = nullptr) const {
     const std::array<double, 3>* p[3] = {&p0, &p1, &p2};
     double e2 = 0;
     for (int i = 0; i < 3; ++i) {
@@ -342,15 +429,8 @@ public:
     double b = (std::numeric_limits<double>::max)(), kb = 0;
     for (int pass = 0; pass < 8; ++pass) {
       const double m = (pass == 0 ? cover : b) + dv;
-      double lo[3], hi[3];
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = (std::min)({p0[a], p1[a], p2[a]}) - m;
-        hi[a] = (std::max)({p0[a], p1[a], p2[a]}) + m;
-      }
-      const Octree_leaf_tree::Summary s =
-          tree_.query(CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]));
-      const double k =
-          !s.found || s.any_unbound ? std::numeric_limits<double>::infinity() : s.kappa;
+      const Octree_leaf_tree::Summary s = tree_.query(grown_box(p, m));
+      const double k = !s.found || s.any_unbound ? inf() : s.kappa;
       const double bk = triangle_sagitta_bound(e, r, k);
       if (!(bk < b))
         break;
@@ -360,11 +440,14 @@ public:
     }
     Isosurface_triangle_bound t;
     t.bound = b + dv;
+    t.offset = dv;
     t.kappa = kb;
     t.edge = e;
     t.radius = r;
     t.clamped = clamped;
     t.covering = !(b < cover);
+    if (prove_ && vp != nullptr)
+      prove(p, *vp, e, kb, t);
     return t;
   }
   // accumulates the bound of one triangle (from triangle_bound(), `clamped` possibly set by the
@@ -378,23 +461,221 @@ public:
     } else {
       free_bound_ = (std::max)(free_bound_, t.bound);
     }
+    if (t.proved) {
+      ++r_.proved_faces;
+      r_.proved_bound = (std::max)(r_.proved_bound, t.proved_bound);
+    } else {
+      r_.unproved_bound = (std::max)(r_.unproved_bound, t.bound);
+    }
   }
   // the first-order distance |f - a| / |grad f| of p to the level set (0 where not finite)
   double distance(const std::array<double, 3>& p) const {
     const double d = surface_.distance_estimate(typename Surface::Point_3(p[0], p[1], p[2]));
     return std::isfinite(d) ? d : 0.;
   }
-  // the result, with emax_xi = e_max xi(rho) (eq. 4.14, e_max the longest edge of the mesh or
-  // of the fronts), which bounds the triangles where the field is not clamped when smaller:
-  // max over those of min(b, emax_xi) = min(max b, emax_xi)
-  Isosurface_a_priori_bound result(double emax_xi) const {
+  // proved upper bounds of |f(p) - a| and of dist(p, S) (infinite outside the domain, where the
+  // enclosures fail, or without `prove`)
+  Isosurface_vertex_proof vertex_proof(const std::array<double, 3>& p) const {
+    Isosurface_vertex_proof r;
+    if (!prove_)
+      return r;
+    const CGAL::Bbox_3& dom = surface_.domain();
+    for (int a = 0; a < 3; ++a)
+      if (!(p[a] >= dom.min(a) && p[a] <= dom.max(a)))
+        return r;
+    CGAL::Protect_FPU_rounding<true> upward;
+    r.value = cert_.value_magnitude(p);
+    r.distance = cert_.point_distance(p);
+    return r;
+  }
+  // the result: the largest bound of the triangles (the text's e_max xi(rho), eq. 4.14, is not
+  // used: it is no bound where its premise e kappa <= 2 sin(rho/2) fails, see the top of the file)
+  Isosurface_a_priori_bound result() const {
     Isosurface_a_priori_bound r = r_;
-    r.unclamped_bound = (std::min)(free_bound_, emax_xi);
-    r.bound = (std::max)(clamped_bound_, r.unclamped_bound);
+    r.unclamped_bound = free_bound_;
+    r.bound = (std::max)(clamped_bound_, free_bound_);
     return r;
   }
 
 private:
+  static double inf() { return std::numeric_limits<double>::infinity(); }
+  // the box of the triangle p grown by m (and by a relative 1e-12, so that the rounding of the
+  // bounds never shrinks it); round-to-nearest mode
+  static CGAL::Bbox_3 grown_box(const std::array<double, 3>* const p[3], double m) {
+    double lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = (std::min)({(*p[0])[a], (*p[1])[a], (*p[2])[a]});
+      hi[a] = (std::max)({(*p[0])[a], (*p[1])[a], (*p[2])[a]});
+      const double g = m * (1 + 1e-12) + 1e-12 * (std::max)(std::abs(lo[a]), std::abs(hi[a]));
+      lo[a] -= g;
+      hi[a] += g;
+    }
+    return CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+  }
+
+  // cert_.slope_bounds() with the sharper enclosures over the union of the boxes of the four
+  // triangles of the midpoint subdivision of p, each grown by m: it contains the prism of the
+  // triangle and of its points within m along any unit vector, and its boxes are smaller than
+  // the box of the triangle (the enclosures of the gradient are then tighter). Round-upward mode.
+  bool split_slope_bounds(const std::array<double, 3>* const p[3], double m,
+                          const std::array<double, 3>& u, double& D, double& T) const {
+    std::array<double, 3> mid[3];
+    for (int i = 0; i < 3; ++i)
+      for (int a = 0; a < 3; ++a)
+        mid[i][a] = 0.5 * ((*p[i])[a] + (*p[(i + 1) % 3])[a]); // exact up to underflow
+    const std::array<double, 3>* sub[4][3] = {{p[0], &mid[0], &mid[2]},
+                                              {&mid[0], p[1], &mid[1]},
+                                              {&mid[2], &mid[1], p[2]},
+                                              {&mid[0], &mid[1], &mid[2]}};
+    D = inf();
+    T = 0;
+    for (int j = 0; j < 4; ++j) {
+      double lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = -(-(std::min)({(*sub[j][0])[a], (*sub[j][1])[a], (*sub[j][2])[a]}) + m);
+        hi[a] = (std::max)({(*sub[j][0])[a], (*sub[j][1])[a], (*sub[j][2])[a]}) + m;
+      }
+      double d, t;
+      if (!cert_.slope_bounds(CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]), u, d, t,
+                              true))
+        return false;
+      D = (std::min)(D, d);
+      T = (std::max)(T, t);
+    }
+    return true;
+  }
+
+  // The one-sheet certificate (see the top of the file): on success t.proved is set and
+  // t.proved_bound is the proved bound. w: proved bounds of |f - a| at the vertices; kb: the
+  // curvature bound of the model.
+  void prove(const std::array<double, 3>* const p[3],
+             const std::array<Isosurface_vertex_proof, 3>& vp, double e, double kb,
+             Isosurface_triangle_bound& t) const {
+    typedef Interval_nt_advanced I;
+    if (t.covering) {
+      // the model's bound is the covering radius: every point of T is within e / sqrt(3) of a
+      // vertex, and each vertex within its proved distance of S
+      const double dmax = (std::max)({vp[0].distance, vp[1].distance, vp[2].distance});
+      if (!(dmax < inf()))
+        return;
+      CGAL::Protect_FPU_rounding<true> upward;
+      double el = 0;
+      for (int i = 0; i < 3; ++i) {
+        I s2(0);
+        for (int a = 0; a < 3; ++a)
+          s2 += CGAL::square(I((*p[i])[a]) - (*p[(i + 1) % 3])[a]);
+        el = (std::max)(el, CGAL::sqrt(s2).sup());
+      }
+      t.proved_bound = (I(el) / CGAL::sqrt(I(3)) + dmax).sup();
+      t.proved = true;
+      return;
+    }
+    const std::array<double, 3> w = {{vp[0].value, vp[1].value, vp[2].value}};
+    if (!((std::max)({w[0], w[1], w[2]}) < inf()))
+      return;
+    // the unit normal u of the triangle and the centre q of a ball enclosing it (any q is valid:
+    // the radius about q is computed with intervals); round-to-nearest mode
+    std::array<double, 3> d1, d2, u;
+    for (int a = 0; a < 3; ++a) {
+      d1[a] = (*p[1])[a] - (*p[0])[a];
+      d2[a] = (*p[2])[a] - (*p[0])[a];
+    }
+    u = {{d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
+          d1[0] * d2[1] - d1[1] * d2[0]}};
+    const double un = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    if (!(un > 0) || !std::isfinite(un))
+      return;
+    // (oriented along grad f: the output's normals point towards decreasing f where
+    // {f > a} is the inside)
+    const double su = surface_.positive_inside() ? -1. : 1.;
+    for (int a = 0; a < 3; ++a)
+      u[a] *= su / un;
+    const std::array<double, 3> q = enclosing_centre(*p[0], *p[1], *p[2]);
+    // the first box: the vertex part plus the tilt over the triangle the curvature suggests
+    double m = 1.25 * (t.offset + e * (std::min)(1., kb < inf() ? e * kb : 1.)) + 1e-9 * e;
+    for (int attempt = 0; attempt < 3 && m < inf(); ++attempt) {
+      const CGAL::Bbox_3 N = grown_box(p, m);
+      const Octree_leaf_tree::Summary s = tree_.query(N);
+      const double k = !s.found || s.any_unbound ? inf() : s.kappa;
+      CGAL::Protect_FPU_rounding<true> upward;
+      const I n_u = CGAL::sqrt(I(u[0]) * u[0] + I(u[1]) * u[1] + I(u[2]) * u[2]);
+      // the distance of the vertices to the plane through p0 normal to w = u / |u|
+      double sm = 0;
+      for (int i = 1; i < 3; ++i) {
+        I sp(0);
+        for (int a = 0; a < 3; ++a)
+          sp += (I((*p[i])[a]) - (*p[0])[a]) * u[a];
+        sm = (std::max)(sm, interval_magnitude(sp / n_u));
+      }
+      // the longest edge and the radius about q, upward
+      double el = 0, rho2 = 0;
+      for (int i = 0; i < 3; ++i) {
+        I s2(0), q2(0);
+        for (int a = 0; a < 3; ++a) {
+          s2 += CGAL::square(I((*p[i])[a]) - (*p[(i + 1) % 3])[a]);
+          q2 += CGAL::square(I((*p[i])[a]) - q[a]);
+        }
+        el = (std::max)(el, CGAL::sqrt(s2).sup());
+        rho2 = (std::max)(rho2, q2.sup());
+      }
+      const double cover = (I(el) / CGAL::sqrt(I(3))).sup();
+      // the enclosures over whole root cells first (cached), then over their parts of N
+      double need = inf();
+      for (int exact = 0; exact < 2; ++exact) {
+        double D, T;
+        if (exact == 0) {
+          if (!cert_.slope_bounds(N, u, D, T, false))
+            continue; // f may not be monotone along u over N: two sheets or a critical point
+        } else if (!split_slope_bounds(p, m, u, D, T))
+          continue;
+        const double Dw = (I(D) / n_u).inf(); // the slope along the unit vector w
+        if (!(Dw > 0))
+          continue;
+        // the heights of the vertices: the root along w within |f - a| / D
+        double hv = 0;
+        for (int i = 0; i < 3; ++i)
+          hv = (std::max)(hv, (I(w[i]) / I(Dw)).sup());
+        if (!(hv + sm < m))
+          continue; // a vertex's root may leave N
+        // (the covering bound through these roots)
+        const double cb = (I(hv) + cover).sup();
+        if (!(k < inf()))
+          continue;
+        // the graph h along w: |grad h| <= T in N, so |h''| <= k (1 + T^2)^(3/2) = K there;
+        // from the vertex p0, whose point of S lies in the box Bv and where the slope is Tv,
+        // |h| <= hv + sm + Tv e + K e^2 / 2 along every segment of the triangle, so the graph
+        // stays in N (and exists over the whole triangle) if that is below m
+        const I K =
+            I(k) * CGAL::square(I(1) + CGAL::square(I(T))) / CGAL::sqrt(I(1) + CGAL::square(I(T)));
+        double Tv = T;
+        {
+          const double r0 = (I(hv) + sm).sup();
+          const CGAL::Bbox_3 Bv((I((*p[0])[0]) - r0).inf(), (I((*p[0])[1]) - r0).inf(),
+                                (I((*p[0])[2]) - r0).inf(), (I((*p[0])[0]) + r0).sup(),
+                                (I((*p[0])[1]) + r0).sup(), (I((*p[0])[2]) + r0).sup());
+          double Dv, T0;
+          if (cert_.slope_bounds(Bv, u, Dv, T0, true))
+            Tv = (std::min)(Tv, T0);
+        }
+        // (+ 2 sm: the prism is measured from the plane through p0, the box from the triangle)
+        const double nd = (I(hv) + 3 * I(sm) + I(Tv) * el + K * CGAL::square(I(el)) / 2).sup();
+        need = (std::min)(need, nd);
+        if (!(nd < m))
+          continue;
+        // |h - (linear interpolation)| <= K rho^2 / 2; + the vertex heights + 2 sm
+        const double graph = (I(hv) + 2 * I(sm) + K * I(rho2) / 2).sup();
+        if (!(graph < cb))
+          break; // the covering bound is the better proof
+        t.proved_bound = graph;
+        t.proved = true;
+        return;
+      }
+      if (!(k < inf()) || !(need < inf()))
+        break; // no curvature bound near the triangle, or no cone: a larger box cannot help
+      m = 1.25 * need;
+    }
+  }
+
   // the ideal size (before the minimum clamp) of a sample of curvature k
   double unclamped_size(double k) const {
     double l = size_factor_ / k;
@@ -416,68 +697,75 @@ private:
   }
   const Surface& surface_;
   double size_factor_, min_size_, max_error_;
+  bool prove_;
   Octree_leaf_tree tree_;
+  Isosurface_distance_certifier<Field> cert_;
   double clamped_bound_ = 0, free_bound_ = 0;
   Isosurface_a_priori_bound r_;
 };
 
 // the a-priori bound of the mesh `out` of `surface` (see Isosurface_a_priori_accumulator); the
-// vertices' distances to the level set are computed once each. `on_face(f, t, p)` is called for
-// every face f with its bound t (which it may change, e.g. set t.clamped) and its corners p before
-// t is accumulated.
+// vertices' distances to the level set (and their proved values) are computed once each.
+// `on_face(f, t, p)` is called for every face f with its bound t (which it may change, e.g. set
+// t.clamped) and its corners p before t is accumulated.
 template <class Surface, class TriangleMesh, class OnFace>
-Isosurface_a_priori_bound isosurface_a_priori_error_bound(const Surface& surface,
-                                                          const TriangleMesh& out, double rho,
-                                                          double min_size, double max_error,
-                                                          double emax_xi, OnFace&& on_face) {
+Isosurface_a_priori_bound
+isosurface_a_priori_error_bound(const Surface& surface, const TriangleMesh& out, double rho,
+                                double min_size, double max_error, bool prove, OnFace&& on_face) {
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  Isosurface_a_priori_accumulator<Surface> acc(surface, rho, min_size, max_error);
+  Isosurface_a_priori_accumulator<Surface> acc(surface, rho, min_size, max_error, prove);
   auto vpm = get(CGAL::vertex_point, out);
-  std::unordered_map<vertex_descriptor, std::pair<std::array<double, 3>, double>,
-                     boost::hash<vertex_descriptor>>
-      vd;
+  struct Vertex_data {
+    std::array<double, 3> p;
+    double distance;
+    Isosurface_vertex_proof proof;
+  };
+  std::unordered_map<vertex_descriptor, Vertex_data, boost::hash<vertex_descriptor>> vd;
   vd.reserve(num_vertices(out));
   for (auto v : vertices(out)) {
     const auto& q = get(vpm, v);
     const std::array<double, 3> p{
         {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
-    vd.emplace(v, std::make_pair(p, acc.distance(p)));
+    vd.emplace(v, Vertex_data{p, acc.distance(p), acc.vertex_proof(p)});
   }
   for (auto f : faces(out)) {
     const auto h = halfedge(f, out);
-    const auto& a = vd.at(source(h, out));
-    const auto& b = vd.at(target(h, out));
-    const auto& c = vd.at(target(next(h, out), out));
-    Isosurface_triangle_bound t =
-        acc.triangle_bound(a.first, b.first, c.first, a.second, b.second, c.second);
-    const std::array<std::array<double, 3>, 3> p{{a.first, b.first, c.first}};
+    const Vertex_data& a = vd.at(source(h, out));
+    const Vertex_data& b = vd.at(target(h, out));
+    const Vertex_data& c = vd.at(target(next(h, out), out));
+    const std::array<Isosurface_vertex_proof, 3> vp = {{a.proof, b.proof, c.proof}};
+    Isosurface_triangle_bound t = acc.triangle_bound(a.p, b.p, c.p, a.distance, b.distance,
+                                                     c.distance, prove ? &vp : nullptr);
+    const std::array<std::array<double, 3>, 3> p{{a.p, b.p, c.p}};
     on_face(f, t, p);
     acc.add(t);
   }
-  return acc.result(emax_xi);
+  return acc.result();
 }
 
 // the same without a per-face callback
 template <class Surface, class TriangleMesh>
 Isosurface_a_priori_bound
 isosurface_a_priori_error_bound(const Surface& surface, const TriangleMesh& out, double rho,
-                                double min_size, double max_error, double emax_xi) {
+                                double min_size, double max_error, bool prove = false) {
   return isosurface_a_priori_error_bound(
-      surface, out, rho, min_size, max_error, emax_xi,
+      surface, out, rho, min_size, max_error, prove,
       [](const auto&, Isosurface_triangle_bound&, const std::array<std::array<double, 3>, 3>&) {});
 }
 
 // With an error target delta: the ideal size a new guidance sample near the triangle t (bound
 // t.bound > delta) should ask for so that the triangles meshed there next get a bound <= delta:
 // e* is the longest edge of an equilateral triangle whose bound with t's curvature bound and
-// vertex distance is delta; the triangle was t.edge / e* too long, and the triangulator is assumed
-// to overshoot the guidance field by the same factor again, so the size is e* (e* / t.edge),
-// times 0.9. 0 if no positive size can reach delta (the vertex distance alone exceeds it).
+// vertex part t.offset is delta; the triangle was t.edge / e* too long, and the triangulator is
+// assumed to overshoot the guidance field by the same factor again, so the size is
+// e* (e* / t.edge), times 0.9. 0 (not refinable) if the vertex part exceeds delta / 2: it is the
+// distance of the vertices to the level set, which a refinement does not lower, and the size
+// asked for would tend to 0 as it approaches delta.
 inline double error_target_size(const Isosurface_triangle_bound& t, double delta) {
-  const double dv = t.bound - triangle_sagitta_bound(t.edge, t.radius, t.kappa);
-  const double d = delta - (std::max)(0., dv);
-  if (!(d > 0))
+  const double dv = (std::max)(0., t.offset);
+  if (!(dv <= delta / 2))
     return 0.;
+  const double d = delta - dv;
   double es; // equilateral: r = e / sqrt(3)
   if (!(t.kappa < std::numeric_limits<double>::infinity()))
     es = std::sqrt(3.) * d; // covering radius e / sqrt(3) <= d
@@ -668,6 +956,74 @@ public:
       r = need * 1.25;
     }
     return inf;
+  }
+
+  // Over the box N (which must lie in the domain: false otherwise), a lower bound D of
+  // grad f . u and an upper bound T of the tangent of the angle between grad f and u,
+  // |grad f x u| / (grad f . u), from the enclosures of the gradient over the whole root cells
+  // meeting N (cached) and, with `exact`, also over their parts of N (intersected); false if
+  // some enclosure is not finite or D <= 0. (Each component of grad f x u and grad f . u is
+  // linear in the gradient, so its interval over a gradient box is exact.) Round-upward mode.
+  bool slope_bounds(const CGAL::Bbox_3& N, const std::array<double, 3>& u, double& D, double& T,
+                    bool exact) const {
+    for (int a = 0; a < 3; ++a)
+      if (N.min(a) < dom_.min(a) || N.max(a) > dom_.max(a))
+        return false;
+    D = std::numeric_limits<double>::infinity();
+    T = 0;
+    bool ok = true;
+    for_each_cell(N, [&](const std::array<std::size_t, 3>& cell, const CGAL::Bbox_3& part) {
+      if (!ok)
+        return;
+      IP G = cell_bound(cell).G;
+      bool fin = cell_bound(cell).finite;
+      if (exact) {
+        const Cell_bound& b = exact_bound(cell, part);
+        if (b.finite) {
+          for (int k = 0; k < 3; ++k)
+            G[k] = fin ? interval_intersection(G[k], b.G[k]) : b.G[k];
+          fin = true;
+        }
+      }
+      if (!fin) {
+        ok = false;
+        return;
+      }
+      I d(0);
+      for (int a = 0; a < 3; ++a)
+        d += G[a] * u[a];
+      if (!(d.inf() > 0)) {
+        ok = false;
+        return;
+      }
+      double x2 = 0; // an upper bound of |G x u|^2 (sums of non-negative terms, rounded up)
+      for (int a = 0; a < 3; ++a) {
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        const double m = interval_magnitude(G[b] * u[c] - G[c] * u[b]);
+        x2 += m * m;
+      }
+      D = (std::min)(D, d.inf());
+      T = (std::max)(T, (CGAL::sqrt(I(x2)) / I(d.inf())).sup());
+    });
+    return ok && D > 0 && T < std::numeric_limits<double>::infinity();
+  }
+
+  // a proved upper bound of dist(p, S) for the point p of the domain (the certified distance of a
+  // vertex: the better of the whole-cell and the sharper enclosures). Round-upward mode.
+  double point_distance(const std::array<double, 3>& p) const {
+    const IP q = {{I(p[0]), I(p[1]), I(p[2])}};
+    double est;
+    return (std::min)(piece_bound({{q, q, q}}, est, false), piece_bound({{q, q, q}}, est, true));
+  }
+
+  // an upper bound of |f(p) - a| at the point p of the domain (infinite if the enclosure is not
+  // finite). Round-upward mode.
+  double value_magnitude(const std::array<double, 3>& p) const {
+    I F;
+    IP G;
+    if (!point_bound(p, F, G))
+      return std::numeric_limits<double>::infinity();
+    return interval_magnitude(F);
   }
 
 private:
