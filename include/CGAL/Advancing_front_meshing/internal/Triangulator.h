@@ -114,7 +114,6 @@ class Triangulator {
     float conn_key;        // quality of the last connection candidate (2: none searched yet)
     bool alive;
     Vector_3 tn; // unit normal of the output triangle on the right of the edge (0: boundary)
-    std::array<double, 6> fbox; // bounding box of the edge's fence at full height
   };
   struct Front {
     int size;
@@ -219,6 +218,7 @@ public:
                   CGAL::square(bbox[5] - bbox[2]));
     const double unit = std::max(diag, 1e-300) * std::ldexp(1.0, -30);
     grid_.reset(unit, {{bbox[0], bbox[1], bbox[2]}}, kFrontCells);
+    pgrid_.reset(unit, {{bbox[0], bbox[1], bbox[2]}}, kFrontVertexCells);
     vgrid_.reset(unit, {{bbox[0], bbox[1], bbox[2]}}, kVertexCells);
     tgrid_.reset(unit, {{bbox[0], bbox[1], bbox[2]}}, kTriangleCells);
 
@@ -350,14 +350,21 @@ private:
     f.alive = true;
     f.tn = Vector_3(0, 0, 0);
     fes_.push_back(f);
+    const int id = static_cast<int>(fes_.size()) - 1;
+    {
+      // the connection search's grid of front vertices (a front element keeps its vertex)
+      const std::array<double, 3> c = arr(verts_[v].p);
+      pgrid_.insert(id, {{c[0], c[1], c[2], c[0], c[1], c[2]}}, 0.25 * verts_[v].g);
+    }
     ++verts_[v].refs;
     ++front_vertices_;
     stats_.max_front_size = std::max(stats_.max_front_size, front_vertices_);
-    return static_cast<int>(fes_.size()) - 1;
+    return id;
   }
   void kill_fe(int f) {
     fes_[f].alive = false;
     grid_.remove(f);
+    pgrid_.remove(f);
     --front_vertices_;
     const int v = fes_[f].v;
     if (--verts_[v].refs == 0) {
@@ -374,16 +381,14 @@ private:
   void edge_changed(int f) {
     FE& e = fes_[f];
     ++e.edge_stamp;
-    {
-      // the fence at full height (fence_scale_ <= 1 only lowers it)
-      const Vertex& U = verts_[e.v];
-      const Vertex& W = verts_[fes_[e.next].v];
-      const double sag = fence_sag(e.v, fes_[e.next].v);
-      const double hu = sag * fence_factor_ * U.g, hw = sag * fence_factor_ * W.g;
-      e.fbox = bbox_of(U.p - hu * U.n, W.p - hw * W.n, W.p + hw * W.n);
-      extend(e.fbox, U.p + hu * U.n);
-    }
-    grid_.insert(f, e.fbox, max_side(e.fbox));
+    // the bounding box of the fence at full height (fence_scale_ <= 1 only lowers it)
+    const Vertex& U = verts_[e.v];
+    const Vertex& W = verts_[fes_[e.next].v];
+    const double sag = fence_sag(e.v, fes_[e.next].v);
+    const double hu = sag * fence_factor_ * U.g, hw = sag * fence_factor_ * W.g;
+    std::array<double, 6> fbox = bbox_of(U.p - hu * U.n, W.p - hw * W.n, W.p + hw * W.n);
+    extend(fbox, U.p + hu * U.n);
+    grid_.insert(f, fbox, max_side(fbox));
   }
   void link(int a, int b) {
     fes_[a].next = b;
@@ -1133,7 +1138,12 @@ private:
         qb[i + 3] = mid[i] + (d[i] >= 0 ? R : disk) + pad;
       }
     }
-    grid_.query(qb, [&](int f) { near_.push_back(f); });
+    // (a front vertex v within R of the midpoint is within R + l/2 of a, so g being
+    // (1 - 1/eta)-Lipschitz, |g(v) - g(a)| <= (1 - 1/eta) (R + l/2): only the levels of the
+    // vertex grid that may hold such a vertex are visited, as in near_output_vertex())
+    const double spread = 1.01 * (1.0 - 1.0 / opt_.eta) * (R + 0.5 * l) + 1e-12 * va.g;
+    pgrid_.query(
+        qb, [&](int f) { near_.push_back(f); }, 0.25 * (va.g - spread), 0.25 * (va.g + spread));
 #ifdef CGAL_AFM_PROFILE_TRIANGULATOR
     {
       const grid_cells::Probe_counters& pc = grid_cells::probe_counters();
@@ -1149,8 +1159,7 @@ private:
     const Vector_3 nbar = edge_normal(fa);
     const Point_3 m(mid[0], mid[1], mid[2]);
     for (int g : near_) {
-      // the start vertex of each nearby edge is a candidate (a front element's vertex lies in
-      // the box of its own edge, so every front element within R is found once)
+      // the vertex of each front element in the box is a candidate (found once)
       const int v = fes_[g].v;
       if (v == a.v || v == fes_[fb].v || (!allow_merge && fes_[g].front != a.front))
         continue;
@@ -1184,8 +1193,11 @@ private:
         cands[n++] = c;
     }
     cands.resize(n);
-    std::sort(cands.begin(), cands.end(),
-              [](const Cand& x, const Cand& y) { return x.score > y.score; });
+    // (ties, e.g. the two front elements of a vertex on two fronts, by front element: the
+    // order does not depend on the grid's storage)
+    std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) {
+      return x.score > y.score || (x.score == y.score && x.f < y.f);
+    });
   }
   // the first valid one of the (at most 12) best candidates listed by connection_candidates()
   // for edge fa; returns its FE (its key in `key`) or -1
@@ -1996,11 +2008,19 @@ private:
   // (vertices and triangles: Overlap_grid cells of 4x and 2x the level's item size; 1x for
   // the triangles tests fewer boxes but probes more cells and was slower)
   static constexpr double kFrontCells = 4.0, kVertexCells = 4.0, kTriangleCells = 2.0;
+  // the front vertices (points at the level of g/4): cells of 2 to 4 g, about the size of the
+  // connection search's half ball (on armadillo and bunny00 at rho 0.5, 1 to 2 g and, for the
+  // front edges' grid now queried by triangle_valid() only, cells of 2x were slower)
+  static constexpr double kFrontVertexCells = 8.0;
   // the clearance of the tentative free vertex from the output vertices, in units of the
   // clearance of the projected one (on armadillo rho 0.5, 0.9 rejects 77% of the projected
   // vertices that fail, and 0.1% of the rejected ones would have passed)
   static constexpr double kTentativeClearance = 0.9;
   Front_grid grid_;  // front edges (their fence boxes)
+  // the vertices of the front elements (by front element, at the level of g / 4): the
+  // candidates of the connection search, which queried the front edges' fence boxes before
+  // (armadillo rho 0.5: 216 boxes tested per output face over 7 levels, now 60 over 3)
+  Front_grid pgrid_;
   Overlap_grid vgrid_; // all output vertices (at the level of their guidance value)
   Overlap_grid tgrid_; // all output triangles, for the intersection guard
   std::vector<std::array<int, 3>> tris_;
