@@ -627,6 +627,34 @@ static void test_max_error(const std::string& dir, const Mesh& sphere) {
         "max_error bunny00: closed, no self-intersection, min angle " << q.min_angle_deg);
   expect_throw("max_error < 0", AFM::Error_code::INVALID_PARAMETER,
                [&] { AFM::remesh(sphere, out, P::max_error(-1.)); });
+  // the refinement passes (E, session 9): at rho 1.0, eta 1.4, max_error 0.22% one pass leaves
+  // bunny00 0.253% from its input (the thin tail of fills and closings); the passes bring the
+  // two-sided distance within 1.1 max_error (measured 0.220%) with about as many faces, and
+  // the reported bound stays a bound
+  {
+    const double delta = 0.0022 * bd;
+    Mesh one, refined;
+    const AFM::Meshing_statistics s1 = AFM::remesh(
+        bunny, one,
+        P::combine(P::rho(1.0), P::eta(1.4), P::max_error(delta), P::error_target_passes(0)));
+    const AFM::Meshing_statistics s2 =
+        AFM::remesh(bunny, refined, P::combine(P::rho(1.0), P::eta(1.4), P::max_error(delta)));
+    const double h1 = hausdorff(one, bunny, 1e-4 * bd), h2 = hausdorff(refined, bunny, 1e-4 * bd);
+    std::cout << "max_error bunny00 (0.22%, rho 1, eta 1.4): one pass " << s1.faces << " faces "
+              << h1 / bd * 100 << "%, refined " << s2.faces << " faces " << h2 / bd * 100
+              << "% (bound " << s2.error_bound / bd * 100 << "%)\n";
+    CHECK(h2 <= 1.1 * delta, "max_error bunny00 refined: distance " << h2 / bd * 100
+                                                                    << "% above 1.1 max_error");
+    CHECK(s2.faces <= 1.1 * s1.faces, "max_error bunny00 refined: faces " << s2.faces << " vs "
+                                                                          << s1.faces);
+    CHECK(h2 <= s2.error_bound + 1e-4 * bd, "max_error bunny00 refined: within the bound");
+    CHECK(CGAL::is_closed(refined) && !PMP::does_self_intersect(refined) &&
+              AFM::compute_quality(refined).min_angle_deg >= 15,
+          "max_error bunny00 refined: closed, no self-intersection, min angle");
+    expect_throw("error_target_passes > 20", AFM::Error_code::INVALID_PARAMETER, [&] {
+      AFM::remesh(sphere, out, P::combine(P::max_error(delta), P::error_target_passes(21)));
+    });
+  }
 }
 
 int main(int argc, char** argv) {

@@ -3,7 +3,7 @@
 // Author(s): The Advancing_front_meshing team
 //
 // benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] [--timeout S]
-//                  [--delta-rho R] [--delta-eta E] [--no-equal-error] [--scaling MODEL]
+//                  [--delta-rho R] [--delta-eta E] [--delta-passes N] [--no-equal-error] [--scaling MODEL]
 //                  [--save DIR]
 //
 // Speed, memory and quality of CGAL::Advancing_front_meshing::remesh() against two CGAL peers,
@@ -481,6 +481,7 @@ struct Options {
   double rho = 0.5, eta = 1.25;
   double delta_rho = 1.0;   // rho of the max_error runs (2.094 = 2pi/3: see the README)
   double delta_eta = 1.4;   // eta of the max_error runs (session 8 measurements, README)
+  int delta_passes = 2;     // error_target_passes of the max_error runs (session 9, README)
   bool equal_error = true;  // run this package with max_error at Mesh_3's error
   bool big = false;
   std::string scaling; // model of the scaling table (empty: the comparison tables)
@@ -497,7 +498,11 @@ Row run_this(const Model& model, const Options& opt, double max_error = 0) {
   const double rho = max_error > 0 ? opt.delta_rho : opt.rho,
                eta = max_error > 0 ? opt.delta_eta : opt.eta;
   row.method = "this package (rho " + fixed(rho, 2) + ", eta " + fixed(eta, 2) +
-               (max_error > 0 ? ", max_error " + fixed(100 * max_error / model.diag, 3) + "%" : "") +
+               (max_error > 0 ? ", max_error " + fixed(100 * max_error / model.diag, 3) + "%" +
+                                    (opt.delta_passes != 2
+                                         ? ", passes " + std::to_string(opt.delta_passes)
+                                         : "")
+                              : "") +
                ")";
   std::cerr << "[" << model.name << "] this package"
             << (max_error > 0 ? " max_error=" + fixed(100 * max_error / model.diag, 4) + "%" : "")
@@ -508,6 +513,7 @@ Row run_this(const Model& model, const Options& opt, double max_error = 0) {
         Memory_visitor vis{&n};
         const AFM::Meshing_statistics s = AFM::remesh(
             in, out, P::combine(P::rho(rho), P::eta(eta), P::max_error(max_error),
+                                P::error_target_passes(opt.delta_passes),
                                 P::visitor(std::ref(vis))));
         n.t_curv = s.time_curvature;
         n.t_guid = s.time_guidance_field;
@@ -546,7 +552,9 @@ Row run_this(const Model& model, const Options& opt, double max_error = 0) {
 // the equal-error comparison with Mesh_3 that the issue asks for (rho alone sizes by the angle,
 // not by the distance, see the manual's AFM_Def_ideal).
 Row run_this_at_error(const Model& model, const Options& opt, double target) {
-  double d = target / 1.5; // measured error / max_error was 1.2-1.5 on bunny00 and armadillo
+  // measured error / max_error: 1.2-1.5 on bunny00 and armadillo in one pass (session 8),
+  // 0.9-1.05 with the refinement passes (session 9)
+  double d = opt.delta_passes > 0 ? target / 1.02 : target / 1.5;
   Row best;
   bool have = false;
   for (int trial = 0; trial < 5; ++trial) {
@@ -742,7 +750,7 @@ std::string load_average() {
 
 const char* usage =
     "usage: benchmark_remesh DATA_DIR [--rho R] [--eta E] [--big] [--models a,b,...] "
-    "[--timeout S] [--delta-rho R] [--delta-eta E] [--no-equal-error] [--scaling MODEL]\n"
+    "[--timeout S] [--delta-rho R] [--delta-eta E] [--delta-passes N] [--no-equal-error] [--scaling MODEL]\n"
     "       [--save DIR]\n"
     "  DATA_DIR   directory holding CGAL's meshes (bunny00.off, armadillo.off, ...)\n"
     "  --rho R    this package's rho (default 0.5)\n"
@@ -753,6 +761,8 @@ const char* usage =
     "  --delta-rho R  rho of the runs with max_error at Mesh_3's error (default 1.0)\n"
     "  --delta-eta E  eta of those runs (default 1.4: fewer faces at equal error than 1.25 on\n"
     "                 bunny00, armadillo and bear, q(0.5%) still above 0.6)\n"
+    "  --delta-passes N  error_target_passes of those runs (default 2, remesh()'s default;\n"
+    "                 0: one pass, the session 8 behaviour)\n"
     "  --no-equal-error  skip those runs\n"
     "  --scaling MODEL   only this package on MODEL (a model name or bunny00-1.2M) at rho 1,\n"
     "                    1/2, 1/4, 1/8: time per output face of each phase\n"
@@ -844,6 +854,8 @@ int main(int argc, char** argv) {
         opt.delta_rho = std::stod(value());
       else if (a == "--delta-eta")
         opt.delta_eta = std::stod(value());
+      else if (a == "--delta-passes")
+        opt.delta_passes = std::stoi(value());
       else if (a == "--no-equal-error")
         opt.equal_error = false;
       else if (a == "--eta")
@@ -991,7 +1003,7 @@ int main(int argc, char** argv) {
   }
   if (opt.equal_error) {
     out << "\nAt Mesh_3's error (this package with max_error, rho " << fixed(opt.delta_rho, 2)
-        << ", eta " << fixed(opt.delta_eta, 2)
+        << ", eta " << fixed(opt.delta_eta, 2) << ", error_target_passes " << opt.delta_passes
         << ", searched to at most the Hausdorff error of the matched Mesh_3 row):\n\n";
     out << "| model | Mesh_3 faces | Mesh_3 Hausdorff % | this faces | this Hausdorff % "
            "| faces this/Mesh_3 | q(0.5%) this | q(0.5%) Mesh_3 | min angle this | time this/Mesh_3 |\n";

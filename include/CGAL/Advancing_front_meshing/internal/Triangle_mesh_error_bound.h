@@ -276,6 +276,85 @@ double error_bound_for_mesh_input(const TriangleMesh& in, VertexPointMap vpm_in,
   return (std::max)(a_priori, h + tolerance);
 }
 
+
+// The refinement step of `remesh()` with `max_error` = delta (a posteriori, after a meshing
+// pass): the two-sided deviation of each output triangle from the input, sampled
+//  - output to input: 10 points of the triangle (centroid, edge midpoints, and the points at
+//    barycentric (2/3, 1/6, 1/6) and (1/6, 5/12, 5/12) and their rotations) projected onto the
+//    input with `surface.project()`;
+//  - input to output: every input vertex to its nearest output triangle (AABB tree), which
+//    gets that distance too (tips and ridges the output cuts off);
+// and, for every triangle deviating by d > delta, samples of ideal size
+// eta * 0.9 * e * sqrt(delta / d) (e its shortest edge; the field is l / eta at a sample) at its
+// corners and centroid, passed to `add(point, size)`; an input vertex farther than delta gets
+// one at itself too. Returns the number of triangles above delta (0: nothing to refine).
+template <class GeomTraits, class Surface, class TriangleMesh, class VpmIn, class Add>
+std::size_t refine_where_deviating(const Surface& surface, const TriangleMesh& in, VpmIn vpm_in,
+                                   const TriangleMesh& out, double delta, double eta, Add&& add) {
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+  if (is_empty(out) || !(delta > 0))
+    return 0;
+  auto vpm = get(CGAL::vertex_point, out);
+  boost::unordered_map<face_descriptor, double> deviation;
+  auto corners = [&](face_descriptor f) {
+    const auto h = halfedge(f, out);
+    return std::array<Point_3, 3>{
+        {get(vpm, source(h, out)), get(vpm, target(h, out)), get(vpm, target(next(h, out), out))}};
+  };
+  static const double bary[10][3] = {{1. / 3, 1. / 3, 1. / 3}, {0.5, 0.5, 0},
+                                     {0, 0.5, 0.5},             {0.5, 0, 0.5},
+                                     {2. / 3, 1. / 6, 1. / 6},  {1. / 6, 2. / 3, 1. / 6},
+                                     {1. / 6, 1. / 6, 2. / 3},  {1. / 6, 5. / 12, 5. / 12},
+                                     {5. / 12, 1. / 6, 5. / 12}, {5. / 12, 5. / 12, 1. / 6}};
+  for (face_descriptor f : faces(out)) {
+    const std::array<Point_3, 3> c = corners(f);
+    double d = 0;
+    for (const auto& b : bary) {
+      const Point_3 p(b[0] * c[0].x() + b[1] * c[1].x() + b[2] * c[2].x(),
+                      b[0] * c[0].y() + b[1] * c[1].y() + b[2] * c[2].y(),
+                      b[0] * c[0].z() + b[1] * c[1].z() + b[2] * c[2].z());
+      Point_3 q;
+      Vector_3 n;
+      if (surface.project(p, q, n))
+        d = (std::max)(d, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q))));
+    }
+    if (d > delta)
+      deviation[f] = d;
+  }
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<GeomTraits, Primitive>> Tree;
+  Tree tree(faces(out).first, faces(out).second, out);
+  tree.accelerate_distance_queries();
+  // the field where the triangle is: about its shortest edge (its longest one exceeds the
+  // field by up to 1.6 in fills and closings, which are the triangles that deviate most)
+  auto shortest_edge = [](const std::array<Point_3, 3>& c) {
+    double e2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i)
+      e2 = (std::min)(e2, CGAL::to_double(CGAL::squared_distance(c[i], c[(i + 1) % 3])));
+    return std::sqrt(e2);
+  };
+  for (auto v : vertices(in)) {
+    const Point_3 p = get(vpm_in, v);
+    const auto cp = tree.closest_point_and_primitive(p);
+    const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, cp.first)));
+    if (!(d > delta))
+      continue;
+    double& dv = deviation[cp.second];
+    dv = (std::max)(dv, d);
+    add(p, eta * 0.9 * shortest_edge(corners(cp.second)) * std::sqrt(delta / d));
+  }
+  for (const auto& fd : deviation) {
+    const std::array<Point_3, 3> c = corners(fd.first);
+    const double L = eta * 0.9 * shortest_edge(c) * std::sqrt(delta / fd.second);
+    for (const Point_3& p : c)
+      add(p, L);
+    add(CGAL::centroid(c[0], c[1], c[2]), L);
+  }
+  return deviation.size();
+}
+
 } // namespace internal
 } // namespace Advancing_front_meshing
 } // namespace CGAL
