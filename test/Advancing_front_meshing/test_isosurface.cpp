@@ -673,10 +673,11 @@ static void test_builtins() {
 // ------------------------------------------------------------------ error-target passes
 // With max_error, triangles whose a-priori bound exceeds it get guidance samples and the surface
 // is meshed again (error_target_passes). On the flat ellipsoid (rim curvature about 100) the
-// first pass leaves triangles above the target along the rim (measured: 461 at max_error 0.3%
+// first pass leaves triangles above the target along the rim (measured: 460 at max_error 0.3%
 // of the diagonal, rho 2pi/3, where the radius of curvature is about the target); the default 2
-// passes leave fewer (43), 6 passes a quarter of those at most (none with the triangulator of
-// 65d6410: 5 passes were needed; 4 left with the one of 02:45 UTC).
+// passes leave fewer, 6 passes a quarter of those at most (session 9, with the refinement sizes
+// corrected by the triangulator's overshoot over the guidance field at each triangle: none left
+// after 6 meshings; before, some were left after 7 with the triangulator of e4e13b4).
 static void test_error_target_passes() {
   // the refinement samples ask for a size through a curvature: the guidance field must give
   // that curvature exactly the size asked for (not less: the passes would refine too much)
@@ -722,6 +723,12 @@ static void test_error_target_passes() {
         "ellipsoid, refined: " << s1.error_target_passes << " passes, " << s1.faces_above_max_error
                                << " triangles above (default passes: " << s2.faces_above_max_error
                                << "), bound " << s1.error_bound / diag * 100 << "%");
+  // with the refinement sizes corrected by the fronts' overshoot at each triangle, 6 passes
+  // reach the target everywhere (measured: 6 meshings; with the overshoot assumed equal to the
+  // triangle's excess over the target, as before session 9, 29 to 47 triangles stayed above)
+  CHECK(s1.faces_above_max_error == 0 && s1.error_bound <= target,
+        "ellipsoid, refined: " << s1.faces_above_max_error << " triangles still above the target "
+                               << "after " << s1.error_target_passes << " passes");
   for (const AFM::Isosurface_statistics* st : {&s0, &s1, &s2})
     CHECK((st->faces_above_max_error == 0) == (st->error_bound <= target) &&
               st->unclamped_error_bound == st->error_bound,

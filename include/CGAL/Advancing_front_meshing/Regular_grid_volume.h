@@ -238,8 +238,7 @@ public:
     evaluate_local(cell, uvw, f, gradient, hessian);
   }
 
-  /// f(p) and its gradient only (the values `evaluate()` gives, without the Hessian; about half
-  /// its cost)
+  /// f(p) and its gradient only: the values `evaluate()` gives, without the Hessian
   void evaluate(const std::array<double, 3>& p, double& f, std::array<double, 3>& gradient) const {
     std::array<std::size_t, 3> cell;
     std::array<double, 3> uvw;
@@ -254,7 +253,6 @@ public:
   /// documentation). Requires the rounding mode upward.
   Interval bound_value(const CGAL::Bbox_3& box, const std::array<std::size_t, 3>& cell) const {
     check_rounding();
-    const internal::Spline_stencil& st = cached_stencil(cell);
     const double lo[3] = {box.xmin(), box.ymin(), box.zmin()};
     const double hi[3] = {box.xmax(), box.ymax(), box.zmax()};
     double u0[3], u1[3];
@@ -264,11 +262,14 @@ public:
       small = small && u1[j] - u0[j] <= internal::volume_small_width;
     }
     if (small) // a point or a tiny box (as the mean-value form of a sampler asks for)
-      return internal::small_box_value(basis_, st, u0, u1);
+      return internal::small_box_value(basis_, cached_stencil(cell), u0, u1);
+    // the range of the samples only (most root cells are rejected here: no stencil is copied)
+    double min_value, max_value;
+    cached_range(cell, min_value, max_value);
     if (basis_.nonnegative)
-      return Interval(st.min_value, st.max_value);
-    const Interval c = (Interval(st.min_value) + Interval(st.max_value)) / 2;
-    const double R = (std::max)((Interval(st.max_value) - c).sup(), (c - st.min_value).sup());
+      return Interval(min_value, max_value);
+    const Interval c = (Interval(min_value) + Interval(max_value)) / 2;
+    const double R = (std::max)((Interval(max_value) - c).sup(), (c - min_value).sup());
     Interval K(1);
     const Interval tau(tension_);
     for (int j = 0; j < 3; ++j) {
@@ -455,7 +456,8 @@ private:
   struct Enclosure_cache {
     std::uint64_t owner = 0; // 0: empty
     std::array<std::size_t, 3> cell{{0, 0, 0}};
-    internal::Spline_stencil st;
+    internal::Spline_stencil st; // its samples if has_stencil, its range in any case
+    bool has_stencil = false;
     bool has_box = false;
     CGAL::Bbox_3 box;
     internal::Volume_axis ax[3];
@@ -472,13 +474,41 @@ private:
   }
   const internal::Spline_stencil& cached_stencil(const std::array<std::size_t, 3>& cell) const {
     Enclosure_cache& c = cache();
-    if (c.owner != id_ || c.cell != cell) {
+    if (c.owner != id_ || c.cell != cell || !c.has_stencil) {
       fetch(cell, c.st, true);
+      if (c.owner != id_ || c.cell != cell)
+        c.has_box = false;
       c.owner = id_;
       c.cell = cell;
-      c.has_box = false;
+      c.has_stencil = true;
     }
     return c.st;
+  }
+  // the smallest and the largest of the 4x4x4 samples of `cell` (those of its stencil)
+  void cached_range(const std::array<std::size_t, 3>& cell, double& mn, double& mx) const {
+    Enclosure_cache& c = cache();
+    if (c.owner != id_ || c.cell != cell) {
+      const Grid_samples g = grid_samples(cell);
+      Value lo = g.data[g.ix[0] + g.iy[0] + g.iz[0]], hi = lo;
+      for (int k = 0; k < 4; ++k)
+        for (int b = 0; b < 4; ++b) {
+          const Value* row = g.data + g.iy[b] + g.iz[k];
+          for (int a = 0; a < 4; ++a) {
+            const Value v = row[g.ix[a]];
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
+          }
+        }
+      // the conversion to double is monotone: the range of the converted samples
+      c.st.min_value = static_cast<double>(lo);
+      c.st.max_value = static_cast<double>(hi);
+      c.owner = id_;
+      c.cell = cell;
+      c.has_stencil = false;
+      c.has_box = false;
+    }
+    mn = c.st.min_value;
+    mx = c.st.max_value;
   }
   static std::uint64_t new_id() {
     static std::atomic<std::uint64_t> next(1);

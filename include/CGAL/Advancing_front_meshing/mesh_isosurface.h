@@ -16,12 +16,16 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <boost/iterator/function_output_iterator.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <type_traits>
+#include <vector>
 
 namespace CGAL {
 namespace Advancing_front_meshing {
@@ -116,6 +120,36 @@ Isosurface_surface<Field> make_isosurface_surface(const Field& f, double isovalu
   return Isosurface_surface<Field>(f, isovalue, inside, rho, lmin, lmax, depth, max_error);
 }
 
+// The guidance field mesh_surface() builds for `surface` with the named parameters `np` (the
+// same samples, boundary curves and parameters), built for evaluation.
+template <class K, class Surface, class NamedParameters>
+std::unique_ptr<Guidance_field<K>> isosurface_guidance_field(const Surface& surface,
+                                                             const NamedParameters& np) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename K::FT FT;
+  typedef typename K::Point_3 Point_3;
+  const double rho = choose_parameter(get_parameter(np, internal_np::rho_v), 0.5);
+  const double eta = choose_parameter(get_parameter(np, internal_np::eta_v), 1.2);
+  const double lmin = choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.);
+  const double lmax = choose_parameter(get_parameter(np, internal_np::maximum_edge_length_v),
+                                       std::numeric_limits<double>::infinity());
+  const int fit = choose_parameter(get_parameter(np, internal_np::boundary_fit_size_v), 3);
+  auto field = std::make_unique<Guidance_field<K>>(FT(rho), FT(eta), FT(lmin), FT(lmax));
+  field->set_max_error(FT(choose_parameter(get_parameter(np, internal_np::max_error_v), 0.)));
+  surface.curvature_samples(
+      boost::make_function_output_iterator([&field](const std::pair<Point_3, FT>& s) {
+        field->add_curvature_sample(s.first, s.second);
+      }));
+  std::vector<std::vector<Point_3>> loops;
+  surface.boundary_loops(std::back_inserter(loops));
+  for (const auto& loop : loops)
+    if (loop.size() >= 3)
+      field->add_curve(loop, true, fit);
+  field->build();
+  return field;
+}
+
 template <class Field>
 void fill_isosurface_statistics(const Isosurface_surface<Field>& s, Isosurface_statistics& st) {
   st.cells = s.sampling_statistics().root_cells_crossed;
@@ -191,10 +225,12 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
   `covering_radius_faces`), plus the largest first-order distance of its vertices to the level
   set. With `max_error` set, the triangles whose bound exceeds it get new guidance samples
   (`Isosurface_surface::add_curvature_sample()`) at their corners and centroid, of the size
-  that brings the bound below `max_error`, and the surface is meshed again, until no such
-  triangle is left or `error_target_passes` passes are done: then every triangle that is not
-  clamped (`clamped_faces`: near a leaf whose ideal size the minimum edge length clamps, or
-  needing edges below it) has a bound at most `max_error` unless `faces_above_max_error` is
+  that brings the bound below `max_error` divided by the ratio of the triangle's longest edge to
+  the guidance field at its centroid (the fronts' overshoot there; the field of the pass is built
+  again for this), and the surface is meshed again, until no such triangle is left or
+  `error_target_passes` passes are done: then every triangle that is not clamped
+  (`clamped_faces`: near a leaf whose ideal size the minimum edge length clamps, or needing
+  edges below it) has a bound at most `max_error` unless `faces_above_max_error` is
   larger than the clamped ones above it (`unclamped_error_bound` is the largest bound of the
   unclamped triangles). Eq. 4.14, \f$ e_{\max}\,\xi(\rho) \f$, is reported separately
   (`text_error_bound`) and does not cap `error_bound`: it is not a bound where the edges
@@ -291,6 +327,11 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
     const bool refine = pass < max_passes;
     // (the refinement is triggered by the bound that is reported, proved or not)
     std::size_t above = 0, refined = 0;
+    // the guidance field of this pass (as mesh_surface() built it), for the triangulator's
+    // overshoot at each triangle above the target (error_target_size())
+    std::unique_ptr<Guidance_field<K>> gf;
+    if (refine)
+      gf = internal::isosurface_guidance_field<K>(surface, np_field);
     const double text_bound = stats.error_bound; // e_max xi(rho) (finish_statistics())
     const internal::Isosurface_a_priori_bound ap = internal::isosurface_a_priori_error_bound(
         surface, out, rho, lmin, field_error, certify,
@@ -301,7 +342,14 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
           ++above;
           if (t.clamped)
             return;
-          const double L = internal::error_target_size(t, max_error);
+          double g = 0;
+          if (gf) {
+            const typename K::Point_3 c(typename K::FT((p[0][0] + p[1][0] + p[2][0]) / 3.),
+                                        typename K::FT((p[0][1] + p[1][1] + p[2][1]) / 3.),
+                                        typename K::FT((p[0][2] + p[1][2] + p[2][2]) / 3.));
+            g = CGAL::to_double((*gf)(c));
+          }
+          const double L = internal::error_target_size(t, max_error, g);
           // not refinable: the minimum edge length clamps it, or its vertex part exceeds
           // max_error / 2 (error_target_size() is then 0: refining does not lower that part)
           if (!(L >= lmin) || !(L > 0)) {

@@ -754,14 +754,17 @@ isosurface_a_priori_error_bound(const Surface& surface, const TriangleMesh& out,
 }
 
 // With an error target delta: the ideal size a new guidance sample near the triangle t (bound
-// t.bound > delta) should ask for so that the triangles meshed there next get a bound <= delta:
+// t.bound > delta) should ask for so that the triangles meshed there next get a bound <= delta.
 // e* is the longest edge of an equilateral triangle whose bound with t's curvature bound and
-// vertex part t.offset is delta; the triangle was t.edge / e* too long, and the triangulator is
-// assumed to overshoot the guidance field by the same factor again, so the size is
-// e* (e* / t.edge), times 0.9. 0 (not refinable) if the vertex part exceeds delta / 2: it is the
+// vertex part t.offset is delta. The triangulator builds edges longer than the guidance field
+// (overshoot o = t.edge / g with g the field at the triangle, `field_size`; it is assumed to do
+// so by the same factor again), so the size is e* / o = e* g / t.edge (at most e*), times 0.9.
+// Without the field's value (field_size <= 0) the field is assumed to have been e*, i.e. the
+// size is e* (e* / t.edge). 0 (not refinable) if the vertex part exceeds delta / 2: it is the
 // distance of the vertices to the level set, which a refinement does not lower, and the size
 // asked for would tend to 0 as it approaches delta.
-inline double error_target_size(const Isosurface_triangle_bound& t, double delta) {
+inline double error_target_size(const Isosurface_triangle_bound& t, double delta,
+                                double field_size = 0) {
   const double dv = (std::max)(0., t.offset);
   if (!(dv <= delta / 2))
     return 0.;
@@ -775,7 +778,8 @@ inline double error_target_size(const Isosurface_triangle_bound& t, double delta
     es = std::sqrt(3. * d * (2. / t.kappa - d)); // (1 - sqrt(1 - r^2 k^2)) / k = d
   else
     es = (std::max)(std::sqrt(3.) * d, std::sqrt(3.) / t.kappa);
-  return 0.9 * es * (std::min)(1., es / t.edge);
+  const double g = field_size > 0 ? field_size : es;
+  return 0.9 * es * (std::min)(1., g / t.edge);
 }
 
 // the smallest curvature whose ideal size in a guidance field (2 sin(rho/2) = size_factor, error
