@@ -383,8 +383,11 @@ Result run(const Options& opt, const Field& field, double isovalue, const NamedP
     result.stats.clamped_faces = ap.clamped_faces;
     result.stats.covering_radius_faces = ap.covering_radius_faces;
     result.stats.unclamped_error_bound = ap.unclamped_bound;
+    // as mesh_isosurface() reports them without certify_error_bound (the streaming run does not
+    // certify): no proved triangles, no unproved bound
     result.stats.proved_faces = ap.proved_faces;
-    result.stats.unproved_error_bound = ap.unproved_bound;
+    result.stats.proved_error_bound = ap.proved_bound;
+    result.stats.unproved_error_bound = 0.;
     os.flush();
     if (!os)
       throw Run_error{"error while writing '" + opt.output + "'"};

@@ -654,6 +654,14 @@ static void test_max_error(const std::string& dir, const Mesh& sphere) {
     expect_throw("error_target_passes > 20", AFM::Error_code::INVALID_PARAMETER, [&] {
       AFM::remesh(sphere, out, P::combine(P::max_error(delta), P::error_target_passes(21)));
     });
+    // no silent narrowing of other types (2^32 would become 0 as an int)
+    expect_throw("error_target_passes 2^32", AFM::Error_code::INVALID_PARAMETER, [&] {
+      AFM::remesh(sphere, out,
+                  P::combine(P::max_error(delta), P::error_target_passes(std::size_t(1) << 32)));
+    });
+    expect_throw("error_target_passes 1.5", AFM::Error_code::INVALID_PARAMETER, [&] {
+      AFM::remesh(sphere, out, P::combine(P::max_error(delta), P::error_target_passes(1.5)));
+    });
   }
 }
 

@@ -301,12 +301,7 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
 
   const double lmin = choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.);
   // validated even without max_error (where it has no effect)
-  const int passes_parameter =
-      choose_parameter(get_parameter(np, internal_np::error_target_passes_v), 2);
-  if (passes_parameter < 0 || passes_parameter > 20)
-    throw Meshing_error(Error_code::INVALID_PARAMETER,
-                        "error_target_passes must be in [0, 20], got " +
-                            std::to_string(passes_parameter));
+  const int passes_parameter = internal::error_target_passes_parameter(np);
   const int max_passes = max_error > 0 ? passes_parameter : 0;
   const bool certify =
       choose_parameter(get_parameter(np, internal_np::certify_error_bound_v), false);

@@ -25,6 +25,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -175,6 +176,23 @@ inline void check_parameters(double rho, double eta, double lmin, double lmax, i
   }
   if (fit < 1)
     fail("boundary_fit_size must be >= 1");
+}
+
+// the named parameter error_target_passes of remesh() and mesh_isosurface(): an integer in
+// [0, 20] (default 2), whatever arithmetic type the caller passes (no silent narrowing)
+template <class NamedParameters>
+int error_target_passes_parameter(const NamedParameters& np) {
+  const auto value = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::error_target_passes_v), 2);
+  static_assert(std::is_arithmetic<std::decay_t<decltype(value)>>::value,
+                "error_target_passes must be a number");
+  const long double x = static_cast<long double>(value);
+  if (!(x >= 0 && x <= 20 && x == std::floor(x))) {
+    std::ostringstream s;
+    s << "error_target_passes must be an integer in [0, 20], got " << x;
+    throw Meshing_error(Error_code::INVALID_PARAMETER, s.str());
+  }
+  return static_cast<int>(x);
 }
 
 } // namespace internal

@@ -175,12 +175,7 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
       CGAL::parameters::get_parameter(np, internal_np::max_error_v), 0.);
   if (!(max_error >= 0 && max_error < std::numeric_limits<double>::infinity()))
     throw Meshing_error(Error_code::INVALID_PARAMETER, "max_error must be finite and >= 0");
-  const int passes_parameter = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, internal_np::error_target_passes_v), 2);
-  if (passes_parameter < 0 || passes_parameter > 20)
-    throw Meshing_error(Error_code::INVALID_PARAMETER,
-                        "error_target_passes must be in [0, 20], got " +
-                            std::to_string(passes_parameter));
+  const int passes_parameter = internal::error_target_passes_parameter(np);
   const int max_passes = max_error > 0 ? passes_parameter : 0;
   // the refinement passes shrink the field where a triangle deviates by more than
   // refine_target x max_error (the sampled deviation, a lower estimate of the distance)
@@ -200,8 +195,10 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
     const auto t1 = std::chrono::steady_clock::now();
     clear(out);
     Polygon_mesh_output<TriangleMesh> output(out);
+    std::chrono::steady_clock::time_point t2;
     try {
       stats = mesh_surface(surface, output, np);
+      t2 = std::chrono::steady_clock::now();
     } catch (const Meshing_error& e) {
       // a refinement pass that fails (fronts that cannot be closed) must not lose the output
       // of the pass before: mesh again with that pass's samples (deterministic) and stop
@@ -223,9 +220,13 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
     const std::size_t added = internal::refine_where_deviating<K>(
         surface, in, vpm_in, out, refine_target * max_error, eta,
         [&surface](const typename K::Point_3& p, double L) { surface.add_size_sample(p, L); });
-    earlier_passes += internal::seconds_since(t1);
-    if (added == 0)
+    if (added == 0) {
+      // this pass's output is kept: its meshing time is in stats.time_total already, only the
+      // deviation check is added
+      earlier_passes += internal::seconds_since(t2);
       break;
+    }
+    earlier_passes += internal::seconds_since(t1);
   }
   stats.time_curvature = t_curv;
   stats.time_total += t_curv + earlier_passes;

@@ -53,7 +53,10 @@
 //      at most K/2 sum_i l_i |v_i - x|^2 = K/2 (sum_i l_i |v_i - q|^2 - |x - q|^2) <= K rho^2 / 2
 //      for any q with rho >= max_i |v_i - q|, computed with intervals; f only C^1 across the root
 //      cells is enough, h'' being bounded on each piece);
-//    so dist(x, S) <= |h(x)| + s <= max h_v + 2 s + K rho^2 / 2 for every x of T. Where the
+//    so dist(x, S) <= |h(x)| + s <= max h_v + 2 s + K rho^2 / 2 for every x of T. Once the
+//    roots of the vertices are proved (first step), max h_v + e / sqrt(3) is a proof too (every
+//    point of T is within e / sqrt(3) of a vertex): it is used where it is smaller or where no
+//    curvature bound is known near T. Where the
 //    model's bound is the covering radius, e / sqrt(3) + the largest certified distance of the
 //    vertices (Isosurface_distance_certifier::point_distance(), computed once per vertex) is the
 //    proof, without the box N. m starts at the vertex part plus e^2 k and grows to the need found,
@@ -522,7 +525,7 @@ private:
     std::array<double, 3> mid[3];
     for (int i = 0; i < 3; ++i)
       for (int a = 0; a < 3; ++a)
-        mid[i][a] = 0.5 * ((*p[i])[a] + (*p[(i + 1) % 3])[a]); // exact up to underflow
+        mid[i][a] = 0.5 * ((*p[i])[a] + (*p[(i + 1) % 3])[a]); // within an ulp (upward mode)
     const std::array<double, 3>* sub[4][3] = {{p[0], &mid[0], &mid[2]},
                                               {&mid[0], p[1], &mid[1]},
                                               {&mid[2], &mid[1], p[2]},
@@ -532,8 +535,13 @@ private:
     for (int j = 0; j < 4; ++j) {
       double lo[3], hi[3];
       for (int a = 0; a < 3; ++a) {
-        lo[a] = -(-(std::min)({(*sub[j][0])[a], (*sub[j][1])[a], (*sub[j][2])[a]}) + m);
-        hi[a] = (std::max)({(*sub[j][0])[a], (*sub[j][1])[a], (*sub[j][2])[a]}) + m;
+        const double smin = (std::min)({(*sub[j][0])[a], (*sub[j][1])[a], (*sub[j][2])[a]});
+        const double smax = (std::max)({(*sub[j][0])[a], (*sub[j][1])[a], (*sub[j][2])[a]});
+        // grown by m plus a relative margin, as grown_box(): the rounded midpoints make the
+        // four triangles cover T only up to an ulp of the coordinates
+        const double g = m * (1 + 1e-12) + 1e-12 * (std::max)(std::abs(smin), std::abs(smax));
+        lo[a] = -(-smin + g);
+        hi[a] = smax + g;
       }
       double d, t;
       if (!cert_.slope_bounds(CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]), u, d, t,
@@ -635,12 +643,19 @@ private:
         double hv = 0;
         for (int i = 0; i < 3; ++i)
           hv = (std::max)(hv, (I(w[i]) / I(Dw)).sup());
-        if (!(hv + sm < m))
+        if (!(hv + sm < m)) {
+          need = (std::min)(need, 1.01 * (hv + sm)); // a larger box may hold the roots
           continue; // a vertex's root may leave N
-        // (the covering bound through these roots)
+        }
+        // the covering bound through these roots: every point of T is within e / sqrt(3) of a
+        // vertex, whose root along w is within hv; a proof already, used when the graph's
+        // bound is not better (or there is no curvature bound)
         const double cb = (I(hv) + cover).sup();
-        if (!(k < inf()))
-          continue;
+        if (!(k < inf())) {
+          t.proved_bound = cb;
+          t.proved = true;
+          return;
+        }
         // the graph h along w: |grad h| <= T in N, so |h''| <= k (1 + T^2)^(3/2) = K there;
         // from the vertex p0, whose point of S lies in the box Bv and where the slope is Tv,
         // |h| <= hv + sm + Tv e + K e^2 / 2 along every segment of the triangle, so the graph
@@ -664,9 +679,7 @@ private:
           continue;
         // |h - (linear interpolation)| <= K rho^2 / 2; + the vertex heights + 2 sm
         const double graph = (I(hv) + 2 * I(sm) + K * I(rho2) / 2).sup();
-        if (!(graph < cb))
-          break; // the covering bound is the better proof
-        t.proved_bound = graph;
+        t.proved_bound = (std::min)(graph, cb);
         t.proved = true;
         return;
       }
