@@ -135,43 +135,59 @@ struct Spline_stencil {
 // that a volume can evaluate straight from its grid (no copy into a Spline_stencil); the
 // arithmetic, and so the result, does not depend on where the samples come from.
 
-// f, gradient and Hessian (xx, xy, xz, yy, yz, zz) in local units (per unit of u, v, w).
-template <class Samples>
-inline void evaluate_samples(const Spline_basis& s, const Samples& sample,
-                             const std::array<double, 3>& uvw, double& f, std::array<double, 3>& g,
-                             std::array<double, 6>& h) {
-  double wx[3][4], wy[3][4], wz[3][4];
+// The contraction of the 4x4x4 samples with the basis weights along x and y, for the
+// derivatives of total order at most Order along x and y: Y[dx][dy][c] (dx + dy <= Order), and
+// the weights along z (wz[d]: derivative d). Shared by both evaluate_samples(), so that they
+// give the same values by the same sums.
+template <int Order, class Samples>
+inline void contract_samples(const Spline_basis& s, const Samples& sample,
+                             const std::array<double, 3>& uvw, double (&Y)[Order + 1][Order + 1][4],
+                             double (&wz)[3][4]) {
+  double wx[3][4], wy[3][4];
   basis_weights(s, uvw[0], wx[0], wx[1], wx[2]);
   basis_weights(s, uvw[1], wy[0], wy[1], wy[2]);
   basis_weights(s, uvw[2], wz[0], wz[1], wz[2]);
   // contract along x: X[d][b][c]
-  double X[3][4][4];
+  double X[Order + 1][4][4];
   for (int b = 0; b < 4; ++b)
     for (int c = 0; c < 4; ++c) {
       const double p[4] = {sample(0, b, c), sample(1, b, c), sample(2, b, c), sample(3, b, c)};
-      for (int d = 0; d < 3; ++d) {
+      for (int d = 0; d <= Order; ++d) {
         double acc = 0;
         for (int a = 0; a < 4; ++a)
           acc += p[a] * wx[d][a];
         X[d][b][c] = acc;
       }
     }
-  // along y: Y[dx][dy][c] for dx + dy <= 2
-  double Y[3][3][4];
-  for (int dx = 0; dx < 3; ++dx)
-    for (int dy = 0; dx + dy < 3; ++dy)
+  // along y
+  for (int dx = 0; dx <= Order; ++dx)
+    for (int dy = 0; dx + dy <= Order; ++dy)
       for (int c = 0; c < 4; ++c) {
         double acc = 0;
         for (int b = 0; b < 4; ++b)
           acc += X[dx][b][c] * wy[dy][b];
         Y[dx][dy][c] = acc;
       }
-  auto Z = [&](int dx, int dy, int dz) {
-    double acc = 0;
-    for (int c = 0; c < 4; ++c)
-      acc += Y[dx][dy][c] * wz[dz][c];
-    return acc;
-  };
+}
+
+// the contraction along z of contract_samples()'s Y for the derivative (dx, dy, dz)
+template <int Order>
+inline double contract_z(const double (&Y)[Order + 1][Order + 1][4], const double (&wz)[3][4],
+                         int dx, int dy, int dz) {
+  double acc = 0;
+  for (int c = 0; c < 4; ++c)
+    acc += Y[dx][dy][c] * wz[dz][c];
+  return acc;
+}
+
+// f, gradient and Hessian (xx, xy, xz, yy, yz, zz) in local units (per unit of u, v, w).
+template <class Samples>
+inline void evaluate_samples(const Spline_basis& s, const Samples& sample,
+                             const std::array<double, 3>& uvw, double& f, std::array<double, 3>& g,
+                             std::array<double, 6>& h) {
+  double Y[3][3][4], wz[3][4];
+  contract_samples<2>(s, sample, uvw, Y, wz);
+  auto Z = [&](int dx, int dy, int dz) { return contract_z<2>(Y, wz, dx, dy, dz); };
   f = Z(0, 0, 0);
   g = {{Z(1, 0, 0), Z(0, 1, 0), Z(0, 0, 1)}};
   h = {{Z(2, 0, 0), Z(1, 1, 0), Z(1, 0, 1), Z(0, 2, 0), Z(0, 1, 1), Z(0, 0, 2)}};
@@ -183,37 +199,9 @@ template <class Samples>
 inline void evaluate_samples(const Spline_basis& s, const Samples& sample,
                              const std::array<double, 3>& uvw, double& f,
                              std::array<double, 3>& g) {
-  double wx[3][4], wy[3][4], wz[3][4];
-  basis_weights(s, uvw[0], wx[0], wx[1], wx[2]);
-  basis_weights(s, uvw[1], wy[0], wy[1], wy[2]);
-  basis_weights(s, uvw[2], wz[0], wz[1], wz[2]);
-  double X[2][4][4];
-  for (int b = 0; b < 4; ++b)
-    for (int c = 0; c < 4; ++c) {
-      const double p[4] = {sample(0, b, c), sample(1, b, c), sample(2, b, c), sample(3, b, c)};
-      for (int d = 0; d < 2; ++d) {
-        double acc = 0;
-        for (int a = 0; a < 4; ++a)
-          acc += p[a] * wx[d][a];
-        X[d][b][c] = acc;
-      }
-    }
-  // Y[dx][dy][c] for dx + dy <= 1
-  double Y[2][2][4];
-  for (int dx = 0; dx < 2; ++dx)
-    for (int dy = 0; dx + dy < 2; ++dy)
-      for (int c = 0; c < 4; ++c) {
-        double acc = 0;
-        for (int b = 0; b < 4; ++b)
-          acc += X[dx][b][c] * wy[dy][b];
-        Y[dx][dy][c] = acc;
-      }
-  auto Z = [&](int dx, int dy, int dz) {
-    double acc = 0;
-    for (int c = 0; c < 4; ++c)
-      acc += Y[dx][dy][c] * wz[dz][c];
-    return acc;
-  };
+  double Y[2][2][4], wz[3][4];
+  contract_samples<1>(s, sample, uvw, Y, wz);
+  auto Z = [&](int dx, int dy, int dz) { return contract_z<1>(Y, wz, dx, dy, dz); };
   f = Z(0, 0, 0);
   g = {{Z(1, 0, 0), Z(0, 1, 0), Z(0, 0, 1)}};
 }
