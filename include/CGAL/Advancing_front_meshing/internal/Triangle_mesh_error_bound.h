@@ -276,7 +276,6 @@ double error_bound_for_mesh_input(const TriangleMesh& in, VertexPointMap vpm_in,
   return (std::max)(a_priori, h + tolerance);
 }
 
-
 // The refinement step of `remesh()` with `max_error` = delta (a posteriori, after a meshing
 // pass): the two-sided deviation of each output triangle from the input, sampled
 //  - output to input: 10 points of the triangle (centroid, edge midpoints, and the points at

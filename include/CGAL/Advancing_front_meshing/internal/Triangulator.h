@@ -791,14 +791,8 @@ private:
                   tb[4] + margin, tb[5] + margin}},
                 [&](int f) { candidates_.push_back(f); });
 #ifdef CGAL_AFM_PROFILE_TRIANGULATOR
-    {
-      const grid_cells::Probe_counters& pc = grid_cells::probe_counters();
-      CGAL_AFM_EVENT_N("tgrid levels", pc.levels - pc0.levels);
-      CGAL_AFM_EVENT_N("tgrid probes", pc.probes - pc0.probes);
-      CGAL_AFM_EVENT_N("tgrid coarse probes", pc.coarse - pc0.coarse);
-      CGAL_AFM_EVENT_N("tgrid items tested", pc.items - pc0.items);
-      CGAL_AFM_EVENT_N("tgrid items found", candidates_.size());
-    }
+    count_probes("tgrid", pc0);
+    CGAL_AFM_EVENT_N("tgrid items found", candidates_.size());
 #endif
     CGAL_AFM_COUNT(tv, 1);
     CGAL_AFM_COUNT(tv_edges, candidates_.size());
@@ -1145,14 +1139,7 @@ private:
     pgrid_.query(
         qb, [&](int f) { near_.push_back(f); }, 0.25 * (va.g - spread), 0.25 * (va.g + spread));
 #ifdef CGAL_AFM_PROFILE_TRIANGULATOR
-    {
-      const grid_cells::Probe_counters& pc = grid_cells::probe_counters();
-      CGAL_AFM_EVENT_N("cgrid levels", pc.levels - pc0.levels);
-      CGAL_AFM_EVENT_N("cgrid probes", pc.probes - pc0.probes);
-      CGAL_AFM_EVENT_N("cgrid coarse probes", pc.coarse - pc0.coarse);
-      CGAL_AFM_EVENT_N("cgrid items tested", pc.items - pc0.items);
-      CGAL_AFM_EVENT_N("cgrid scans", pc.scans - pc0.scans);
-    }
+    count_probes("cgrid", pc0);
 #endif
     CGAL_AFM_COUNT(conn_cand, 1);
     CGAL_AFM_COUNT(conn_near, near_.size());
@@ -2037,6 +2024,15 @@ private:
     std::set<std::uint64_t> projected;
     std::map<std::string, std::uint64_t> cycles; // inclusive rdtsc cycles
   } prof_;
+  // the probe counters of one grid query since pc0, as events "<grid> levels", ...
+  void count_probes(const std::string& grid, const grid_cells::Probe_counters& pc0) {
+    const grid_cells::Probe_counters& pc = grid_cells::probe_counters();
+    CGAL_AFM_EVENT_N(grid + " levels", pc.levels - pc0.levels);
+    CGAL_AFM_EVENT_N(grid + " probes", pc.probes - pc0.probes);
+    CGAL_AFM_EVENT_N(grid + " coarse probes", pc.coarse - pc0.coarse);
+    CGAL_AFM_EVENT_N(grid + " items tested", pc.items - pc0.items);
+    CGAL_AFM_EVENT_N(grid + " scans", pc.scans - pc0.scans);
+  }
 #endif
   std::vector<int> candidates_, near_;
 
