@@ -13,70 +13,15 @@
 // "mesh_implicit: error: ..." on standard error and a non-zero exit code; the output is written
 // to a temporary file renamed only on success.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
-
-#include <CGAL/Advancing_front_meshing/Guidance_field.h>
-#include <CGAL/Advancing_front_meshing/Isosurface_surface.h>
-#include <CGAL/Advancing_front_meshing/Mesh_quality.h>
-#include <CGAL/Advancing_front_meshing/Meshing_error.h>
-#include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
-#include <CGAL/Advancing_front_meshing/Sma_stream_output.h>
 #include <CGAL/Advancing_front_meshing/implicit_functions.h>
-#include <CGAL/Advancing_front_meshing/mesh_isosurface.h>
-#include <CGAL/Advancing_front_meshing/mesh_surface.h>
-#include <CGAL/Advancing_front_meshing/parameters.h>
-
-#include <algorithm>
-#include <array>
-#include <cctype>
-#include <cerrno>
-#include <chrono>
-#include <cmath>
-#include <csignal>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <limits>
-#include <sstream>
-#include <string>
-#include <unordered_map>
-#include <vector>
 
 #include "isosurface_tool.h"
 
-#ifdef _WIN32
-#include <io.h>
-#include <process.h>
-#define AFM_ISATTY(fd) _isatty(fd)
-#define AFM_GETPID() _getpid()
-#else
-#include <unistd.h>
-#define AFM_ISATTY(fd) isatty(fd)
-#define AFM_GETPID() getpid()
-#endif
-
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef K::Point_3 Point_3;
-typedef CGAL::Surface_mesh<Point_3> Mesh;
-
-namespace AFM = CGAL::Advancing_front_meshing;
-namespace P = CGAL::Advancing_front_meshing::parameters;
 namespace IF = CGAL::Advancing_front_meshing::implicit_functions;
 
 namespace {
 
-const double pi = 3.14159265358979323846;
-using namespace afm_isosurface_tool;
-
-// ----------------------------------------------------------------------------------------------
-// Errors
-// ----------------------------------------------------------------------------------------------
+using namespace afm_tool;
 
 const char* usage_text =
     "usage: mesh_implicit FUNCTION OUTPUT [options]\n"
@@ -94,7 +39,9 @@ const char* usage_text =
     "output's bounding-box diagonal; cells = root cells the surface may cross; leaves and\n"
     "uncertified = leaves of the certified octree; max_distance = largest |f - a| / |grad f|\n"
     "over the output vertices, divided by the bounding-box diagonal), and\n"
-    "certified_error_bound_pct= with --certify-error.\n"
+    "with --certify-error certified_error_bound_pct= proved_faces= proved_error_bound_pct=\n"
+    "(the proved distance bound; the triangles whose a-priori bound the one-sheet certificate\n"
+    "proves, and the largest of their bounds).\n"
     "\n"
     "options:\n"
     "  --list          list the built-in functions (name, expected topology, description)\n"
@@ -124,29 +71,12 @@ const char* usage_text =
 // Command line
 // ----------------------------------------------------------------------------------------------
 
-struct Options {
-  std::string function, output;
-  double rho = 0.5;
-  double eta = 1.2;
-  bool flips = true;
-  bool stream = false;
-  bool certify = false;
-  bool quiet = false;
+struct Options : Isosurface_options {
+  std::string function;
   bool list = false;
-  bool has_min_edge = false, has_max_edge = false, has_isovalue = false;
-  double max_error = 0; // 0: no absolute error target
-  double min_edge = 0, max_edge = 0, isovalue = 0;
-  int depth = 10;
+  bool has_isovalue = false;
+  double isovalue = 0;
 };
-
-double parse_number(const std::string& option, const char* text) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    throw Usage_error{option + " expects a finite number, got '" + text + "'"};
-  return v;
-}
 
 std::string function_names() {
   std::string s;
@@ -170,39 +100,12 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
     };
     if (a == "-h" || a == "--help") {
       return false;
+    } else if (parse_isosurface_option(a, value, opt)) {
     } else if (a == "--list") {
       opt.list = true;
-    } else if (a == "--rho") {
-      opt.rho = parse_number(a, value());
-    } else if (a == "--eta") {
-      opt.eta = parse_number(a, value());
     } else if (a == "--isovalue") {
       opt.isovalue = parse_number(a, value());
       opt.has_isovalue = true;
-    } else if (a == "--depth") {
-      const std::string text = value();
-      const double v = parse_number(a, text.c_str());
-      if (v != std::floor(v) || v < 0 || v > 30)
-        throw Usage_error{"--depth must be an integer in [0, 30], got '" + text + "'"};
-      opt.depth = int(v);
-    } else if (a == "--no-flips") {
-      opt.flips = false;
-    } else if (a == "--certify-error") {
-      opt.certify = true;
-    } else if (a == "--stream") {
-      opt.stream = true;
-    } else if (a == "--quiet") {
-      opt.quiet = true;
-    } else if (a == "--min-edge") {
-      opt.min_edge = parse_number(a, value());
-      opt.has_min_edge = true;
-    } else if (a == "--max-error") {
-      opt.max_error = parse_number(a, value());
-      if (!(opt.max_error > 0))
-        throw Usage_error{"--max-error must be > 0, got '" + std::string(argv[i]) + "'"};
-    } else if (a == "--max-edge") {
-      opt.max_edge = parse_number(a, value());
-      opt.has_max_edge = true;
     } else if (a.size() > 1 && a[0] == '-') {
       throw Usage_error{"unknown option '" + a + "' (see --help)"};
     } else {
@@ -225,34 +128,7 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
   if (!known)
     throw Usage_error{"unknown function '" + opt.function + "' (one of: " + function_names() + ")"};
 
-  auto str = [](double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  };
-  if (!(opt.rho > 0 && opt.rho <= 2 * pi / 3 + 1e-12))
-    throw Usage_error{"--rho must be in (0, 2pi/3] = (0, 2.0944], got " + str(opt.rho)};
-  if (!(opt.eta > 1 && opt.eta < 2))
-    throw Usage_error{"--eta must be in (1, 2), got " + str(opt.eta)};
-  if (opt.has_min_edge && !(opt.min_edge >= 0))
-    throw Usage_error{"--min-edge must be >= 0, got " + str(opt.min_edge)};
-  if (opt.has_max_edge && !(opt.max_edge >= 0))
-    throw Usage_error{"--max-edge must be >= 0, got " + str(opt.max_edge)};
-  if (opt.has_min_edge && opt.has_max_edge && opt.max_edge > 0 && opt.min_edge > opt.max_edge)
-    throw Usage_error{"--min-edge must not exceed --max-edge"};
-
-  const std::string out_ext = lower_extension(opt.output);
-  if (opt.stream) {
-    if (out_ext != ".sma")
-      throw Usage_error{"--stream writes the .sma streaming format: OUTPUT must end in .sma"};
-    if (opt.certify)
-      throw Usage_error{"--certify-error needs the output mesh in memory: not with --stream"};
-  } else if (out_ext == ".sma") {
-    throw Usage_error{".sma output needs --stream"};
-  } else if (out_ext != ".off" && out_ext != ".obj" && out_ext != ".ply") {
-    throw Usage_error{"unsupported output format '" + out_ext +
-                      "' (expected .off, .obj, .ply, or .sma with --stream)"};
-  }
+  check_mesher_options(opt);
   return true;
 }
 
@@ -276,22 +152,14 @@ int tool_main(int argc, char** argv) {
     return 0;
   }
 
-  g_progress.enabled = !opt.quiet;
-  g_progress.tty = AFM_ISATTY(2) != 0;
-  Progress_visitor visitor(&g_progress);
+  Progress_visitor visitor = make_progress_visitor(opt.quiet);
+  progress_state().first_phase = "sampling, boundaries and seeds";
 
   // one field type for all the built-in functions (the mesher is compiled once)
   const IF::Builtin_field<K> field(opt.function);
   const double isovalue = opt.has_isovalue ? opt.isovalue : field.isovalue();
 
-  const double min_edge = opt.has_min_edge ? opt.min_edge : 0.;
-  const double max_edge =
-      opt.has_max_edge && opt.max_edge > 0 ? opt.max_edge : std::numeric_limits<double>::infinity();
-  auto np = P::combine(P::rho(opt.rho), P::eta(opt.eta), P::edge_flips(opt.flips),
-                       P::minimum_edge_length(min_edge), P::maximum_edge_length(max_edge),
-                       P::positive_inside(field.positive_inside()), P::subdivision_depth(opt.depth),
-                       P::max_error(opt.max_error), P::certify_error_bound(opt.certify),
-                       P::visitor(visitor));
+  auto np = isosurface_parameters(opt, field.positive_inside(), visitor);
 
   Temporary_output tmp(opt.output);
   const Result r = run(opt, field, isovalue, np, visitor, tmp.path());
@@ -309,8 +177,8 @@ int tool_main(int argc, char** argv) {
 
 } // namespace
 
-int main(int argc, char** argv) { return afm_isosurface_tool::guarded_main(tool_main, argc, argv); }
+int main(int argc, char** argv) { return afm_tool::guarded_main(tool_main, argc, argv); }
 
-namespace afm_isosurface_tool {
+namespace afm_tool {
 const char* const tool = "mesh_implicit";
 }

@@ -11,92 +11,25 @@
 // Any error gives one line "remesh: error: ..." on standard error and a non-zero exit code;
 // the output is written to a temporary file renamed only on success.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <CGAL/Advancing_front_meshing/Guidance_field.h>
-#include <CGAL/Advancing_front_meshing/Mesh_quality.h>
-#include <CGAL/Advancing_front_meshing/Meshing_error.h>
-#include <CGAL/Advancing_front_meshing/Meshing_statistics.h>
 #include <CGAL/Advancing_front_meshing/Sma_stream_output.h>
 #include <CGAL/Advancing_front_meshing/Triangle_mesh_surface.h>
 #include <CGAL/Advancing_front_meshing/mesh_surface.h>
 #include <CGAL/Advancing_front_meshing/parameters.h>
 #include <CGAL/Advancing_front_meshing/remesh.h>
 
-#include <algorithm>
-#include <array>
-#include <cctype>
-#include <cerrno>
-#include <chrono>
-#include <cmath>
-#include <csignal>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <limits>
-#include <sstream>
-#include <string>
-#include <unordered_map>
-#include <vector>
+#include "tool_support.h"
 
-#ifdef _WIN32
-#include <io.h>
-#include <process.h>
-#define AFM_ISATTY(fd) _isatty(fd)
-#define AFM_GETPID() _getpid()
-#else
-#include <unistd.h>
-#define AFM_ISATTY(fd) isatty(fd)
-#define AFM_GETPID() getpid()
-#endif
-
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef K::Point_3 Point_3;
-typedef CGAL::Surface_mesh<Point_3> Mesh;
-
-namespace AFM = CGAL::Advancing_front_meshing;
 namespace P = CGAL::Advancing_front_meshing::parameters;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace {
 
-const double pi = 3.14159265358979323846;
-
-// ----------------------------------------------------------------------------------------------
-// Errors
-// ----------------------------------------------------------------------------------------------
-
-// An error of the caller: bad option or parameter (exit code 2).
-struct Usage_error {
-  std::string message;
-};
-// Any other error: bad input, failed meshing, I/O (exit code 1).
-struct Run_error {
-  std::string message;
-};
-
-// Messages must fit on one line (CGAL's own exceptions span several).
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r' || c == '\t')
-      c = ' ';
-  std::string out;
-  for (char c : s)
-    if (!(c == ' ' && !out.empty() && out.back() == ' '))
-      out += c;
-  while (!out.empty() && out.back() == ' ')
-    out.pop_back();
-  return out;
-}
+using namespace afm_tool;
 
 const char* usage_text =
     "usage: remesh INPUT OUTPUT [options]\n"
@@ -138,39 +71,12 @@ const char* usage_text =
 // Command line
 // ----------------------------------------------------------------------------------------------
 
-struct Options {
-  std::string input, output;
-  double rho = 0.5;
-  double eta = 1.2;
-  bool flips = true;
-  bool stream = false;
-  bool quiet = false;
-  bool certify = false;
-  bool has_min_edge = false, has_max_edge = false, has_ring = false;
-  double min_edge = 0, max_edge = 0;
+struct Options : Mesher_options {
+  std::string input;
+  bool has_ring = false;
   double max_error_pct = 0; // 0: no absolute error target
   int ring = 3;
 };
-
-double parse_number(const std::string& option, const char* text) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    throw Usage_error{option + " expects a finite number, got '" + text + "'"};
-  return v;
-}
-
-std::string lower_extension(const std::string& path) {
-  const std::size_t slash = path.find_last_of("/\\");
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-    return "";
-  std::string ext = path.substr(dot);
-  for (char& c : ext)
-    c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 // Returns false if --help was asked for.
 bool parse_command_line(int argc, char** argv, Options& opt) {
@@ -184,34 +90,13 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
     };
     if (a == "-h" || a == "--help") {
       return false;
-    } else if (a == "--rho") {
-      opt.rho = parse_number(a, value());
-    } else if (a == "--eta") {
-      opt.eta = parse_number(a, value());
-    } else if (a == "--no-flips") {
-      opt.flips = false;
-    } else if (a == "--stream") {
-      opt.stream = true;
-    } else if (a == "--quiet") {
-      opt.quiet = true;
-    } else if (a == "--certify-error") {
-      opt.certify = true;
-    } else if (a == "--min-edge") {
-      opt.min_edge = parse_number(a, value());
-      opt.has_min_edge = true;
-    } else if (a == "--max-edge") {
-      opt.max_edge = parse_number(a, value());
-      opt.has_max_edge = true;
+    } else if (parse_mesher_option(a, value, opt)) {
     } else if (a == "--max-error-pct") {
       opt.max_error_pct = parse_number(a, value());
       if (!(opt.max_error_pct > 0))
         throw Usage_error{"--max-error-pct must be > 0, got '" + std::string(argv[i]) + "'"};
     } else if (a == "--ring") {
-      const std::string text = value();
-      const double v = parse_number(a, text.c_str());
-      if (v != std::floor(v) || v < 1 || v > 1000)
-        throw Usage_error{"--ring must be an integer >= 1, got '" + text + "'"};
-      opt.ring = int(v);
+      opt.ring = parse_integer(a, value(), 1, 1000, "an integer >= 1");
       opt.has_ring = true;
     } else if (a.size() > 1 && a[0] == '-') {
       throw Usage_error{"unknown option '" + a + "' (see --help)"};
@@ -225,101 +110,13 @@ bool parse_command_line(int argc, char** argv, Options& opt) {
   opt.input = positional[0];
   opt.output = positional[1];
 
-  // Parameter ranges (the library checks them too; checking here gives usage errors).
-  auto str = [](double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  };
-  // 2.0944 is 2pi/3 rounded as the usage shows it: values up to it mean 2pi/3
-  if (opt.rho > 2 * pi / 3 && opt.rho <= 2.0944)
-    opt.rho = 2 * pi / 3;
-  if (!(opt.rho > 0 && opt.rho <= 2 * pi / 3 + 1e-12))
-    throw Usage_error{"--rho must be in (0, 2pi/3] = (0, 2.0944], got " + str(opt.rho)};
-  if (!(opt.eta > 1 && opt.eta < 2))
-    throw Usage_error{"--eta must be in (1, 2), got " + str(opt.eta)};
-  if (opt.has_min_edge && !(opt.min_edge >= 0))
-    throw Usage_error{"--min-edge must be >= 0, got " + str(opt.min_edge)};
-  if (opt.has_max_edge && !(opt.max_edge >= 0))
-    throw Usage_error{"--max-edge must be >= 0, got " + str(opt.max_edge)};
-  if (opt.has_min_edge && opt.has_max_edge && opt.max_edge > 0 && opt.min_edge > opt.max_edge)
-    throw Usage_error{"--min-edge must not exceed --max-edge"};
-
+  check_mesher_options(opt);
   const std::string in_ext = lower_extension(opt.input);
   if (in_ext != ".off" && in_ext != ".obj" && in_ext != ".ply" && in_ext != ".stl")
     throw Usage_error{"unsupported input format '" + in_ext +
                       "' (expected .off, .obj, .ply or .stl)"};
-  const std::string out_ext = lower_extension(opt.output);
-  if (opt.stream) {
-    if (out_ext != ".sma")
-      throw Usage_error{"--stream writes the .sma streaming format: OUTPUT must end in .sma"};
-    if (opt.certify)
-      throw Usage_error{"--certify-error needs the output mesh in memory: not with --stream"};
-  } else if (out_ext == ".sma") {
-    throw Usage_error{".sma output needs --stream"};
-  } else if (out_ext != ".off" && out_ext != ".obj" && out_ext != ".ply") {
-    throw Usage_error{"unsupported output format '" + out_ext +
-                      "' (expected .off, .obj, .ply, or .sma with --stream)"};
-  }
   return true;
 }
-
-// ----------------------------------------------------------------------------------------------
-// Temporary output file: written next to OUTPUT, renamed on success, removed otherwise
-// (also on SIGINT/SIGTERM).
-// ----------------------------------------------------------------------------------------------
-
-char g_temporary_path[4096] = {0};
-
-extern "C" void remove_temporary_and_exit(int sig) {
-  if (g_temporary_path[0] != '\0')
-    std::remove(g_temporary_path);
-  std::_Exit(128 + sig);
-}
-
-class Temporary_output {
-public:
-  explicit Temporary_output(const std::string& final_path) : final_(final_path) {
-    // same directory and extension as the final file (the writers choose the format by it)
-    const std::size_t slash = final_path.find_last_of("/\\");
-    const std::string dir = slash == std::string::npos ? "" : final_path.substr(0, slash + 1);
-    const std::string name = slash == std::string::npos ? final_path : final_path.substr(slash + 1);
-    const std::size_t dot = name.find_last_of('.');
-    const std::string stem = name.substr(0, dot), ext = name.substr(dot);
-    path_ = dir + "." + stem + ".remesh-tmp-" + std::to_string(long(AFM_GETPID())) + ext;
-    if (path_.size() < sizeof(g_temporary_path)) {
-      std::strcpy(g_temporary_path, path_.c_str());
-      std::signal(SIGINT, remove_temporary_and_exit);
-      std::signal(SIGTERM, remove_temporary_and_exit);
-    }
-    // fail now, not after meshing, if the directory is missing or not writable
-    std::ofstream probe(path_, std::ios::binary | std::ios::trunc);
-    if (!probe)
-      throw Run_error{"cannot create the output file '" + final_ + "' (" + std::strerror(errno) +
-                      ")"};
-  }
-  ~Temporary_output() {
-    if (!committed_)
-      std::remove(path_.c_str());
-    g_temporary_path[0] = '\0';
-  }
-  Temporary_output(const Temporary_output&) = delete;
-  Temporary_output& operator=(const Temporary_output&) = delete;
-
-  const std::string& path() const { return path_; }
-
-  void commit() {
-    if (std::rename(path_.c_str(), final_.c_str()) != 0)
-      throw Run_error{"cannot rename the temporary output to '" + final_ +
-                      "': " + std::strerror(errno)};
-    committed_ = true;
-    g_temporary_path[0] = '\0';
-  }
-
-private:
-  std::string final_, path_;
-  bool committed_ = false;
-};
 
 // ----------------------------------------------------------------------------------------------
 // Input
@@ -526,147 +323,6 @@ double bbox_diagonal(const Mesh& mesh) {
 }
 
 // ----------------------------------------------------------------------------------------------
-// Progress on standard error
-// ----------------------------------------------------------------------------------------------
-
-const char* phase_name(AFM::Phase p) {
-  switch (p) {
-  case AFM::Phase::CURVATURE:
-    return "curvature";
-  case AFM::Phase::GUIDANCE_FIELD:
-    return "guidance field";
-  case AFM::Phase::TRIMMING:
-    return "trimming";
-  case AFM::Phase::TRIANGULATION:
-    return "triangulation";
-  case AFM::Phase::FLIPS:
-    return "edge flips";
-  }
-  return "phase";
-}
-
-struct Progress_state {
-  bool enabled = true;
-  bool tty = false;
-  bool line_open = false; // a \r-updated line is on the terminal
-  int last_decile = -1;
-  std::chrono::steady_clock::time_point last_print;
-};
-
-// One progress display per process; main() closes an open progress line before an error.
-Progress_state g_progress;
-
-// A model of the visitor of Meshing_statistics.h. Copies share the state, so the visitor may be
-// passed by value.
-class Progress_visitor {
-public:
-  explicit Progress_visitor(Progress_state* s) : s_(s) {}
-
-  void start_phase(AFM::Phase p) {
-    if (!s_->enabled)
-      return;
-    if (p == AFM::Phase::TRIANGULATION)
-      s_->last_decile = -1;
-    if (s_->tty) {
-      close_line();
-      std::cerr << "remesh: " << phase_name(p) << "..." << std::flush;
-      s_->line_open = true;
-    }
-  }
-  void end_phase(AFM::Phase p, double seconds) {
-    if (!s_->enabled)
-      return;
-    if (s_->tty)
-      std::cerr << "\r\033[K";
-    s_->line_open = false;
-    std::cerr << "remesh: " << phase_name(p) << " done in " << std::fixed << std::setprecision(3)
-              << seconds << " s" << std::defaultfloat << std::endl;
-  }
-  void progress(std::size_t triangles, double fraction) {
-    if (!s_->enabled)
-      return;
-    if (s_->tty) {
-      const auto now = std::chrono::steady_clock::now();
-      if (s_->line_open && now - s_->last_print < std::chrono::milliseconds(100))
-        return;
-      s_->last_print = now;
-      std::cerr << "\r\033[Kremesh: triangulation: " << triangles << " triangles";
-      if (fraction >= 0)
-        std::cerr << " (" << int(std::min(fraction, 1.0) * 100) << "%)";
-      std::cerr << std::flush;
-      s_->line_open = true;
-    } else if (fraction >= 0) {
-      const int decile = int(std::min(fraction, 1.0) * 10);
-      if (decile > s_->last_decile) {
-        s_->last_decile = decile;
-        std::cerr << "remesh: triangulation: " << decile * 10 << "% (" << triangles << " triangles)"
-                  << std::endl;
-      }
-    }
-  }
-  void close_line() {
-    if (s_->line_open) {
-      std::cerr << "\n";
-      s_->line_open = false;
-    }
-  }
-
-private:
-  Progress_state* s_;
-};
-
-// ----------------------------------------------------------------------------------------------
-// Streaming: a model of AdvancingFrontOutput that forwards everything to another controller (the
-// .sma writer) and accumulates the triangle quality from the positions of the vertices that are
-// still alive (a vertex is forgotten when it is finalized).
-// ----------------------------------------------------------------------------------------------
-
-template <class Next>
-class Quality_tap {
-public:
-  explicit Quality_tap(Next& next) : next_(next) {}
-
-  template <class Point, class Vector>
-  void add_vertex(std::size_t i, const Point& p, const Vector& n) {
-    const std::array<double, 3> a = {
-        {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-    live_[i] = a;
-    quality_.add_vertex(Point_3(a[0], a[1], a[2]));
-    next_.add_vertex(i, p, n);
-  }
-  void add_triangle(std::size_t i, std::size_t j, std::size_t k) {
-    const Point_3 p = position(i), q = position(j), r = position(k);
-    quality_.add_triangle(p, q, r);
-    // every halfedge: min/max edge lengths are exact, the mean counts interior edges twice
-    quality_.add_edge(std::sqrt(CGAL::squared_distance(p, q)));
-    quality_.add_edge(std::sqrt(CGAL::squared_distance(q, r)));
-    quality_.add_edge(std::sqrt(CGAL::squared_distance(r, p)));
-    next_.add_triangle(i, j, k);
-  }
-  void finalize_vertex(std::size_t i) {
-    next_.finalize_vertex(i);
-    live_.erase(i);
-  }
-  void finish() { next_.finish(); }
-
-  AFM::Quality_report report() const { return quality_.report(); }
-
-private:
-  Point_3 position(std::size_t i) const {
-    const auto it = live_.find(i);
-    if (it == live_.end())
-      throw AFM::Meshing_error(AFM::Error_code::MESHING_FAILED,
-                               "output stream: a triangle uses vertex " + std::to_string(i) +
-                                   ", which is unknown or already finalized");
-    return Point_3(it->second[0], it->second[1], it->second[2]);
-  }
-
-  Next& next_;
-  std::unordered_map<std::size_t, std::array<double, 3>> live_;
-  AFM::Quality_accumulator quality_;
-};
-
-// ----------------------------------------------------------------------------------------------
 // Run
 // ----------------------------------------------------------------------------------------------
 
@@ -675,26 +331,6 @@ struct Result {
   AFM::Quality_report quality;
   double seconds = 0;
 };
-
-// Writes `mesh` to `path` in the format given by `ext` (.off, .obj, ASCII; .ply, binary).
-void write_mesh(const Mesh& mesh, const std::string& path, const std::string& ext,
-                const std::string& shown_name) {
-  const bool binary = ext == ".ply";
-  std::ofstream os(path, binary ? std::ios::out | std::ios::binary : std::ios::out);
-  if (!os)
-    throw Run_error{"cannot create the output file '" + shown_name + "'"};
-  CGAL::IO::set_mode(os, binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
-  bool ok = false;
-  if (ext == ".off")
-    ok = CGAL::IO::write_OFF(os, mesh, CGAL::parameters::stream_precision(17));
-  else if (ext == ".obj")
-    ok = CGAL::IO::write_OBJ(os, mesh, CGAL::parameters::stream_precision(17));
-  else if (ext == ".ply")
-    ok = CGAL::IO::write_PLY(os, mesh, CGAL::parameters::use_binary_mode(true));
-  os.flush();
-  if (!ok || !os)
-    throw Run_error{"error while writing '" + shown_name + "'"};
-}
 
 template <class NamedParameters>
 Result run(const Options& opt, const Mesh& in, const NamedParameters& np, Progress_visitor& visitor,
@@ -749,16 +385,12 @@ int remesh_main(int argc, char** argv) {
   if (!(diagonal > 0))
     throw Run_error{"degenerate input: all vertices coincide"};
 
-  g_progress.enabled = !opt.quiet;
-  g_progress.tty = AFM_ISATTY(2) != 0;
-  Progress_visitor visitor(&g_progress);
+  Progress_visitor visitor = make_progress_visitor(opt.quiet);
 
   // Parameters not given on the command line keep the library's defaults.
-  const double min_edge = opt.has_min_edge ? opt.min_edge : 0.;
-  const double max_edge =
-      opt.has_max_edge && opt.max_edge > 0 ? opt.max_edge : std::numeric_limits<double>::infinity();
   auto np = P::combine(P::rho(opt.rho), P::eta(opt.eta), P::edge_flips(opt.flips),
-                       P::minimum_edge_length(min_edge), P::maximum_edge_length(max_edge),
+                       P::minimum_edge_length(opt.minimum_edge_length()),
+                       P::maximum_edge_length(opt.maximum_edge_length()),
                        P::curvature_ring_size(opt.ring),
                        P::max_error(opt.max_error_pct / 100. * diagonal),
                        P::certify_error_bound(opt.certify), P::visitor(visitor));
@@ -768,54 +400,19 @@ int remesh_main(int argc, char** argv) {
   visitor.close_line();
   tmp.commit();
 
-  const double error_bound_pct = r.stats.error_bound / diagonal * 100;
   if (!opt.quiet)
     std::cerr << "remesh: wrote " << opt.output << std::endl;
-  std::cout << "faces=" << r.quality.faces << " vertices=" << r.quality.vertices << std::fixed
-            << std::setprecision(3) << " time_s=" << r.seconds << " samples=" << r.stats.samples
-            << " samples_trimmed=" << r.stats.samples_trimmed << std::setprecision(2)
-            << " min_angle_deg=" << r.quality.min_angle_deg << std::setprecision(4)
-            << " q_min=" << r.quality.q_min << " q_median=" << r.quality.q_median
-            << " error_bound_pct=" << error_bound_pct;
+  print_common_statistics(std::cout, r.quality, r.seconds, r.stats, diagonal);
   if (opt.certify)
     std::cout << " certified_error_bound_pct=" << r.stats.certified_error_bound / diagonal * 100;
   std::cout << std::endl;
   return 0;
 }
 
-// Ends a \r-updated progress line so that an error message starts on a line of its own.
-void end_progress_line() {
-  if (g_progress.line_open) {
-    std::cerr << "\n";
-    g_progress.line_open = false;
-  }
-}
-
 } // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return remesh_main(argc, argv);
-  } catch (const Usage_error& e) {
-    std::cerr << "remesh: error: " << one_line(e.message) << std::endl;
-    return 2;
-  } catch (const Run_error& e) {
-    end_progress_line();
-    std::cerr << "remesh: error: " << one_line(e.message) << std::endl;
-  } catch (const AFM::Meshing_error& e) {
-    end_progress_line();
-    std::cerr << "remesh: error: " << one_line(e.what()) << std::endl;
-    if (e.code() == AFM::Error_code::INVALID_PARAMETER)
-      return 2;
-  } catch (const std::bad_alloc&) {
-    end_progress_line();
-    std::cerr << "remesh: error: out of memory" << std::endl;
-  } catch (const std::exception& e) {
-    end_progress_line();
-    std::cerr << "remesh: error: " << one_line(e.what()) << std::endl;
-  } catch (...) {
-    end_progress_line();
-    std::cerr << "remesh: error: unknown exception" << std::endl;
-  }
-  return 1;
+int main(int argc, char** argv) { return afm_tool::guarded_main(remesh_main, argc, argv); }
+
+namespace afm_tool {
+const char* const tool = "remesh";
 }

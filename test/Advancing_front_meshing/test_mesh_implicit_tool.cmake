@@ -23,7 +23,7 @@ set(TOOL_EXE "${TOOL}")
 set(TOOL_NAME mesh_implicit)
 set(_num "[0-9]+[.]?[0-9]*") # no groups: CMake allows only 9 per expression
 set(_sci "[0-9][.][0-9]+e[-+][0-9]+")
-set(TOOL_STATS_REGEX "^faces=([0-9]+) vertices=([0-9]+) time_s=${_num} samples=[0-9]+ samples_trimmed=[0-9]+ min_angle_deg=${_num} q_min=${_num} q_median=${_num} error_bound_pct=${_num} q_p05=${_num} cells=([0-9]+) leaves=[0-9]+ uncertified=[0-9]+ boundary_loops=[0-9]+ seeds=[0-9]+ time_sampling_s=${_num} time_boundaries_s=${_num} time_seeds_s=${_num} time_guidance_field_s=${_num} time_trimming_s=${_num} time_triangulation_s=${_num} time_flips_s=${_num} time_total_s=${_num} max_distance=${_sci}( certified_error_bound_pct=${_num})?$")
+set(TOOL_STATS_REGEX "^faces=([0-9]+) vertices=([0-9]+) time_s=${_num} samples=[0-9]+ samples_trimmed=[0-9]+ min_angle_deg=${_num} q_min=${_num} q_median=${_num} error_bound_pct=${_num} q_p05=${_num} cells=([0-9]+) leaves=[0-9]+ uncertified=[0-9]+ boundary_loops=[0-9]+ seeds=[0-9]+ time_sampling_s=${_num} time_boundaries_s=${_num} time_seeds_s=${_num} time_guidance_field_s=${_num} time_trimming_s=${_num} time_triangulation_s=${_num} time_flips_s=${_num} time_total_s=${_num} max_distance=${_sci}( certified_error_bound_pct=${_num} proved_faces=[0-9]+ proved_error_bound_pct=${_num})?$")
 include("${CMAKE_CURRENT_LIST_DIR}/tool_test_common.cmake")
 
 set(_o "${WORK_DIR}/out.off")
@@ -126,17 +126,17 @@ expect_success(good_obj_no_flips "${WORK_DIR}/out.obj" TRUE
                torus "${WORK_DIR}/out.obj" --no-flips --quiet --rho 1.0 --depth 8)
 expect_success(good_ply_isovalue "${WORK_DIR}/out.ply" TRUE
                sphere "${WORK_DIR}/out.ply" --quiet --isovalue -0.75 --max-edge 0.2)
+# 2.0944, the upper end of --rho as the usage prints it, means 2pi/3 (2.09439...)
+expect_success(rho_printed_maximum "${WORK_DIR}/out.off" TRUE
+               sphere "${WORK_DIR}/out.off" --quiet --rho 2.0944)
+expect_error(rho_above_printed_maximum 2 "${_o}" sphere "${_o}" --rho 2.0945)
 expect_success(good_max_error "${WORK_DIR}/out.off" TRUE
                genus2 "${WORK_DIR}/out.off" --quiet --rho 2 --max-error 0.01)
 # --certify-error: the proved mesh-to-surface bound ends the statistics line; it needs the mesh
 # in memory, so not with --stream
 expect_success(good_certify "${WORK_DIR}/cert.off" TRUE
                torus "${WORK_DIR}/cert.off" --quiet --rho 1.0 --certify-error)
-if(_stats AND NOT _stats MATCHES " certified_error_bound_pct=([0-9]+[.]?[0-9]*)$")
-  fail(good_certify "no certified_error_bound_pct= at the end of '${_stats}'")
-elseif(_stats AND NOT CMAKE_MATCH_1 GREATER 0)
-  fail(good_certify "certified bound ${CMAKE_MATCH_1} is not positive")
-endif()
+check_certified_statistics(good_certify "${_stats}")
 expect_error(certify_with_stream 2 "${WORK_DIR}/cert.sma"
              torus "${WORK_DIR}/cert.sma" --stream --certify-error)
 

@@ -23,7 +23,7 @@ set(TOOL_EXE "${TOOL}")
 set(TOOL_NAME mesh_isosurface)
 set(_num "[0-9]+[.]?[0-9]*") # no groups: CMake allows only 9 per expression
 set(_sci "[0-9][.][0-9]+e[-+][0-9]+")
-set(TOOL_STATS_REGEX "^faces=([0-9]+) vertices=([0-9]+) time_s=${_num} samples=[0-9]+ samples_trimmed=[0-9]+ min_angle_deg=${_num} q_min=${_num} q_median=${_num} error_bound_pct=${_num} q_p05=${_num} cells=([0-9]+) leaves=[0-9]+ uncertified=[0-9]+ boundary_loops=[0-9]+ seeds=[0-9]+ time_sampling_s=${_num} time_boundaries_s=${_num} time_seeds_s=${_num} time_guidance_field_s=${_num} time_trimming_s=${_num} time_triangulation_s=${_num} time_flips_s=${_num} time_total_s=${_num} max_distance=${_sci}( certified_error_bound_pct=${_num})?$")
+set(TOOL_STATS_REGEX "^faces=([0-9]+) vertices=([0-9]+) time_s=${_num} samples=[0-9]+ samples_trimmed=[0-9]+ min_angle_deg=${_num} q_min=${_num} q_median=${_num} error_bound_pct=${_num} q_p05=${_num} cells=([0-9]+) leaves=[0-9]+ uncertified=[0-9]+ boundary_loops=[0-9]+ seeds=[0-9]+ time_sampling_s=${_num} time_boundaries_s=${_num} time_seeds_s=${_num} time_guidance_field_s=${_num} time_trimming_s=${_num} time_triangulation_s=${_num} time_flips_s=${_num} time_total_s=${_num} max_distance=${_sci}( certified_error_bound_pct=${_num} proved_faces=[0-9]+ proved_error_bound_pct=${_num})?$")
 set(TOOL_STATS_NONZERO 3)
 include("${CMAKE_CURRENT_LIST_DIR}/tool_test_common.cmake")
 
@@ -202,11 +202,7 @@ expect_success(raw_ball_max_error "${WORK_DIR}/ball_err.off" TRUE ${_raw_ball} 8
 # --certify-error: the proved mesh-to-surface bound ends the statistics line; not with --stream
 expect_success(raw_ball_certify "${WORK_DIR}/ball_cert.off" TRUE ${_raw_ball} 85
                "${WORK_DIR}/ball_cert.off" --quiet --rho 1.0 --certify-error)
-if(_stats AND NOT _stats MATCHES " certified_error_bound_pct=([0-9]+[.]?[0-9]*)$")
-  fail(raw_ball_certify "no certified_error_bound_pct= at the end of '${_stats}'")
-elseif(_stats AND NOT CMAKE_MATCH_1 GREATER 0)
-  fail(raw_ball_certify "certified bound ${CMAKE_MATCH_1} is not positive")
-endif()
+check_certified_statistics(raw_ball_certify "${_stats}")
 expect_error(certify_with_stream 2 "${WORK_DIR}/ball_cert.sma" ${_raw_ball} 85
              "${WORK_DIR}/ball_cert.sma" --quiet --stream --certify-error)
 expect_success(raw_ball_crossing_the_domain "${WORK_DIR}/ball_open.off" TRUE ${_raw_ball} 80

@@ -13,8 +13,9 @@
 #
 # Provides: fail(case what), run_tool(args...) (sets _rc, _out, _err), assert_no_leftovers(case
 # output), expect_error(case code output args...), expect_success(case output quiet args...)
-# (sets _stats, the last stdout line, in the caller), finish_tool_test() (prints the count and
-# fails the script on any failure). The counters are _checks and _failures.
+# (sets _stats, the last stdout line, in the caller), check_certified_statistics(case stats)
+# (the end of an isosurface tool's line with --certify-error), finish_tool_test() (prints the
+# count and fails the script on any failure). The counters are _checks and _failures.
 
 cmake_minimum_required(VERSION 3.14)
 
@@ -131,6 +132,23 @@ function(expect_success _case _output _quiet)
   set(_stats "${_last}" PARENT_SCOPE)
   set(_failures ${_failures} PARENT_SCOPE)
   set(_checks ${_checks} PARENT_SCOPE)
+endfunction()
+
+# With --certify-error the isosurface tools end their line with the proved bound (positive) and
+# the triangles the one-sheet certificate proves (at most all of them).
+function(check_certified_statistics _case _line)
+  if(NOT _line)
+    return() # the run failed, already counted
+  endif()
+  set(_n "[0-9]+[.]?[0-9]*")
+  if(NOT _line MATCHES "^faces=([0-9]+) .* certified_error_bound_pct=(${_n}) proved_faces=([0-9]+) proved_error_bound_pct=(${_n})$")
+    fail("${_case}" "no certified_error_bound_pct=, proved_faces=, proved_error_bound_pct= at the end of '${_line}'")
+  elseif(NOT CMAKE_MATCH_2 GREATER 0)
+    fail("${_case}" "certified bound ${CMAKE_MATCH_2} is not positive")
+  elseif(CMAKE_MATCH_3 GREATER CMAKE_MATCH_1)
+    fail("${_case}" "more proved triangles (${CMAKE_MATCH_3}) than faces (${CMAKE_MATCH_1})")
+  endif()
+  set(_failures ${_failures} PARENT_SCOPE)
 endfunction()
 
 macro(finish_tool_test)
