@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -735,6 +736,53 @@ static void test_error_target_passes() {
           "ellipsoid: " << st->faces_above_max_error << " triangles above the target, bound "
                         << st->error_bound << " (unclamped " << st->unclamped_error_bound
                         << "), target " << target);
+  // a refinement pass that fails (Error_code::MESHING_FAILED) is replaced by the output of the
+  // pass before, as in remesh(). The triangulator closes its fronts on every case here, so the
+  // failure is raised by the visitor at the start of the second triangulation (the public path
+  // of a Meshing_error out of mesh_surface()): the output must then be the one-pass output m0,
+  // vertex for vertex, and a failure of the first pass must still throw.
+  {
+    struct Failing_visitor {
+      int triangulations = 0, fail_at = 1;
+      void start_phase(AFM::Phase p) {
+        if (p == AFM::Phase::TRIANGULATION && triangulations++ == fail_at)
+          throw AFM::Meshing_error(AFM::Error_code::MESHING_FAILED, "injected failure");
+      }
+    };
+    Failing_visitor fv;
+    Mesh mf;
+    const AFM::Isosurface_statistics sf = AFM::mesh_isosurface(
+        field, field.isovalue(), mf,
+        P::combine(P::rho(2.0943951), P::eta(1.25), P::positive_inside(field.positive_inside()),
+                   P::max_error(target), P::visitor(std::ref(fv))));
+    bool same = num_vertices(mf) == num_vertices(m0) && num_faces(mf) == num_faces(m0);
+    if (same) {
+      auto v0 = vertices(m0).begin();
+      for (auto v : vertices(mf))
+        same = same && mf.point(v) == m0.point(*v0++);
+      auto f0 = faces(m0).begin();
+      for (auto f : faces(mf)) {
+        const auto h = mf.halfedge(f), h0 = m0.halfedge(*f0++);
+        same = same && mf.source(h) == m0.source(h0) && mf.target(h) == m0.target(h0) &&
+               mf.target(mf.next(h)) == m0.target(m0.next(h0));
+      }
+    }
+    CHECK(sf.error_target_fell_back && !s0.error_target_fell_back && fv.triangulations == 3 &&
+              same && sf.faces_above_max_error == s0.faces_above_max_error &&
+              sf.error_bound == s0.error_bound && sf.time_error_target > 0,
+          "ellipsoid, failed second pass: fell back " << sf.error_target_fell_back << ", "
+              << fv.triangulations << " triangulations, " << num_faces(mf) << " faces (one pass: "
+              << num_faces(m0) << "), same output " << same);
+    Failing_visitor first;
+    first.fail_at = 0;
+    expect_throw("failure of the first pass", AFM::Error_code::MESHING_FAILED, [&] {
+      Mesh m;
+      AFM::mesh_isosurface(field, field.isovalue(), m,
+                           P::combine(P::rho(2.0943951), P::eta(1.25),
+                                      P::positive_inside(field.positive_inside()),
+                                      P::max_error(target), P::visitor(std::ref(first))));
+    });
+  }
   const double worst = sampled_error(m1, field, field.isovalue());
   CHECK(worst <= s1.error_bound * (1 + 1e-6),
         "ellipsoid, refined: error " << worst << " above the a-priori bound " << s1.error_bound);

@@ -16,15 +16,15 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
 
-#include <boost/iterator/function_output_iterator.hpp>
-
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <memory>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -82,6 +82,10 @@ struct Isosurface_statistics : Meshing_statistics {
   /// with `max_error` set: the meshing passes after the first (each one meshes the surface
   /// again with guidance samples added where the previous output exceeded `max_error`)
   std::size_t error_target_passes = 0;
+  /// with `max_error` set: whether a refinement pass failed (`Error_code::MESHING_FAILED`, fronts
+  /// that could not be closed) and was replaced by the output of the pass before it, meshed
+  /// again (then the last pass; `error_target_passes` counts the failed one too)
+  bool error_target_fell_back = false;
   /// seconds spent in the meshing passes before the last one (included in `time_total`)
   double time_error_target = 0;
   /// pieces of triangles bounded by the certified distance (`certify_error_bound(true)`)
@@ -120,35 +124,67 @@ Isosurface_surface<Field> make_isosurface_surface(const Field& f, double isovalu
   return Isosurface_surface<Field>(f, isovalue, inside, rho, lmin, lmax, depth, max_error);
 }
 
-// The guidance field mesh_surface() builds for `surface` with the named parameters `np` (the
-// same samples, boundary curves and parameters), built for evaluation.
-template <class K, class Surface, class NamedParameters>
-std::unique_ptr<Guidance_field<K>> isosurface_guidance_field(const Surface& surface,
-                                                             const NamedParameters& np) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  typedef typename K::FT FT;
-  typedef typename K::Point_3 Point_3;
-  const double rho = choose_parameter(get_parameter(np, internal_np::rho_v), 0.5);
-  const double eta = choose_parameter(get_parameter(np, internal_np::eta_v), 1.2);
-  const double lmin = choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.);
-  const double lmax = choose_parameter(get_parameter(np, internal_np::maximum_edge_length_v),
-                                       std::numeric_limits<double>::infinity());
-  const int fit = choose_parameter(get_parameter(np, internal_np::boundary_fit_size_v), 3);
-  auto field = std::make_unique<Guidance_field<K>>(FT(rho), FT(eta), FT(lmin), FT(lmax));
-  field->set_max_error(FT(choose_parameter(get_parameter(np, internal_np::max_error_v), 0.)));
-  surface.curvature_samples(
-      boost::make_function_output_iterator([&field](const std::pair<Point_3, FT>& s) {
-        field->add_curvature_sample(s.first, s.second);
-      }));
-  std::vector<std::vector<Point_3>> loops;
-  surface.boundary_loops(std::back_inserter(loops));
-  for (const auto& loop : loops)
-    if (loop.size() >= 3)
-      field->add_curve(loop, true, fit);
-  field->build();
-  return field;
-}
+// The surface the meshing passes of mesh_isosurface() see: an Isosurface_surface plus the
+// guidance samples the error-target passes add (written after the surface's own, as
+// Isosurface_surface::add_curvature_sample() would), kept here so that a pass that fails can be
+// replaced by the previous one (truncate_extra_samples()). Forwards the rest of the
+// AdvancingFrontSurface concept.
+template <class Surface>
+class Isosurface_refinement_surface {
+public:
+  typedef typename Surface::Geom_traits Geom_traits;
+  typedef typename Geom_traits::FT FT;
+  typedef typename Geom_traits::Point_3 Point_3;
+  typedef typename Geom_traits::Vector_3 Vector_3;
+
+  explicit Isosurface_refinement_surface(const Surface& s) : s_(s) {}
+
+  template <class OutputIterator>
+  OutputIterator curvature_samples(OutputIterator out) const {
+    OutputIterator it = s_.curvature_samples(out); // (not assignable: a lambda's)
+    for (const auto& e : extra_)
+      *it++ = std::pair<Point_3, FT>(e.first, FT(e.second));
+    return it;
+  }
+  // the sample (p, kappa), validated as Isosurface_surface::add_curvature_sample() does
+  void add_curvature_sample(const Point_3& p, FT kappa) {
+    const double k = CGAL::to_double(kappa);
+    if (!(std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y())) &&
+          std::isfinite(CGAL::to_double(p.z())) && k >= 0 && std::isfinite(k)))
+      throw Meshing_error(Error_code::INVALID_INPUT,
+                          "add_curvature_sample: the point and the curvature must be finite and "
+                          "the curvature >= 0");
+    extra_.emplace_back(p, k);
+  }
+  std::size_t number_of_extra_samples() const { return extra_.size(); }
+  // removes the samples added after the first `n`
+  void truncate_extra_samples(std::size_t n) {
+    if (n < extra_.size())
+      extra_.resize(n);
+  }
+
+  template <class OutputIterator>
+  OutputIterator boundary_loops(OutputIterator out) const {
+    return s_.boundary_loops(out);
+  }
+  template <class OutputIterator>
+  OutputIterator seeds(OutputIterator out) const {
+    return s_.seeds(out);
+  }
+  FT area() const { return s_.area(); }
+  Vector_3 normal(const Point_3& p) const { return s_.normal(p); }
+  FT max_curvature(const Point_3& p) const { return s_.max_curvature(p); }
+  bool project(const Point_3& p, Point_3& q, Vector_3& n) const { return s_.project(p, q, n); }
+  bool project_on_ring(const Point_3& p1, const Point_3& p2, FT d1, FT d2, const Point_3& t,
+                       const Vector_3& n_hint, Point_3& q, Vector_3& n) const {
+    return s_.project_on_ring(p1, p2, d1, d2, t, n_hint, q, n);
+  }
+  const Surface& base() const { return s_; }
+
+private:
+  const Surface& s_;
+  std::vector<std::pair<Point_3, double>> extra_;
+};
 
 template <class Field>
 void fill_isosurface_statistics(const Isosurface_surface<Field>& s, Isosurface_statistics& st) {
@@ -200,7 +236,10 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
   \cgalParamNEnd
   \cgalParamNBegin{error_target_passes}
     \cgalParamDescription{with `max_error` set: how many times the surface may be meshed again
-      with guidance samples added where triangles exceed `max_error` (see below); 0 meshes once}
+      with guidance samples added where triangles exceed `max_error` (see below); 0 meshes once.
+      A pass whose fronts cannot be closed (`Error_code::MESHING_FAILED`) is replaced by the
+      output of the pass before (meshed again with its samples) and the passes stop
+      (`error_target_fell_back`).}
     \cgalParamType{int in [0, 20]}
     \cgalParamDefault{2}
   \cgalParamNEnd
@@ -226,8 +265,8 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
   set. With `max_error` set, the triangles whose bound exceeds it get new guidance samples
   (`Isosurface_surface::add_curvature_sample()`) at their corners and centroid, of the size
   that brings the bound below `max_error` divided by the ratio of the triangle's longest edge to
-  the guidance field at its centroid (the fronts' overshoot there; the field of the pass is built
-  again for this), and the surface is meshed again, until no such triangle is left or
+  the guidance field at its centroid (the fronts' overshoot there; the field the pass was meshed
+  with, handed back by the meshing), and the surface is meshed again, until no such triangle is left or
   `error_target_passes` passes are done: then every triangle that is not clamped
   (`clamped_faces`: near a leaf whose ideal size the minimum edge length clamps, or needing
   edges below it) has a bound at most `max_error` unless `faces_above_max_error` is
@@ -306,27 +345,43 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
   const bool certify =
       choose_parameter(get_parameter(np, internal_np::certify_error_bound_v), false);
   const double size_factor = 2. * std::sin(rho / 2.);
-  double earlier_passes = 0; // seconds of the passes whose output was refined
+  double earlier_passes = 0; // seconds of the passes whose output was refined (or failed)
+  // the surface with the samples of the error-target passes; a pass that fails (fronts that
+  // cannot be closed) is replaced by the output of the pass before, as in remesh()
+  internal::Isosurface_refinement_surface<Isosurface_surface<Field>> refined(surface);
+  std::size_t kept_samples = 0; // extra samples of the last pass that succeeded
+  bool fell_back = false;
   for (int pass = 0;; ++pass) {
     const auto t0 = std::chrono::steady_clock::now();
     clear(out);
     Polygon_mesh_output<TriangleMesh> output(out);
-    const Meshing_statistics ms = mesh_surface(surface, output, np_field);
-    static_cast<Meshing_statistics&>(stats) = ms;
-    internal::finish_statistics<K>(stats, out, rho);
     // the a-priori bound per triangle, with the certified curvature bounds of the octree where
     // the minimum edge length clamps the field (see internal/Isosurface_error_bound.h); with an
     // error target, triangles above it that the field can shrink get new guidance samples
     // (their vertices and centroid, at the size error_target_size()) and the surface is meshed
     // again, up to `error_target_passes` times
-    const bool refine = pass < max_passes;
-    // (the refinement is triggered by the bound that is reported, proved or not)
-    std::size_t above = 0, refined = 0;
-    // the guidance field of this pass (as mesh_surface() built it), for the triangulator's
+    const bool refine = pass < max_passes && !fell_back;
+    // the guidance field of this pass, as mesh_surface() built it, for the triangulator's
     // overshoot at each triangle above the target (error_target_size())
     std::unique_ptr<Guidance_field<K>> gf;
-    if (refine)
-      gf = internal::isosurface_guidance_field<K>(surface, np_field);
+    Meshing_statistics ms;
+    try {
+      ms = internal::mesh_surface_keeping_field(refined, output, np_field, refine ? &gf : nullptr);
+    } catch (const Meshing_error& e) {
+      // mesh again with the samples of the pass before (deterministic: the same output) and stop
+      if (pass == 0 || fell_back || e.code() != Error_code::MESHING_FAILED)
+        throw;
+      fell_back = true;
+      refined.truncate_extra_samples(kept_samples);
+      earlier_passes +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      continue;
+    }
+    kept_samples = refined.number_of_extra_samples();
+    static_cast<Meshing_statistics&>(stats) = ms;
+    internal::finish_statistics<K>(stats, out, rho);
+    // (the refinement is triggered by the bound that is reported, proved or not)
+    std::size_t above = 0, refined_faces = 0;
     const double text_bound = stats.error_bound; // e_max xi(rho) (finish_statistics())
     const internal::Isosurface_a_priori_bound ap = internal::isosurface_a_priori_error_bound(
         surface, out, rho, lmin, field_error, certify,
@@ -353,13 +408,13 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
           }
           if (!refine || !std::isfinite(L))
             return;
-          ++refined;
+          ++refined_faces;
           const double k = internal::curvature_of_size(L, size_factor, field_error);
           for (int i = 0; i < 4; ++i) {
             std::array<double, 3> c;
             for (int a = 0; a < 3; ++a)
               c[a] = i < 3 ? p[i][a] : (p[0][a] + p[1][a] + p[2][a]) / 3.;
-            surface.add_curvature_sample(typename K::Point_3(typename K::FT(c[0]),
+            refined.add_curvature_sample(typename K::Point_3(typename K::FT(c[0]),
                                                              typename K::FT(c[1]),
                                                              typename K::FT(c[2])),
                                          typename K::FT(k));
@@ -375,7 +430,8 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
     stats.text_error_bound = text_bound;
     stats.faces_above_max_error = above;
     stats.error_target_passes = std::size_t(pass);
-    if (refined == 0)
+    stats.error_target_fell_back = fell_back;
+    if (refined_faces == 0)
       break;
     earlier_passes += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }

@@ -23,6 +23,7 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -298,7 +299,19 @@ int error_target_passes_parameter(const NamedParameters& np) {
 template <class Surface, class OutputController,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Meshing_statistics mesh_surface(const Surface& surface, OutputController& output,
-                                const NamedParameters& np = CGAL::parameters::default_values()) {
+                                const NamedParameters& np = CGAL::parameters::default_values());
+
+namespace internal {
+
+// mesh_surface() that also hands back the guidance field it built and meshed with (trimmed or
+// built, ready for evaluation) through `field_out` (if not null; left untouched if the meshing
+// throws), so that a caller that needs the field after the meshing (mesh_isosurface()'s
+// error-target passes) does not build it again. The same output as mesh_surface().
+template <class Surface, class OutputController, class NamedParameters>
+Meshing_statistics
+mesh_surface_keeping_field(const Surface& surface, OutputController& output,
+                           const NamedParameters& np,
+                           std::unique_ptr<Guidance_field<typename Surface::Geom_traits>>* field_out) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef typename Surface::Geom_traits K;
@@ -331,7 +344,8 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
   // guidance field
   visitor.start_phase(Phase::GUIDANCE_FIELD);
   auto t0 = std::chrono::steady_clock::now();
-  Guidance_field<K> field{FT(rho), FT(eta), FT(lmin), FT(lmax)};
+  auto field_ptr = std::make_unique<Guidance_field<K>>(FT(rho), FT(eta), FT(lmin), FT(lmax));
+  Guidance_field<K>& field = *field_ptr;
   field.set_max_error(FT(choose_parameter(get_parameter(np, internal_np::max_error_v), 0.)));
   std::array<double, 6> bbox{
       {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
@@ -444,7 +458,17 @@ Meshing_statistics mesh_surface(const Surface& surface, OutputController& output
     s << "advancing front failed to close " << triangulator.number_of_open_fronts() << " front(s)";
     throw Meshing_error(Error_code::MESHING_FAILED, s.str());
   }
+  if (field_out != nullptr)
+    *field_out = std::move(field_ptr);
   return stats;
+}
+
+} // namespace internal
+
+template <class Surface, class OutputController, class NamedParameters>
+Meshing_statistics mesh_surface(const Surface& surface, OutputController& output,
+                                const NamedParameters& np) {
+  return internal::mesh_surface_keeping_field(surface, output, np, nullptr);
 }
 
 } // namespace Advancing_front_meshing
