@@ -44,7 +44,7 @@ inline bool parse_isosurface_option(const std::string& a,
   return true;
 }
 
-// the named parameters of a run (`visitor` is kept by reference)
+// the named parameters of a run (they hold a copy of `visitor`; copies share its state)
 inline auto isosurface_parameters(const Isosurface_options& opt, bool positive_inside,
                                   Progress_visitor& visitor) {
   namespace P = AFM::parameters;
