@@ -12,7 +12,15 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
+
+// a hint to bring the cache line of address p into the cache (no effect on the results)
+#if defined(__GNUC__) || defined(__clang__)
+#define CGAL_AFM_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define CGAL_AFM_PREFETCH(p) ((void)(p))
+#endif
 
 namespace CGAL {
 namespace Advancing_front_meshing {
@@ -36,6 +44,18 @@ public:
   std::uint32_t find(std::uint64_t key) const {
     if (size_ == 0 || !(filter_[filter_word(key)] & filter_bit(key)))
       return none;
+    return probe(key);
+  }
+  // may `key` be present (the filter's answer; false: it is absent)? When it may, the cache
+  // line of its first probe is requested, so that a following find() does not wait for it.
+  bool prefetch(std::uint64_t key) const {
+    if (size_ == 0 || !(filter_[filter_word(key)] & filter_bit(key)))
+      return false;
+    CGAL_AFM_PREFETCH(&entries_[index(key)]);
+    return true;
+  }
+  // find() for a key that passed the filter
+  std::uint32_t probe(std::uint64_t key) const {
     const std::size_t mask = entries_.size() - 1;
     for (std::size_t i = index(key);; i = (i + 1) & mask) {
       const Entry& e = entries_[i];
@@ -156,10 +176,17 @@ inline std::uint64_t cell_key(long x, long y, long z) {
 // rejects the others); when it covers more than 8 cells (mostly empty, e.g. on a level of
 // items much smaller than the query), only the fine cells within the coarse cells of
 // `coarse_level` that exist and for which occupied(coarse slot) holds.
-template <class Occupied, class Visit>
+//
+// `storage[slot]` is the vector of items of a slot. The cells are looked up in batches: the
+// hash entries of a batch are requested from memory first, then found, then the item vectors
+// of the occupied ones are requested, and only then visited, in the same order. The table
+// entries and item vectors of nearby cells lie far apart in memory, and a query meets a cache
+// miss at each of them: requested together, the misses overlap instead of following one
+// another. The visits and their order are those of a cell-by-cell walk.
+template <class Storage, class Occupied, class Visit>
 inline void visit_cells(const Grid_cell_map& level, const Grid_cell_map& coarse_level,
-                        const long (&lo)[3], const long (&hi)[3], const Occupied& occupied,
-                        const Visit& visit) {
+                        const long (&lo)[3], const long (&hi)[3], const Storage& storage,
+                        const Occupied& occupied, const Visit& visit) {
   const double ncells =
       double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
   CGAL_AFM_GRID_COUNT(levels, 1);
@@ -168,18 +195,42 @@ inline void visit_cells(const Grid_cell_map& level, const Grid_cell_map& coarse_
     level.for_each(visit);
     return;
   }
+  constexpr int kBatch = 32;
+  std::uint64_t keys[kBatch];
+  std::uint32_t slots[kBatch];
+  int n = 0;
+  auto flush = [&]() {
+    int m = 0;
+    for (int i = 0; i < n; ++i) // (keys the filter rejects are absent: dropped here)
+      if (level.prefetch(keys[i]))
+        keys[m++] = keys[i];
+    int k = 0;
+    for (int i = 0; i < m; ++i) {
+      const std::uint32_t slot = level.probe(keys[i]);
+      if (slot != Grid_cell_map::none) {
+        slots[k++] = slot;
+        CGAL_AFM_PREFETCH(&storage[slot]);
+      }
+    }
+    for (int i = 0; i < k; ++i)
+      CGAL_AFM_PREFETCH(storage[slots[i]].data());
+    for (int i = 0; i < k; ++i)
+      visit(slots[i]);
+    n = 0;
+  };
   auto visit_range = [&](const long* a, const long* b) {
     for (long x = a[0]; x <= b[0]; ++x)
       for (long y = a[1]; y <= b[1]; ++y)
         for (long z = a[2]; z <= b[2]; ++z) {
-          const std::uint32_t slot = level.find(cell_key(x, y, z));
           CGAL_AFM_GRID_COUNT(probes, 1);
-          if (slot != Grid_cell_map::none)
-            visit(slot);
+          keys[n++] = cell_key(x, y, z);
+          if (n == kBatch)
+            flush();
         }
   };
   if (ncells <= 8) {
     visit_range(lo, hi);
+    flush();
     return;
   }
   long clo[3], chi[3];
@@ -202,6 +253,7 @@ inline void visit_cells(const Grid_cell_map& level, const Grid_cell_map& coarse_
         }
         visit_range(a, b);
       }
+  flush();
 }
 
 } // namespace grid_cells
@@ -301,7 +353,9 @@ public:
   // and a few that miss it by a float ulp). Only items inserted with a size in
   // [min_size, max_size] are needed (the caller may know it, e.g. from the Lipschitz bound of
   // the guidance field): the levels that cannot hold such an item are skipped.
-  // f must not insert or remove items.
+  // f must not insert or remove items. When f accepts (id, const float* lo, const float* hi),
+  // it also gets the stored (float, outward-rounded) box of the item, which contains its box:
+  // a caller can reject an item from it without touching its own data.
   template <class F>
   void query(const Box& q, F&& f, double min_size = 0,
              double max_size = std::numeric_limits<double>::infinity()) const {
@@ -315,8 +369,12 @@ public:
       CGAL_AFM_GRID_COUNT(items, items.size());
       for (const Item& it : items) // (non-short-circuit: one branch per item)
         if ((it.lo[0] <= qhi[0]) & (it.hi[0] >= qlo[0]) & (it.lo[1] <= qhi[1]) &
-            (it.hi[1] >= qlo[1]) & (it.lo[2] <= qhi[2]) & (it.hi[2] >= qlo[2]))
-          f(it.id);
+            (it.hi[1] >= qlo[1]) & (it.lo[2] <= qhi[2]) & (it.hi[2] >= qlo[2])) {
+          if constexpr (std::is_invocable_v<F&, int, const float*, const float*>)
+            f(it.id, it.lo, it.hi);
+          else
+            f(it.id);
+        }
     };
     for (int k = 0; k < kLevels; ++k) {
       if (level_count_[k] == 0)
@@ -335,7 +393,7 @@ public:
         hi[d] = coord(q[d + 3] + h, d, cs);
       }
       grid_cells::visit_cells(
-          cells_[k], coarse_[k], lo, hi,
+          cells_[k], coarse_[k], lo, hi, cells_storage_,
           [&](std::uint32_t cslot) { return coarse_counts_[cslot] != 0; },
           [&](std::uint32_t slot) { visit(cells_storage_[slot]); });
     }
@@ -478,7 +536,7 @@ public:
         hi[d] = coord(q[d + 3], d, k);
       }
       grid_cells::visit_cells(
-          cells_[k], coarse_[k], lo, hi, [](std::uint32_t) { return true; },
+          cells_[k], coarse_[k], lo, hi, storage_, [](std::uint32_t) { return true; },
           [&](std::uint32_t slot) { visit(storage_[slot]); });
     }
   }

@@ -388,7 +388,8 @@ private:
     const double hu = sag * fence_factor_ * U.g, hw = sag * fence_factor_ * W.g;
     std::array<double, 6> fbox = bbox_of(U.p - hu * U.n, W.p - hw * W.n, W.p + hw * W.n);
     extend(fbox, U.p + hu * U.n);
-    grid_.insert(f, fbox, max_side(fbox));
+    // (stored at the level of at least kLevelLift g(u): see min_item_size())
+    grid_.insert(f, fbox, std::max(max_side(fbox), kLevelLift * U.g));
   }
   void link(int a, int b) {
     fes_[a].next = b;
@@ -692,7 +693,9 @@ private:
     const double e = std::max(dist(pa, pb), std::max(dist(pb, pc), dist(pc, pa)));
     tris_.push_back({{a, b, c}});
     const std::array<double, 6> tb = bbox_of(pa, pb, pc);
-    tgrid_.insert(static_cast<int>(tris_.size()) - 1, tb, max_side(tb));
+    // (stored at the level of at least kLevelLift g(a): see min_item_size())
+    tgrid_.insert(static_cast<int>(tris_.size()) - 1, tb,
+                  std::max(max_side(tb), kLevelLift * verts_[a].g));
     out_.add_triangle(static_cast<std::size_t>(a), static_cast<std::size_t>(b),
                       static_cast<std::size_t>(c));
     ++stats_.faces;
@@ -787,9 +790,11 @@ private:
 #ifdef CGAL_AFM_PROFILE_TRIANGULATOR
     const grid_cells::Probe_counters pc0 = grid_cells::probe_counters();
 #endif
-    grid_.query({{tb[0] - margin, tb[1] - margin, tb[2] - margin, tb[3] + margin,
-                  tb[4] + margin, tb[5] + margin}},
-                [&](int f) { candidates_.push_back(f); });
+    {
+      const std::array<double, 6> qb{{tb[0] - margin, tb[1] - margin, tb[2] - margin,
+                                       tb[3] + margin, tb[4] + margin, tb[5] + margin}};
+      grid_.query(qb, [&](int f) { candidates_.push_back(f); }, min_item_size(qb, vid));
+    }
 #ifdef CGAL_AFM_PROFILE_TRIANGULATOR
     count_probes("tgrid", pc0);
     CGAL_AFM_EVENT_N("tgrid items found", candidates_.size());
@@ -910,10 +915,34 @@ private:
           hit = pred_.segment_triangle_intersection(P[(si + 1) % 3], P[(si + 2) % 3], q0, q1, q2) ||
                 pred_.segment_triangle_intersection(Q[(sj + 1) % 3], Q[(sj + 2) % 3], P[0], P[1],
                                                     P[2]);
-        });
+        }, min_item_size(tb, vid));
     return hit;
   }
 
+  // The fence boxes and the output triangles are stored in their grids at the level of their
+  // size or of kLevelLift g at their first vertex u, whichever is larger: s >= lambda g(u),
+  // lambda = kLevelLift. An item whose box meets the query box Q contains u, so u is within
+  // diam(Q) + sqrt(3) s of a corner c of Q's triangle (an existing vertex, g known), and g being
+  // (1 - 1/eta)-Lipschitz (L), g(u) >= g(c) - L (diam(Q) + sqrt(3) s): together,
+  // s >= lambda (g(c) - L diam(Q)) / (1 + lambda L sqrt(3)). The levels of smaller items hold
+  // no item the query can report and are skipped (the reported items are the same). 0 when no
+  // corner is an existing vertex.
+  double min_item_size(const std::array<double, 6>& q, const std::array<int, 3>& vid) const {
+    const int c = vid[0] >= 0 ? vid[0] : vid[1] >= 0 ? vid[1] : vid[2];
+    if (c < 0)
+      return 0.0;
+    double d2 = 0, mx = 0;
+    for (int i = 0; i < 3; ++i) {
+      d2 += CGAL::square(q[i + 3] - q[i]);
+      mx = std::max(mx, std::max(std::abs(q[i]), std::abs(q[i + 3])));
+    }
+    // (plus the float rounding of the stored boxes, and a margin for the rounding of g)
+    const double L = 1.01 * (1.0 - 1.0 / opt_.eta);
+    const double diam = std::sqrt(d2) + 1e-6 * mx;
+    const double g = verts_[c].g;
+    const double s = 0.99 * kLevelLift * (g - L * diam) / (1.0 + kLevelLift * L * std::sqrt(3.0));
+    return s > 1e-9 * g ? s - 1e-9 * g : 0.0;
+  }
   static double max_side(const std::array<double, 6>& b) {
     return std::max(b[3] - b[0], std::max(b[4] - b[1], b[5] - b[2]));
   }
@@ -1120,10 +1149,16 @@ private:
     // the candidates lie in the half ball on the left of the edge: query its bounding box
     // (padded: the side test below decides)
     std::array<double, 6> qb;
+    double d[3]; // the unit direction to the left of the edge
+    bool side_test = false;
     {
-      const Vector_3 side = unit(CGAL::cross_product(edge_normal(fa), vb.p - va.p));
-      const double d[3] = {CGAL::to_double(side.x()), CGAL::to_double(side.y()),
-                           CGAL::to_double(side.z())};
+      const Vector_3 sv = CGAL::cross_product(edge_normal(fa), vb.p - va.p);
+      const Vector_3 side = unit(sv);
+      d[0] = CGAL::to_double(side.x());
+      d[1] = CGAL::to_double(side.y());
+      d[2] = CGAL::to_double(side.z());
+      // (the direction is accurate when the edge is far from parallel to the normal)
+      side_test = len(sv) > 0.1 * l;
       const double pad = 1e-6 * R;
       for (int i = 0; i < 3; ++i) {
         // the extent of {x : |x - mid| <= R, (x - mid).side >= 0} along axis i
@@ -1136,8 +1171,27 @@ private:
     // (1 - 1/eta)-Lipschitz, |g(v) - g(a)| <= (1 - 1/eta) (R + l/2): only the levels of the
     // vertex grid that may hold such a vertex are visited, as in near_output_vertex())
     const double spread = 1.01 * (1.0 - 1.0 / opt_.eta) * (R + 0.5 * l) + 1e-12 * va.g;
+    // Items are rejected from their stored box (which contains the vertex) when the vertex is
+    // surely farther than R from the midpoint or surely on the right of the edge, i.e. when
+    // the tests below would reject it too (the margins exceed their rounding errors by far),
+    // without loading the front element and the vertex.
+    const double R2 = R * R * (1.0 + 1e-9);
+    const double side_tol = 1e-9 * (R + l);
     pgrid_.query(
-        qb, [&](int f) { near_.push_back(f); }, 0.25 * (va.g - spread), 0.25 * (va.g + spread));
+        qb,
+        [&](int f, const float* lo, const float* hi) {
+          double d2 = 0, s = 0;
+          for (int i = 0; i < 3; ++i) {
+            const double x0 = double(lo[i]) - mid[i], x1 = double(hi[i]) - mid[i];
+            const double e = x0 > 0 ? x0 : (x1 < 0 ? -x1 : 0.0);
+            d2 += e * e;
+            s += d[i] * (d[i] >= 0 ? x1 : x0); // the largest (x - mid).side over the box
+          }
+          if (d2 > R2 || (side_test && s < -side_tol))
+            return;
+          near_.push_back(f);
+        },
+        0.25 * (va.g - spread), 0.25 * (va.g + spread));
 #ifdef CGAL_AFM_PROFILE_TRIANGULATOR
     count_probes("cgrid", pc0);
 #endif
@@ -2003,6 +2057,9 @@ private:
   // clearance of the projected one (on armadillo rho 0.5, 0.9 rejects 77% of the projected
   // vertices that fail, and 0.1% of the rejected ones would have passed)
   static constexpr double kTentativeClearance = 0.9;
+  // the smallest level of a fence box or an output triangle in its grid, in units of the
+  // guidance value at its first vertex (see min_item_size())
+  static constexpr double kLevelLift = 0.5;
   Front_grid grid_;  // front edges (their fence boxes)
   // the vertices of the front elements (by front element, at the level of g / 4): the
   // candidates of the connection search, which queried the front edges' fence boxes before
