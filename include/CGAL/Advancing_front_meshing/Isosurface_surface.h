@@ -10,10 +10,8 @@
 #include <CGAL/Advancing_front_meshing/internal/Isosurface_boundary.h>
 
 #include <CGAL/Bbox_3.h>
-#include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
-#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <array>
@@ -165,6 +163,83 @@ private:
   std::vector<std::size_t> parent_;
 };
 
+// Calls `pair(i, j)` (i != j) for every pair of the closed boxes `boxes` that intersect (share a
+// point), possibly more than once, never for a pair that does not. Spatial median splits: a box
+// goes to the side of the splitting plane its closed extent reaches (both if it touches or
+// crosses it), so two intersecting boxes, which share a point on one side, meet in a common
+// part; parts of at most a few boxes (or that no split shrinks) test all their pairs. About ten
+// times faster than CGAL::box_self_intersection_d on the octree leaves of the seeds (same
+// pairs, and the seeds depend on the pairs only).
+template <class PairFn>
+void iso_intersecting_box_pairs(const std::vector<CGAL::Bbox_3>& boxes, PairFn&& pair) {
+  auto meet = [&boxes](std::size_t i, std::size_t j) {
+    const CGAL::Bbox_3 &a = boxes[i], &b = boxes[j];
+    return a.xmin() <= b.xmax() && b.xmin() <= a.xmax() && a.ymin() <= b.ymax() &&
+           b.ymin() <= a.ymax() && a.zmin() <= b.zmax() && b.zmin() <= a.zmax();
+  };
+  struct Part {
+    std::vector<std::size_t> items;
+    int depth;
+  };
+  std::vector<Part> stack;
+  stack.push_back(Part{std::vector<std::size_t>(boxes.size()), 0});
+  std::iota(stack.back().items.begin(), stack.back().items.end(), std::size_t(0));
+  std::vector<double> centre;
+  while (!stack.empty()) {
+    Part part = std::move(stack.back());
+    stack.pop_back();
+    std::vector<std::size_t>& items = part.items;
+    const std::size_t n = items.size();
+    bool split = false;
+    if (n > 16 && part.depth < 64) {
+      // the axis along which the box centres spread most
+      double lo[3], hi[3];
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::numeric_limits<double>::infinity();
+        hi[d] = -lo[d];
+      }
+      for (std::size_t i : items)
+        for (int d = 0; d < 3; ++d) {
+          const double c = 0.5 * (boxes[i].min(d) + boxes[i].max(d));
+          lo[d] = (std::min)(lo[d], c);
+          hi[d] = (std::max)(hi[d], c);
+        }
+      int order[3] = {0, 1, 2};
+      std::sort(order, order + 3, [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
+      for (int t = 0; t < 3 && !split; ++t) {
+        const int d = order[t];
+        if (!(hi[d] > lo[d]))
+          break;
+        centre.resize(n);
+        for (std::size_t k = 0; k < n; ++k)
+          centre[k] = 0.5 * (boxes[items[k]].min(d) + boxes[items[k]].max(d));
+        std::nth_element(centre.begin(), centre.begin() + n / 2, centre.end());
+        const double m = centre[n / 2];
+        Part left{{}, part.depth + 1}, right{{}, part.depth + 1};
+        for (std::size_t i : items) {
+          if (boxes[i].min(d) <= m)
+            left.items.push_back(i);
+          if (boxes[i].max(d) >= m)
+            right.items.push_back(i);
+        }
+        // a split that does not shrink both sides enough is not taken (another axis, or all
+        // the pairs of the part)
+        if (left.items.size() * 8 > n * 7 || right.items.size() * 8 > n * 7)
+          continue;
+        stack.push_back(std::move(left));
+        stack.push_back(std::move(right));
+        split = true;
+      }
+    }
+    if (split)
+      continue;
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b)
+        if (meet(items[a], items[b]))
+          pair(items[a], items[b]);
+  }
+}
+
 } // namespace internal
 
 /*!
@@ -315,8 +390,8 @@ public:
   }
   /// adds the guidance-field sample (`p`, `kappa`) to those `curvature_samples()` writes after the
   /// leaves' ones: the guidance field of a later meshing is then at most the ideal size of
-  /// `kappa` at `p` (`mesh_isosurface()` adds such samples where a triangle exceeds the error
-  /// target `max_error`, and meshes again).
+  /// `kappa` at `p` (for callers that refine a meshing themselves; `mesh_isosurface()` keeps the
+  /// samples of its error-target passes beside the surface, which it does not modify).
   /// \throws Meshing_error with `Error_code::INVALID_INPUT` (as
   /// `Guidance_field::add_curvature_sample()`) if `p` is not finite or `kappa` is negative or not
   /// finite.
@@ -765,20 +840,18 @@ private:
       if (a + b + c > 0)
         area_ += 2 * a * b * c / (a + b + c);
     }
-    typedef CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t> Box;
-    std::vector<Box> boxes;
+    std::vector<CGAL::Bbox_3> boxes;
     boxes.reserve(cands.size());
     for (std::size_t i = 0; i < cands.size(); ++i) {
       const CGAL::Bbox_3& b = leaves_[cands[i].leaf].box;
-      boxes.push_back(Box(CGAL::Bbox_3(b.xmin() - slack, b.ymin() - slack, b.zmin() - slack,
-                                       b.xmax() + slack, b.ymax() + slack, b.zmax() + slack),
-                          i));
+      boxes.push_back(CGAL::Bbox_3(b.xmin() - slack, b.ymin() - slack, b.zmin() - slack,
+                                   b.xmax() + slack, b.ymax() + slack, b.zmax() + slack));
     }
+    // the groups depend on the set of pairs only (the root of a group is its smallest index)
     internal::Iso_union_find groups(cands.size());
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
-      const Candidate &u = cands[x.info()], &v = cands[y.info()];
-      if (internal::iso_dot(u.normal, v.normal) > 0)
-        groups.unite(x.info(), y.info());
+    internal::iso_intersecting_box_pairs(boxes, [&](std::size_t i, std::size_t j) {
+      if (internal::iso_dot(cands[i].normal, cands[j].normal) > 0)
+        groups.unite(i, j);
     });
     // per group, the candidate of the flattest leaf (the seed triangle is best there)
     std::vector<std::size_t> best(cands.size(), std::size_t(-1));

@@ -175,6 +175,46 @@ inline double certified_spectral_radius_of_point_matrix(const std::array<double,
   return std::numeric_limits<double>::infinity();
 }
 
+// A certified lower bound of r(C) for a symmetric double matrix C (round-upward mode): for a
+// symmetric matrix ||C w|| <= r(C) ||w||, and the ratios of two power steps from the column of C
+// of largest norm, enclosed by interval arithmetic, only increase towards r(C). Used to skip the
+// eigenvalue certification of bound 5 below where that bound cannot win.
+inline double spectral_radius_lower_bound(const std::array<double, 6>& c) {
+  typedef Interval_nt_advanced I;
+  static const int idx[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+  int k = 0;
+  double best_norm = -1;
+  for (int j = 0; j < 3; ++j) {
+    const double n = c[idx[0][j]] * c[idx[0][j]] + c[idx[1][j]] * c[idx[1][j]] +
+                     c[idx[2][j]] * c[idx[2][j]];
+    if (n > best_norm) {
+      best_norm = n;
+      k = j;
+    }
+  }
+  double w[3] = {c[idx[0][k]], c[idx[1][k]], c[idx[2][k]]};
+  double lower = 0;
+  for (int step = 0; step < 2; ++step) {
+    I z[3];
+    for (int i = 0; i < 3; ++i)
+      z[i] = I(c[idx[i][0]]) * w[0] + I(c[idx[i][1]]) * w[1] + I(c[idx[i][2]]) * w[2];
+    const I zz = interval_square(z[0]) + interval_square(z[1]) + interval_square(z[2]);
+    const I ww = interval_square(I(w[0])) + interval_square(I(w[1])) + interval_square(I(w[2]));
+    if (!(ww.sup() > 0 && ww.sup() < std::numeric_limits<double>::infinity() &&
+          zz.inf() >= 0))
+      break;
+    const double ratio = CGAL::sqrt(I(zz.inf()) / I(ww.sup())).inf();
+    if (ratio >= 0 && ratio < std::numeric_limits<double>::infinity())
+      lower = (std::max)(lower, ratio);
+    for (int i = 0; i < 3; ++i) {
+      w[i] = z[i].inf() + (z[i].sup() - z[i].inf()) * 0.5;
+      if (!(std::abs(w[i]) < std::numeric_limits<double>::infinity()))
+        return lower;
+    }
+  }
+  return lower;
+}
+
 // An upper bound of the spectral radius r(H) = max |lambda(H)| over every symmetric matrix H of
 // the interval matrix `H` (6 entries xx, xy, xz, yy, yz, zz): the minimum of five valid bounds.
 //
@@ -249,14 +289,19 @@ inline double spectral_radius_upper_bound(const std::array<Interval_nt_advanced,
     r[k] = (std::max)(H[k].sup() - c[k], c[k] - H[k].inf()); // rounded up
   }
   if (finite) {
-    const double rc = certified_spectral_radius_of_point_matrix(c);
-    if (rc < inf) {
-      const double r_frob = sqrt_up(r[0] * r[0] + r[3] * r[3] + r[5] * r[5] +
-                                    2 * (r[1] * r[1] + r[2] * r[2] + r[4] * r[4]));
-      double r_row = 0;
-      for (int i = 0; i < 3; ++i)
-        r_row = (std::max)(r_row, r[idx[i][0]] + r[idx[i][1]] + r[idx[i][2]]);
-      best = (std::min)(best, rc + (std::min)(r_frob, r_row));
+    const double r_frob = sqrt_up(r[0] * r[0] + r[3] * r[3] + r[5] * r[5] +
+                                  2 * (r[1] * r[1] + r[2] * r[2] + r[4] * r[4]));
+    double r_row = 0;
+    for (int i = 0; i < 3; ++i)
+      r_row = (std::max)(r_row, r[idx[i][0]] + r[idx[i][1]] + r[idx[i][2]]);
+    const double radius = (std::min)(r_frob, r_row);
+    // The certified r(C) is at least spectral_radius_lower_bound(C), and the sum below is rounded
+    // up (monotone): where that lower bound already gives at least `best`, bound 5 cannot lower
+    // it and its (costly) eigenvalue certification is skipped (same result).
+    if (!(spectral_radius_lower_bound(c) + radius >= best)) {
+      const double rc = certified_spectral_radius_of_point_matrix(c);
+      if (rc < inf)
+        best = (std::min)(best, rc + radius);
     }
   }
   return best;
