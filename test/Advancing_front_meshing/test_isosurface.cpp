@@ -806,6 +806,61 @@ static void test_error_target_passes() {
                });
 }
 
+// ------------------------------------------------------------------ measured error target
+// With max_error and a minimum edge length, the certified field cannot be met where the minimum
+// clamps it; there the sizes are floored at max(minimum, 2 sqrt(3) max_error) and the triangles
+// are decided by their measured (sampled first-order) distance, as a Delaunay mesher's facet
+// distance does (Error_target_options). On the flat ellipsoid (rim curvature about 100) with a
+// minimum edge of 0.4% of the diagonal and max_error 0.3%, the session-9 behaviour (internal,
+// measured = false) leaves the clamped rim triangles above the target (measured: 218 of 19596
+// after 6 meshings, sampled error 0.12%); measured, at most 6 meshings leave none above
+// (measured: 3 meshings, 9938 faces, sampled error 0.271%).
+static void test_measured_error_target() {
+  const IF::Builtin_field<K> field("ellipsoid");
+  const CGAL::Bbox_3 b = field.domain();
+  const double diag =
+      std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                CGAL::square(b.zmax() - b.zmin()));
+  const double target = 0.003 * diag;
+  const auto np =
+      P::combine(P::rho(2.0943951), P::eta(1.25), P::positive_inside(field.positive_inside()),
+                 P::max_error(target), P::minimum_edge_length(0.004 * diag),
+                 P::error_target_passes(5));
+  Mesh m, m_old;
+  const AFM::Isosurface_statistics st = AFM::mesh_isosurface(field, field.isovalue(), m, np);
+  AFM::internal::Error_target_options old;
+  old.measured = false;
+  const AFM::Isosurface_statistics so =
+      AFM::internal::mesh_isosurface_impl(field, field.isovalue(), m_old, np, old);
+  const double worst = sampled_error(m, field, field.isovalue());
+  const AFM::Quality_report q = AFM::compute_quality(m);
+  CHECK(so.faces_above_max_error > 0 && so.measured_error == 0,
+        "ellipsoid, min edge, a priori: " << so.faces_above_max_error
+                                          << " clamped triangles above the target (the case)");
+  CHECK(st.clamped_faces > 0 && st.faces_above_max_error == 0 && st.measured_error > 0 &&
+            st.measured_error <= target,
+        "ellipsoid, min edge, measured: " << st.clamped_faces << " measured triangles, "
+                                          << st.faces_above_max_error << " above the target, "
+                                          << "measured " << st.measured_error / diag * 100 << "%");
+  // the test's own sampling (28 points per triangle, a finer grid than the passes' 13) finds the
+  // same within 10%, and the reported a-priori bound still bounds it
+  CHECK(worst <= 1.1 * target && worst <= st.error_bound * (1 + 1e-6),
+        "ellipsoid, min edge, measured: sampled error " << worst / diag * 100 << "%, bound "
+                                                        << st.error_bound / diag * 100 << "%");
+  CHECK(st.faces < so.faces, "ellipsoid, min edge: " << st.faces << " faces measured, " << so.faces
+                                                     << " a priori");
+  CHECK(CGAL::is_valid_polygon_mesh(m) && topology(m).chi == 2 && CGAL::is_closed(m) &&
+            !PMP::does_self_intersect(m),
+        "ellipsoid, min edge, measured: a closed sphere without self-intersections");
+  CHECK(q.min_angle_deg >= 15 && q.fraction_q_below_half <= 0.005 && q.q_median >= 0.95,
+        "ellipsoid, min edge, measured: quality " << q.min_angle_deg << " " << q.fraction_q_below_half
+                                                  << " " << q.q_median);
+  std::cout << "ellipsoid (max_error 0.3%, min edge 0.4%): measured " << st.faces << " faces, "
+            << st.error_target_passes + 1 << " meshings, sampled error " << worst / diag * 100
+            << "%, bound " << st.error_bound / diag * 100 << "%; a priori " << so.faces
+            << " faces, " << so.faces_above_max_error << " above the target\n";
+}
+
 // ------------------------------------------------------------------ clamped field
 // With a minimum edge length above the certified ideal size, edges subtend more than rho and
 // eq. 4.14 (e_max xi(rho)) is no bound: on the ellipsoid (rim curvature 100) with edges of at
@@ -1009,6 +1064,7 @@ int main(int, char**) {
   test_builtins();
   test_clamped_bound();
   test_error_target_passes();
+  test_measured_error_target();
   test_certified_distance_exact();
   test_one_sheet_certificate();
   std::cout << (failures == 0 ? "all checks passed" : "some checks FAILED") << "\n";

@@ -16,6 +16,8 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <boost/iterator/function_output_iterator.hpp>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -51,7 +53,9 @@ struct Isosurface_statistics : Meshing_statistics {
   /// the per-triangle bound with the certified curvature; with `max_error` set, also the
   /// triangles above it that a refinement cannot bring below it (they would need edges shorter
   /// than `minimum_edge_length`, or the distance of their vertices to the level set exceeds
-  /// `max_error / 2`)
+  /// `max_error / 2`); with `max_error` and `minimum_edge_length` both set, the triangles near a
+  /// leaf whose ideal size is below the size floor of `mesh_isosurface()` (those decided by
+  /// their measured distance)
   std::size_t clamped_faces = 0;
   /// triangles whose part of `error_bound` is the covering radius \f$ e/\sqrt{3} \f$ (longest
   /// edge \f$ e \f$), no curvature bound \f$ \kappa \f$ with \f$ e\kappa < \sqrt{3} \f$ being
@@ -76,16 +80,25 @@ struct Isosurface_statistics : Meshing_statistics {
   /// `max_error` set, at most `max_error` unless `faces_above_max_error` counts unclamped
   /// triangles that `error_target_passes` passes could not bring below it
   double unclamped_error_bound = 0;
-  /// with `max_error` set: the triangles whose a-priori bound exceeds `max_error` (clamped ones
-  /// included; a triangle the minimum edge length prevents from shrinking counts as clamped)
+  /// with `max_error` set: the triangles above `max_error`, by their a-priori bound (clamped ones
+  /// included; a triangle the minimum edge length prevents from shrinking counts as clamped),
+  /// except that with `minimum_edge_length` set too the triangles near a clamped leaf count by
+  /// their measured distance (`measured_error`): then 0 does not mean that `error_bound` is at
+  /// most `max_error`
   std::size_t faces_above_max_error = 0;
   /// with `max_error` set: the meshing passes after the first (each one meshes the surface
-  /// again with guidance samples added where the previous output exceeded `max_error`)
+  /// again with guidance samples added where the previous output exceeded `max_error`; after a
+  /// fallback, see `error_target_fell_back`, it counts the failed pass and the one meshed again)
   std::size_t error_target_passes = 0;
   /// with `max_error` set: whether a refinement pass failed (`Error_code::MESHING_FAILED`, fronts
   /// that could not be closed) and was replaced by the output of the pass before it, meshed
   /// again (then the last pass; `error_target_passes` counts the failed one too)
   bool error_target_fell_back = false;
+  /// with `max_error` and `minimum_edge_length` set: the largest first-order distance
+  /// \f$ |f - a| / |\nabla f| \f$ sampled on the triangles decided by measurement (those near a
+  /// clamped octree leaf, see `mesh_isosurface()`; barycentric grid of step 1/4 and the
+  /// centroids): measured, not a bound; 0 if there are none
+  double measured_error = 0;
   /// seconds spent in the meshing passes before the last one (included in `time_total`)
   double time_error_target = 0;
   /// pieces of triangles bounded by the certified distance (`certify_error_bound(true)`)
@@ -105,6 +118,53 @@ namespace internal {
 // delta in one pass (and the few that are not get refined, see mesh_isosurface()).
 constexpr double error_target_margin = 2.5;
 inline double field_max_error(double max_error) { return max_error / error_target_margin; }
+
+// How mesh_isosurface() meets an error target delta (max_error). The guidance field and the
+// octree are built for delta / error_target_margin and the triangles whose a-priori bound exceeds
+// delta are refined (error_target_size()). With a minimum edge length lmin > 0 and `measured`
+// (the default since session 10), the measured distance decides where the certified field is
+// clamped, as a Delaunay mesher's facet distance does: the curvature of the octree's samples is
+// capped at the one whose ideal size is the floor F = max(lmin, size_floor x sqrt(3) delta) (the
+// certified curvature bounds of a noisy volume are several times its real curvature, e.g. 3-31x
+// on skull_2.9.inr's voxels, and bumps lower than delta need no small edges whatever their
+// curvature), and every triangle near a leaf whose ideal size is below F ("clamped", the
+// a-priori accumulator's flag with min_size F) is measured: its sampled first-order distance d
+// (sampled_triangle_distance()) is compared with delta, whatever its a-priori bound (whose model
+// is not trusted there). If some triangle is above delta, the measured ones above
+// refine_trigger x delta (a margin: meshing again moves other triangles above) get samples that
+// shrink the field there by 0.9 sqrt((trigger - d_v) / (d - d_v)) (d_v the distance of its
+// vertices), and the surface is meshed again. Without a minimum edge length the certified field
+// can be met everywhere and the behaviour is that of session 9 (the same output).
+struct Error_target_options {
+  bool measured = true;
+  double size_floor = 2.0;
+  double refine_trigger = 0.5;
+  int sample_steps = 4; // barycentric step 1 / sample_steps, plus the centroid
+};
+
+// The largest first-order distance |f - a| / |grad f| at the points of the barycentric grid of
+// step 1 / steps of the triangle p (corners excluded: `vertex_distance` is theirs) and at its
+// centroid (0 where the gradient vanishes: not finite)
+template <class Surface>
+double sampled_triangle_distance(const Surface& surface, const std::array<std::array<double, 3>, 3>& p,
+                                 int steps, double vertex_distance) {
+  typedef typename Surface::Point_3 Point_3;
+  double worst = vertex_distance;
+  auto probe = [&](double u, double v) {
+    const double w = 1. - u - v;
+    const double d = surface.distance_estimate(
+        Point_3(w * p[0][0] + u * p[1][0] + v * p[2][0], w * p[0][1] + u * p[1][1] + v * p[2][1],
+                w * p[0][2] + u * p[1][2] + v * p[2][2]));
+    if (std::isfinite(d))
+      worst = (std::max)(worst, d);
+  };
+  for (int i = 0; i <= steps; ++i)
+    for (int j = 0; i + j <= steps; ++j)
+      if (!(i == 0 && j == 0) && i != steps && j != steps)
+        probe(double(i) / steps, double(j) / steps);
+  probe(1. / 3., 1. / 3.);
+  return worst;
+}
 
 // Reads the isosurface parameters and builds the surface (the caller times it).
 template <class Field, class NamedParameters>
@@ -139,12 +199,18 @@ public:
 
   explicit Isosurface_refinement_surface(const Surface& s) : s_(s) {}
 
+  // the surface's samples (their curvature capped, see set_curvature_cap()), then the added ones
   template <class OutputIterator>
   OutputIterator curvature_samples(OutputIterator out) const {
-    OutputIterator it = s_.curvature_samples(out); // (not assignable: a lambda's)
-    for (const auto& e : extra_)
-      *it++ = std::pair<Point_3, FT>(e.first, FT(e.second));
-    return it;
+    if (!(cap_above_ < std::numeric_limits<double>::infinity()))
+      return write_extra(s_.curvature_samples(out));
+    const double above = cap_above_, cap = cap_;
+    OutputIterator it = out; // (copied, not assigned: the iterator may hold a lambda)
+    s_.curvature_samples(
+        boost::make_function_output_iterator([&it, above, cap](const std::pair<Point_3, FT>& e) {
+          *it++ = CGAL::to_double(e.second) > above ? std::pair<Point_3, FT>(e.first, FT(cap)) : e;
+        }));
+    return write_extra(it);
   }
   // the sample (p, kappa), validated as Isosurface_surface::add_curvature_sample() does
   void add_curvature_sample(const Point_3& p, FT kappa) {
@@ -157,6 +223,12 @@ public:
     extra_.emplace_back(p, k);
   }
   std::size_t number_of_extra_samples() const { return extra_.size(); }
+  // the surface's own samples (not the added ones) of curvature above `above` get the curvature
+  // `k` instead
+  void set_curvature_cap(double above, double k) {
+    cap_above_ = above;
+    cap_ = k;
+  }
   // removes the samples added after the first `n`
   void truncate_extra_samples(std::size_t n) {
     if (n < extra_.size())
@@ -182,8 +254,15 @@ public:
   const Surface& base() const { return s_; }
 
 private:
+  template <class OutputIterator>
+  OutputIterator write_extra(OutputIterator it) const {
+    for (const auto& e : extra_)
+      *it++ = std::pair<Point_3, FT>(e.first, FT(e.second));
+    return it;
+  }
   const Surface& s_;
   std::vector<std::pair<Point_3, double>> extra_;
+  double cap_above_ = std::numeric_limits<double>::infinity(), cap_ = 0;
 };
 
 template <class Field>
@@ -263,7 +342,7 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
   vertex, whatever the curvature; also used where no certified bound is known, see
   `covering_radius_faces`), plus the largest first-order distance of its vertices to the level
   set. With `max_error` set, the triangles whose bound exceeds it get new guidance samples
-  (`Isosurface_surface::add_curvature_sample()`) at their corners and centroid, of the size
+  (kept by `mesh_isosurface()` beside the surface) at their corners and centroid, of the size
   that brings the bound below `max_error` divided by the ratio of the triangle's longest edge to
   the guidance field at its centroid (the fronts' overshoot there; the field the pass was meshed
   with, handed back by the meshing), and the surface is meshed again, until no such triangle is left or
@@ -274,6 +353,18 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
   unclamped triangles). Eq. 4.14, \f$ e_{\max}\,\xi(\rho) \f$, is reported separately
   (`text_error_bound`) and does not cap `error_bound`: it is not a bound where the edges
   subtend more than \f$ \rho \f$ (e.g. where the minimum edge length clamps the field).
+  With `max_error` and `minimum_edge_length` both set, the certified curvature does not decide
+  where the field is clamped (the a-priori bound cannot be met there anyway): the sizes the
+  octree's samples ask for are floored at \f$ F = \max(\mathrm{minimum\_edge\_length},
+  2\sqrt{3}\,\mathrm{max\_error}) \f$, and every triangle near a leaf whose ideal size is below
+  \f$ F \f$ (counted in `clamped_faces`) is measured instead, as a Delaunay mesher's facet
+  distance does: its largest first-order distance \f$ |f - a| / |\nabla f| \f$ at the points
+  of the barycentric grid of step 1/4 and at its centroid (`measured_error`, a measurement, not
+  a bound); if a triangle exceeds `max_error`, the measured ones above 0.5 `max_error` get
+  guidance samples that shrink the field there by \f$ 0.9\sqrt{(0.5\,\delta - d_v)/(d - d_v)} \f$
+  (\f$ d \f$ the measured distance, \f$ d_v \f$ that of its vertices) and the surface is meshed
+  again (same passes); `faces_above_max_error` then counts the measured triangles above it, and
+  `error_bound` stays the a-priori bound (it may exceed `max_error` there).
   The per-triangle bound above is a bound under the model it comes from: it assumes that the
   level set near each triangle is one sheet joining its corners inside the leaves whose
   curvature bound it uses (two sheets or components closer than the triangle's size, e.g. two
@@ -301,22 +392,33 @@ meshed by `mesh_surface()` and built by `Polygon_mesh_output`. `out` is cleared 
   side is not bounded.
 \throws Meshing_error with `Error_code::INVALID_PARAMETER` for parameters out of range,
   `Error_code::INVALID_INPUT` if there is no surface at `isovalue` or the field is invalid,
-  `Error_code::MESHING_FAILED` if the triangulation could not be completed.
+  `Error_code::MESHING_FAILED` if the triangulation of the first pass could not be completed
+  (a refinement pass that fails is replaced by the pass before it, see `error_target_passes`).
 */
 template <class Field, class TriangleMesh,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Isosurface_statistics
 mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
-                const NamedParameters& np = CGAL::parameters::default_values()) {
+                const NamedParameters& np = CGAL::parameters::default_values());
+
+namespace internal {
+
+// mesh_isosurface() with the error-target strategy `eto` (Error_target_options)
+template <class Field, class TriangleMesh, class NamedParameters>
+Isosurface_statistics mesh_isosurface_impl(const Field& f, double isovalue, TriangleMesh& out,
+                                           const NamedParameters& np,
+                                           const Error_target_options& eto) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef typename Field::Geom_traits K;
+  typedef typename K::FT FT;
+  typedef typename K::Point_3 Point_3;
 
   // validate the parameters before the (long) surface set-up
   const double rho = choose_parameter(get_parameter(np, internal_np::rho_v), 0.5);
+  const double eta = choose_parameter(get_parameter(np, internal_np::eta_v), 1.2);
   internal::check_parameters(
-      rho, choose_parameter(get_parameter(np, internal_np::eta_v), 1.2),
-      choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.),
+      rho, eta, choose_parameter(get_parameter(np, internal_np::minimum_edge_length_v), 0.),
       choose_parameter(get_parameter(np, internal_np::maximum_edge_length_v),
                        std::numeric_limits<double>::infinity()),
       choose_parameter(get_parameter(np, internal_np::boundary_fit_size_v), 3));
@@ -325,10 +427,11 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
       choose_parameter(get_parameter(np, internal_np::visitor_v), Default_visitor());
   internal::Visitor_ref<std::remove_reference_t<decltype(internal::unwrap(user_visitor))>> visitor{
       internal::unwrap(user_visitor)};
-  // the user's error target, and the smaller one the guidance field and the octree are built for
+  // the user's error target, and the one the guidance field and the octree are built for
   const double max_error = choose_parameter(get_parameter(np, internal_np::max_error_v), 0.);
   if (!(max_error >= 0 && max_error < std::numeric_limits<double>::infinity()))
     throw Meshing_error(Error_code::INVALID_PARAMETER, "max_error must be finite and >= 0");
+  const bool measured = max_error > 0 && eto.measured;
   const double field_error = internal::field_max_error(max_error);
   const auto np_field = parameters::max_error(field_error, np);
 
@@ -349,56 +452,111 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
   // the surface with the samples of the error-target passes; a pass that fails (fronts that
   // cannot be closed) is replaced by the output of the pass before, as in remesh()
   internal::Isosurface_refinement_surface<Isosurface_surface<Field>> refined(surface);
+  // the floor of the sizes the certified curvature may ask for, where the measured distance
+  // decides instead (Error_target_options)
+  // (only with a minimum edge length: without, the certified field can be met everywhere and the
+  // a-priori bound decides alone, as before session 10)
+  const double size_floor =
+      measured && lmin > 0 ? (std::max)(lmin, eto.size_floor * std::sqrt(3.) * max_error) : 0.;
+  if (size_floor > 0) {
+    const double k = internal::curvature_of_size(size_floor, size_factor, field_error);
+    refined.set_curvature_cap(k, k);
+  }
   std::size_t kept_samples = 0; // extra samples of the last pass that succeeded
   bool fell_back = false;
+  auto point = [](const std::array<double, 3>& c) {
+    return Point_3(FT(c[0]), FT(c[1]), FT(c[2]));
+  };
+  // four samples of ideal size L at the corners and the centroid of p
+  auto add_samples = [&](const std::array<std::array<double, 3>, 3>& p, double L) {
+    const double k = internal::curvature_of_size(L, size_factor, field_error);
+    for (int i = 0; i < 4; ++i) {
+      std::array<double, 3> c;
+      for (int a = 0; a < 3; ++a)
+        c[a] = i < 3 ? p[i][a] : (p[0][a] + p[1][a] + p[2][a]) / 3.;
+      refined.add_curvature_sample(point(c), FT(k));
+    }
+  };
+  auto centroid = [](const std::array<std::array<double, 3>, 3>& p) {
+    std::array<double, 3> c;
+    for (int a = 0; a < 3; ++a)
+      c[a] = (p[0][a] + p[1][a] + p[2][a]) / 3.;
+    return c;
+  };
   for (int pass = 0;; ++pass) {
     const auto t0 = std::chrono::steady_clock::now();
     clear(out);
     Polygon_mesh_output<TriangleMesh> output(out);
-    // the a-priori bound per triangle, with the certified curvature bounds of the octree where
-    // the minimum edge length clamps the field (see internal/Isosurface_error_bound.h); with an
-    // error target, triangles above it that the field can shrink get new guidance samples
-    // (their vertices and centroid, at the size error_target_size()) and the surface is meshed
-    // again, up to `error_target_passes` times
     const bool refine = pass < max_passes && !fell_back;
     // the guidance field of this pass, as mesh_surface() built it, for the triangulator's
-    // overshoot at each triangle above the target (error_target_size())
+    // overshoot at each triangle above the target
     std::unique_ptr<Guidance_field<K>> gf;
     Meshing_statistics ms;
     try {
-      ms = internal::mesh_surface_keeping_field(refined, output, np_field, refine ? &gf : nullptr);
+      ms = internal::mesh_surface_keeping_field(refined, output, np_field,
+                                                (refine || size_floor > 0) ? &gf : nullptr);
     } catch (const Meshing_error& e) {
       // mesh again with the samples of the pass before (deterministic: the same output) and stop
       if (pass == 0 || fell_back || e.code() != Error_code::MESHING_FAILED)
         throw;
       fell_back = true;
       refined.truncate_extra_samples(kept_samples);
-      earlier_passes +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      earlier_passes += seconds_since(t0);
       continue;
     }
     kept_samples = refined.number_of_extra_samples();
     static_cast<Meshing_statistics&>(stats) = ms;
     internal::finish_statistics<K>(stats, out, rho);
-    // (the refinement is triggered by the bound that is reported, proved or not)
-    std::size_t above = 0, refined_faces = 0;
     const double text_bound = stats.error_bound; // e_max xi(rho) (finish_statistics())
+    stats.error_target_passes = std::size_t(pass);
+    stats.error_target_fell_back = fell_back;
+    // the a-priori bound per triangle, with the certified curvature bounds of the octree where
+    // the minimum edge length clamps the field (see internal/Isosurface_error_bound.h); with an
+    // error target, triangles above it that the field can shrink get new guidance samples
+    // (their vertices and centroid, at the size error_target_size()), the clamped ones are
+    // measured (Error_target_options), and the surface is meshed again, up to
+    // `error_target_passes` times
+    std::size_t above = 0, refined_faces = 0, refinable_above = 0;
+    double measured_max = 0;
+    // the measured triangles above refine_trigger x max_error (refined if some triangle is above
+    // max_error)
+    struct Candidate {
+      std::array<std::array<double, 3>, 3> p;
+      double d, dv;
+    };
+    std::vector<Candidate> candidates;
+    const double trigger = eto.refine_trigger * max_error;
     const internal::Isosurface_a_priori_bound ap = internal::isosurface_a_priori_error_bound(
-        surface, out, rho, lmin, field_error, certify,
+        surface, out, rho, (std::max)(lmin, size_floor), field_error, certify,
         [&](const auto&, internal::Isosurface_triangle_bound& t,
             const std::array<std::array<double, 3>, 3>& p) {
+          if (t.clamped && size_floor > 0) {
+            // decided by the measured distance, whatever the a-priori bound (its model, one
+            // sheet of bounded curvature below the triangle, is not trusted near a clamped
+            // leaf); not refinable where the field is at the minimum edge length already or
+            // the vertices' distance exceeds max_error / 2 (a refinement does not lower it)
+            const double dv = t.offset;
+            const double d = internal::sampled_triangle_distance(surface, p, eto.sample_steps, dv);
+            measured_max = (std::max)(measured_max, d);
+            if (!(d > trigger))
+              return;
+            const double g = CGAL::to_double((*gf)(point(centroid(p))));
+            const bool refinable = dv <= max_error / 2 && g > lmin * (1 + 1e-9);
+            if (refinable)
+              candidates.push_back(Candidate{p, d, dv});
+            if (d > max_error) {
+              ++above;
+              if (refinable)
+                ++refinable_above;
+            }
+            return;
+          }
           if (!(max_error > 0 && t.bound > max_error))
             return;
           ++above;
           if (t.clamped)
             return;
-          double g = 0;
-          if (gf) {
-            const typename K::Point_3 c(typename K::FT((p[0][0] + p[1][0] + p[2][0]) / 3.),
-                                        typename K::FT((p[0][1] + p[1][1] + p[2][1]) / 3.),
-                                        typename K::FT((p[0][2] + p[1][2] + p[2][2]) / 3.));
-            g = CGAL::to_double((*gf)(c));
-          }
+          const double g = gf ? CGAL::to_double((*gf)(point(centroid(p)))) : 0.;
           const double L = internal::error_target_size(t, max_error, g);
           // not refinable: the minimum edge length clamps it, or its vertex part exceeds
           // max_error / 2 (error_target_size() is then 0: refining does not lower that part)
@@ -408,18 +566,22 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
           }
           if (!refine || !std::isfinite(L))
             return;
+          ++refinable_above;
           ++refined_faces;
-          const double k = internal::curvature_of_size(L, size_factor, field_error);
-          for (int i = 0; i < 4; ++i) {
-            std::array<double, 3> c;
-            for (int a = 0; a < 3; ++a)
-              c[a] = i < 3 ? p[i][a] : (p[0][a] + p[1][a] + p[2][a]) / 3.;
-            refined.add_curvature_sample(typename K::Point_3(typename K::FT(c[0]),
-                                                             typename K::FT(c[1]),
-                                                             typename K::FT(c[2])),
-                                         typename K::FT(k));
-          }
+          add_samples(p, L);
         });
+    if (refine && refinable_above > 0)
+      for (const Candidate& c : candidates) {
+        // the field there shrunk by the square root of the excess of the sampled part over the
+        // trigger, with a margin of 0.9, as the ideal size of a sample (its field is L / eta)
+        const double g = CGAL::to_double((*gf)(point(centroid(c.p))));
+        const double L = 0.9 * eta * g * std::sqrt((std::max)(0., trigger - c.dv) / (c.d - c.dv));
+        if (L > 0) {
+          ++refined_faces;
+          add_samples(c.p, L);
+        }
+      }
+    stats.measured_error = measured_max;
     stats.error_bound = ap.bound;
     stats.clamped_faces = ap.clamped_faces;
     stats.covering_radius_faces = ap.covering_radius_faces;
@@ -429,11 +591,9 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
     stats.unproved_error_bound = certify ? ap.unproved_bound : 0.;
     stats.text_error_bound = text_bound;
     stats.faces_above_max_error = above;
-    stats.error_target_passes = std::size_t(pass);
-    stats.error_target_fell_back = fell_back;
     if (refined_faces == 0)
       break;
-    earlier_passes += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    earlier_passes += seconds_since(t0);
   }
   internal::fill_isosurface_statistics(surface, stats);
   stats.time_error_target = earlier_passes;
@@ -445,11 +605,18 @@ mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
         internal::certified_isosurface_distance(f, isovalue, out);
     stats.certified_error_bound = cd.bound;
     stats.certified_pieces = cd.pieces;
-    stats.time_certification =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats.time_certification = seconds_since(t0);
     stats.time_total += stats.time_certification;
   }
   return stats;
+}
+
+} // namespace internal
+
+template <class Field, class TriangleMesh, class NamedParameters>
+Isosurface_statistics mesh_isosurface(const Field& f, double isovalue, TriangleMesh& out,
+                                      const NamedParameters& np) {
+  return internal::mesh_isosurface_impl(f, isovalue, out, np, internal::Error_target_options());
 }
 
 } // namespace Advancing_front_meshing
