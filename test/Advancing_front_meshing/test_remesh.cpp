@@ -651,6 +651,28 @@ static void test_max_error(const std::string& dir, const Mesh& sphere) {
     CHECK(CGAL::is_closed(refined) && !PMP::does_self_intersect(refined) &&
               AFM::compute_quality(refined).min_angle_deg >= 15,
           "max_error bunny00 refined: closed, no self-intersection, min angle");
+    // inputs with borders and of genus 2: the passes and the tail repair (which inserts vertices
+    // into the output) keep the topology, the border and a mesh without self-intersections
+    for (const char* name : {"mesh_with_border", "eight"}) {
+      Mesh m, r;
+      if (!CGAL::IO::read_OFF(dir + "/" + name + ".off", m)) {
+        CHECK(false, "cannot read " << name);
+        continue;
+      }
+      const double md = AFM::compute_quality(m).bbox_diagonal;
+      const AFM::Meshing_statistics sm =
+          AFM::remesh(m, r, P::combine(P::rho(1.0), P::eta(1.4), P::max_error(0.003 * md)));
+      const Topology ti = topology(m), to = topology(r);
+      const double hm = hausdorff(r, m, 1e-4 * md);
+      std::cout << "max_error " << name << " (0.3%, rho 1, eta 1.4): " << sm.faces << " faces, "
+                << hm / md * 100 << "%, loops " << to.loops << "\n";
+      CHECK(to.loops == ti.loops && to.chi == ti.chi && to.closed == ti.closed &&
+                to.components == ti.components,
+            "max_error " << name << ": topology (loops " << to.loops << " vs " << ti.loops << ")");
+      CHECK(!PMP::does_self_intersect(r) && AFM::compute_quality(r).min_angle_deg >= 15,
+            "max_error " << name << ": no self-intersection, min angle");
+      CHECK(sm.faces == num_faces(r), "max_error " << name << ": statistics of the output");
+    }
     expect_throw("error_target_passes > 20", AFM::Error_code::INVALID_PARAMETER, [&] {
       AFM::remesh(sphere, out, P::combine(P::max_error(delta), P::error_target_passes(21)));
     });
@@ -663,6 +685,78 @@ static void test_max_error(const std::string& dir, const Mesh& sphere) {
       AFM::remesh(sphere, out, P::combine(P::max_error(delta), P::error_target_passes(1.5)));
     });
   }
+}
+
+
+// ------------------------------------------------------------------ tail repair (E, session 10)
+// insert_at_deviations(), the local repair of remesh() with max_error: on a remeshed sphere,
+// points of the sphere off the output (inside a triangle, near an edge, near a corner) are
+// inserted; the mesh must stay a valid closed triangle mesh without self-intersections, every
+// such point must get closer to the output, and the smallest angle must stay >= 15 degrees.
+static void test_tail_repair(const Mesh& sphere) {
+  typedef boost::graph_traits<Mesh>::face_descriptor face_descriptor;
+  Mesh m = sphere; // (the icosphere itself: its vertices are on the sphere)
+  // the sphere's centre and radius from the input's vertices
+  double cx = 0, cy = 0, cz = 0;
+  for (auto v : vertices(sphere)) {
+    cx += sphere.point(v).x();
+    cy += sphere.point(v).y();
+    cz += sphere.point(v).z();
+  }
+  const double nv = double(num_vertices(sphere));
+  const Point c(cx / nv, cy / nv, cz / nv);
+  const double r = std::sqrt(CGAL::squared_distance(c, sphere.point(*vertices(sphere).begin())));
+  auto on_sphere = [&](const Point& p) { return c + (p - c) * (r / std::sqrt((p - c).squared_length())); };
+  auto project = [&](const Point& p, Point& q, Vector& n) {
+    q = on_sphere(p);
+    n = (q - c) / r;
+    return true;
+  };
+  auto distance_to = [](const Mesh& mesh, const Point& p) {
+    double d = std::numeric_limits<double>::infinity();
+    for (auto f : faces(mesh)) {
+      const auto h = halfedge(f, mesh);
+      d = std::min(d, std::sqrt(CGAL::squared_distance(
+                          p, K::Triangle_3(mesh.point(source(h, mesh)), mesh.point(target(h, mesh)),
+                                           mesh.point(target(next(h, mesh), mesh))))));
+    }
+    return d;
+  };
+  std::vector<std::pair<face_descriptor, Point>> worst;
+  const double bary[3][3] = {{0.4, 0.35, 0.25}, {0.48, 0.47, 0.05}, {0.9, 0.06, 0.04}};
+  int k = 0;
+  for (auto f : faces(m)) {
+    if (k % 97 == 0 && worst.size() < 30) {
+      const auto h = halfedge(f, m);
+      const Point a = m.point(source(h, m)), b = m.point(target(h, m)),
+                  d = m.point(target(next(h, m), m));
+      const double* u = bary[worst.size() % 3];
+      worst.emplace_back(f, on_sphere(Point(u[0] * a.x() + u[1] * b.x() + u[2] * d.x(),
+                                            u[0] * a.y() + u[1] * b.y() + u[2] * d.y(),
+                                            u[0] * a.z() + u[1] * b.z() + u[2] * d.z())));
+    }
+    ++k;
+  }
+  std::vector<double> before;
+  for (const auto& fw : worst)
+    before.push_back(distance_to(m, fw.second));
+  const std::size_t f0 = num_faces(m);
+  std::vector<face_descriptor> changed;
+  const std::size_t n = AFM::internal::insert_at_deviations<K>(m, worst, project, changed);
+  double worst_ratio = 0;
+  for (std::size_t i = 0; i < worst.size(); ++i)
+    worst_ratio = std::max(worst_ratio, distance_to(m, worst[i].second) / before[i]);
+  const double amin = AFM::compute_quality(m).min_angle_deg;
+  std::cout << "tail repair (sphere): " << n << " of " << worst.size() << " points inserted, faces "
+            << f0 << " -> " << num_faces(m) << ", changed " << changed.size()
+            << ", largest distance ratio " << worst_ratio << ", min angle " << amin << "\n";
+  CHECK(n >= worst.size() / 2, "tail repair: " << n << " insertions of " << worst.size());
+  CHECK(CGAL::is_valid_polygon_mesh(m) && CGAL::is_triangle_mesh(m) && CGAL::is_closed(m) &&
+            !PMP::does_self_intersect(m),
+        "tail repair: valid closed triangle mesh without self-intersections");
+  CHECK(num_faces(m) <= f0 + 2 * n && num_faces(m) > f0, "tail repair: faces " << num_faces(m));
+  CHECK(worst_ratio <= 1 + 1e-9, "tail repair: a point got farther from the output");
+  CHECK(amin >= 15, "tail repair: min angle " << amin);
 }
 
 int main(int argc, char** argv) {
@@ -805,6 +899,7 @@ int main(int argc, char** argv) {
 
   test_forced_seed(dir);
   test_max_error(dir, sphere);
+  test_tail_repair(sphere);
   std::cout << (failures == 0 ? "all checks passed" : "some checks FAILED") << "\n";
   return failures == 0 ? 0 : 1;
 }

@@ -11,7 +11,10 @@
 #include <CGAL/Advancing_front_meshing/mesh_surface.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/helpers.h>
+
+#include <boost/iterator/function_output_iterator.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -41,22 +44,43 @@ public:
                                 double max_error)
       : Base(tm, np), size_factor_(2. * std::sin(rho / 2.)), delta_(max_error) {}
 
-  // the vertex samples of the base, then the extra ones
+  // the vertex samples of the base (their sizes scaled by set_scale()), then the extra ones
   template <class OutputIterator>
   OutputIterator curvature_samples(OutputIterator out) const {
-    OutputIterator it = Base::curvature_samples(out); // (not assignable: a lambda's)
+    if (scale_.empty()) {
+      OutputIterator it = Base::curvature_samples(out); // (not assignable: a lambda's)
+      for (const auto& s : extra_)
+        *it++ = std::pair<Point_3, FT>(s.first, FT(s.second));
+      return it;
+    }
+    std::size_t i = 0;
+    Base::curvature_samples(boost::make_function_output_iterator(
+        [&](const std::pair<Point_3, FT>& s) {
+          const double k = CGAL::to_double(s.second);
+          const double c = i < scale_.size() ? scale_[i] : 1.;
+          ++i;
+          *out++ = std::pair<Point_3, FT>(s.first, c == 1. || !(k > 0) ? s.second
+                                                                        : FT(scaled(k, c)));
+        }));
     for (const auto& s : extra_)
-      *it++ = std::pair<Point_3, FT>(s.first, FT(s.second));
-    return it;
+      *out++ = std::pair<Point_3, FT>(s.first, FT(s.second));
+    return out;
+  }
+
+  // calls f(i, point, curvature) for the i-th vertex sample of the base (unscaled)
+  template <class F>
+  void base_samples(F&& f) const {
+    std::size_t i = 0;
+    Base::curvature_samples(boost::make_function_output_iterator(
+        [&](const std::pair<Point_3, FT>& s) {
+          f(i, s.first, CGAL::to_double(s.second));
+          ++i;
+        }));
   }
 
   // adds a sample at `p` of ideal size `L` > 0: the curvature k with
   // min(2 sin(rho/2) / k, l_delta(k)) = L, both terms decreasing in k: the smaller inverse
-  void add_size_sample(const Point_3& p, double L) {
-    const double d = delta_, L2 = L * L;
-    const double k_delta = L2 >= 3. * d * d ? 6. * d / (L2 + 3. * d * d) : 3. * d / L2;
-    extra_.emplace_back(p, (std::min)(size_factor_ / L, k_delta));
-  }
+  void add_size_sample(const Point_3& p, double L) { extra_.emplace_back(p, curvature_of(L)); }
   std::size_t number_of_extra_samples() const { return extra_.size(); }
   // removes the extra samples added after the first `n`
   void truncate_extra_samples(std::size_t n) {
@@ -64,7 +88,41 @@ public:
       extra_.resize(n);
   }
 
+  // the ideal size of the i-th base sample is multiplied by `c` >= 1 (but kept within
+  // max_size_factor / kappa, the size of rho = 2pi/3 by default)
+  void set_scale(std::size_t i, double c) {
+    if (scale_.size() <= i)
+      scale_.resize(i + 1, 1.);
+    scale_[i] = c;
+  }
+  double scale(std::size_t i) const { return i < scale_.size() ? scale_[i] : 1.; }
+  void set_max_size_factor(double f) { max_size_factor_ = f; }
+
 private:
+  // the size of the field for curvature k (Guidance_field::ideal_size_d() before the clamps)
+  double size_of(double k) const {
+    const double d = delta_;
+    double l = size_factor_ / k;
+    if (d > 0) {
+      const double dk = (std::min)(1., d * k);
+      l = (std::min)(l, std::sqrt(3. * d * (2. - dk) / k));
+    }
+    return l;
+  }
+  double curvature_of(double L) const {
+    const double d = delta_, L2 = L * L;
+    if (!(d > 0))
+      return size_factor_ / L;
+    const double k_delta = L2 >= 3. * d * d ? 6. * d / (L2 + 3. * d * d) : 3. * d / L2;
+    return (std::min)(size_factor_ / L, k_delta);
+  }
+  double scaled(double k, double c) const {
+    const double L = (std::min)(c * size_of(k), max_size_factor_ / k);
+    return L > size_of(k) ? curvature_of(L) : k;
+  }
+
+  std::vector<double> scale_;
+  double max_size_factor_ = std::sqrt(3.);
   double size_factor_, delta_;
   std::vector<std::pair<Point_3, double>> extra_;
 };
@@ -103,14 +161,25 @@ private:
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{error_target_passes}
 ///     \cgalParamDescription{with `max_error` set: how many times the input may be meshed again
-///       after a pass whose output deviates from it by more than 0.95 `max_error` somewhere
-///       (sampled two-sided deviation: 10 points of every output triangle projected onto the
-///       input, and every input vertex to its nearest output triangle); each such triangle gets
-///       guidance samples at its corners and centroid that shrink the edges there by
-///       \f$0.9\sqrt{0.95\,\delta/d}\f$ (\f$d\f$ its deviation, relative to its shortest edge), an
-///       input vertex that far also one at itself. 0 meshes once (the behaviour before session
-///       9); the passes stop early when no triangle exceeds the target, and a pass whose fronts
-///       cannot be closed is replaced by the output of the pass before.}
+///       after a pass, sizing by its measured deviation both ways (sampled two-sided
+///       deviation: 10 points of every output triangle projected onto the input, and every
+///       input vertex to its nearest output triangle). A triangle deviating by more than
+///       0.95 `max_error` gets guidance samples at its corners and centroid that shrink the
+///       edges there by \f$0.9\sqrt{0.95\,\delta/d}\f$ (\f$d\f$ its deviation, relative to its
+///       shortest edge), an input vertex that far also one at itself; after the first pass, the
+///       ideal size at every input vertex is also grown by
+///       \f$\min(1.5, \sqrt{0.7\,\delta/D})\f$ where the triangles around it deviate by at most
+///       \f$D < 0.7\,\delta\f$ (at most 3 times in all, and not beyond the size of
+///       \f$\rho = 2\pi/3\f$). After every pass, when at most 0.75% of the triangles exceed
+///       0.95 `max_error` (a thin tail), the input point farthest from each of them is inserted
+///       into the output (in the triangle or on its nearest edge, or a corner moved there),
+///       followed by edge flips and a relaxation of the new vertex; a round of insertions that
+///       lowers the smallest angle below min(15 degrees, the output's) or the deviation by less
+///       than 2% is undone. The result is the pass with the fewest faces among those within
+///       `max_error` (sampled), else the one with the smallest deviation. 0 meshes once (the
+///       behaviour before session 9); the passes stop when no triangle exceeds the target or
+///       a pass meets it after the growth, and a pass whose fronts cannot be closed is
+///       replaced by the best pass before it.}
 ///     \cgalParamType{int in [0, 20]}
 ///     \cgalParamDefault{2}
 ///   \cgalParamNEnd
@@ -184,49 +253,141 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
   const double t_curv = internal::seconds_since(t0);
   visitor.end_phase(Phase::CURVATURE, t_curv);
 
-  const auto vpm_in = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-      get_const_property_map(CGAL::vertex_point, in));
   Meshing_statistics stats;
-  double earlier_passes = 0; // seconds of the passes whose output was refined
-  std::size_t kept_samples = 0; // extra samples of the last pass that succeeded
-  bool fell_back = false;
+  double earlier_passes = 0; // seconds of the passes whose output was not kept
+  // Two-way a-posteriori sizing (session 10). After the first pass, the ideal size of every
+  // input vertex is scaled by min(1.5, sqrt(0.7 max_error / D)) (at least 1, at most 3 in all,
+  // and within the size of rho = 2pi/3), D the largest sampled deviation of the output
+  // triangles around it: the bulk of a first pass sits at about max_error / eta^2 (edges at
+  // the samples are l / eta), so it grows towards 0.7 max_error, while the triangles above
+  // 0.95 max_error get the shrinking samples as before.
+  const double grow_target = 0.7, grow_cap = 1.5, grow_max = 3.0;
+  const int grow_passes = 1;
+  surface.set_max_size_factor(std::sqrt(3.));
+  // The tail repair: up to 4 rounds of insertions (insert_at_deviations()) while the sampled
+  // deviation exceeds 0.95 max_error at no more than 0.75% of the triangles (a thin tail:
+  // fills and closings longer than the field, tips; not a crease missed along its length).
+  const int repair_rounds = 4;
+  const double repair_target = refine_target, repair_fraction = 0.0075;
+  // the best output so far (with max_error): the fewest faces among the passes whose sampled
+  // deviation is within max_error, else the smallest deviation
+  TriangleMesh best;
+  Meshing_statistics best_stats;
+  bool have_best = false, best_valid = false, best_is_out = false;
+  double best_deviation = 0;
   for (int pass = 0;; ++pass) {
     const auto t1 = std::chrono::steady_clock::now();
     clear(out);
     Polygon_mesh_output<TriangleMesh> output(out);
-    std::chrono::steady_clock::time_point t2;
     try {
       stats = mesh_surface(surface, output, np);
-      t2 = std::chrono::steady_clock::now();
     } catch (const Meshing_error& e) {
       // a refinement pass that fails (fronts that cannot be closed) must not lose the output
-      // of the pass before: mesh again with that pass's samples (deterministic) and stop
-      if (pass == 0 || fell_back || e.code() != Error_code::MESHING_FAILED)
+      // of the passes before: the best of them is returned
+      if (pass == 0 || e.code() != Error_code::MESHING_FAILED)
         throw;
-      fell_back = true;
-      surface.truncate_extra_samples(kept_samples);
       earlier_passes += internal::seconds_since(t1);
-      pass = max_passes - 1;
-      continue;
-    }
-    if (pass >= max_passes || fell_back)
+      best_is_out = false;
       break;
-    kept_samples = surface.number_of_extra_samples();
+    }
+    if (max_passes == 0)
+      break;
     // a posteriori: the sampled two-sided deviation of each output triangle from the input
     // (internal/Triangle_mesh_error_bound.h); where it exceeds max_error, samples at the
     // triangle's corners and centroid ask for edges shrunk by sqrt(max_error / deviation)
     // (times 0.9, and eta for the field's l / eta at a sample), and the input is meshed again
-    const std::size_t added = internal::refine_where_deviating<K>(
-        surface, in, vpm_in, out, refine_target * max_error, eta,
-        [&surface](const typename K::Point_3& p, double L) { surface.add_size_sample(p, L); });
-    if (added == 0) {
-      // this pass's output is kept: its meshing time is in stats.time_total already, only the
-      // deviation check is added
-      earlier_passes += internal::seconds_since(t2);
-      break;
+    const bool last = pass >= max_passes;
+    std::size_t grown = 0;
+    internal::Output_deviation<K, decltype(surface), TriangleMesh> deviation(surface, out);
+    std::size_t above0 = 0;
+    if (!last) {
+      above0 = internal::shrink_where_deviating(
+          deviation, refine_target * max_error, eta,
+          [&surface](const typename K::Point_3& p, double L) { surface.add_size_sample(p, L); });
+      if (pass < grow_passes)
+        deviation.for_each_local_deviation([&](std::size_t i, double D) {
+          const double f = D > 0 ? (std::min)(grow_cap, std::sqrt(grow_target * max_error / D))
+                                 : grow_cap;
+          const double c0 = surface.scale(i);
+          const double c = (std::min)(grow_max, (std::max)(1., c0 * f));
+          if (c != c0) {
+            surface.set_scale(i, c);
+            if (c > c0 * 1.02)
+              ++grown;
+          }
+        });
+    }
+    std::size_t inserted = 0;
+    std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> changed;
+    // the tail repair, for a thin tail only (not a crease or ridge the output misses along
+    // its length, fandisk): the farthest input point of each triangle above the target is
+    // inserted; a round that leaves a smaller angle than min(15 degrees, the output's
+    // smallest) among the triangles it changed is undone and ends the repair
+    const std::size_t n_above = deviation.above(repair_target * max_error).size();
+    // (the repair's local tests do not see the rest of the output: a round that makes the
+    // output self-intersect is undone, and an output that already does is not repaired)
+    if (n_above > 0 && double(n_above) <= repair_fraction * double(num_faces(out)) &&
+        !Polygon_mesh_processing::does_self_intersect(out)) {
+      const double angle_floor =
+          (std::min)(15., internal::smallest_angle_deg<K>(out, faces(out)));
+      TriangleMesh backup;
+      for (int r = 0; r < repair_rounds && deviation.max_deviation() > repair_target * max_error;
+           ++r) {
+        backup = out;
+        deviation.save();
+        const std::size_t n = internal::insert_at_deviations<K>(
+            out, deviation.above(repair_target * max_error),
+            [&surface](const typename K::Point_3& p, typename K::Point_3& q,
+                       typename K::Vector_3& n) { return surface.project(p, q, n); },
+            changed);
+        if (n == 0)
+          break;
+        const double before = deviation.max_deviation();
+        bool undo = internal::smallest_angle_deg<K>(out, changed) < angle_floor ||
+                    Polygon_mesh_processing::does_self_intersect(out);
+        if (!undo) {
+          deviation.update(changed);
+          undo = !(deviation.max_deviation() < 0.98 * before); // (no gain: not worth its faces)
+        }
+        if (undo) {
+          out = backup;
+          deviation.restore();
+          break;
+        }
+        inserted += n;
+      }
+    }
+    internal::Deviation_summary dev;
+    dev.max_deviation = deviation.max_deviation();
+    dev.above = above0;
+    const bool valid = dev.max_deviation <= max_error;
+    const std::size_t faces_now = num_faces(out);
+    const bool better =
+        !have_best || (valid != best_valid ? valid
+                                           : valid ? faces_now < num_faces(best)
+                                                   : dev.max_deviation < best_deviation);
+    if (better) {
+      stats.time_total = 0; // (the times of all passes are added below)
+      best_stats = stats;
+      best_valid = valid;
+      best_deviation = dev.max_deviation;
+      have_best = true;
+      best_is_out = true;
     }
     earlier_passes += internal::seconds_since(t1);
+    // stop when nothing is left to shrink or grow, or when this pass meets max_error and will
+    // not be grown further
+    if (last || (dev.above == 0 && grown == 0) || (valid && grown == 0))
+      break;
+    if (best_is_out) {
+      best = out; // kept: the passes after this one may be worse
+      best_is_out = false;
+    }
+  }
+  if (have_best) {
+    if (!best_is_out)
+      out = best;
+    stats = best_stats;
   }
   stats.time_curvature = t_curv;
   stats.time_total += t_curv + earlier_passes;
