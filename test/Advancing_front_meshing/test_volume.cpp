@@ -185,6 +185,22 @@ Q exact_value(const Vol& v, const std::array<std::size_t, 3>& cell,
   return reference_value<Q>(v, cell, {{Q(p[0]), Q(p[1]), Q(p[2])}});
 }
 
+// exact f at the point of the cell nearest to p (p clamped to the cell, exactly): the
+// enclosures are those of the box intersected with the cell, and a box built in doubles from
+// the grid planes o + c s may stick out of the cell by an ulp
+template <class Vol>
+Q exact_value_in_cell(const Vol& v, const std::array<std::size_t, 3>& cell,
+                      const std::array<double, 3>& p) {
+  std::array<Q, 3> x;
+  for (int d = 0; d < 3; ++d) {
+    const Q lo = Q(v.origin()[d]) + Q(double(cell[d])) * Q(v.spacing()[d]);
+    const Q hi = lo + Q(v.spacing()[d]);
+    const Q xd(p[d]);
+    x[d] = xd < lo ? lo : hi < xd ? hi : xd;
+  }
+  return reference_value<Q>(v, cell, x);
+}
+
 static bool contains_exact(const Interval& I, const Q& x) {
   return Q(I.inf()) <= x && x <= Q(I.sup());
 }
@@ -531,7 +547,7 @@ void check_enclosures(const std::string& name, const Vol& v, int n_boxes, int po
       std::array<double, 3> p;
       for (int d = 0; d < 3; ++d)
         p[d] = uniform(cell_rng, cell_box.min(d), cell_box.max(d));
-      if (!contains_exact(CS, exact_value(v, c, p)))
+      if (!contains_exact(CS, exact_value_in_cell(v, c, p)))
         ++S.bad_sharp;
       S.sharp_narrower += CS.sup() - CS.inf() < 0.999 * (CV.sup() - CV.inf());
     }
@@ -600,8 +616,8 @@ void check_enclosures(const std::string& name, const Vol& v, int n_boxes, int po
         if (vals[i] < E[i].inf() - sc || vals[i] > E[i].sup() + sc)
           ++S.bad;
       }
-      if (k < 3) { // exact f inside the enclosures of bound() and bound_value()
-        const Q fe = exact_value(v, c, p);
+      if (k < 3) { // exact f inside the enclosures of bound() and bound_value() (of box and cell)
+        const Q fe = exact_value_in_cell(v, c, p);
         if (!contains_exact(F, fe) || !contains_exact(E[0], fe))
           ++S.bad_exact;
         if (!contains_exact(BV, fe))
