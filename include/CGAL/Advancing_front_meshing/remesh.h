@@ -81,22 +81,14 @@ public:
   // adds a sample at `p` of ideal size `L` > 0: the curvature k with
   // min(2 sin(rho/2) / k, l_delta(k)) = L, both terms decreasing in k: the smaller inverse
   void add_size_sample(const Point_3& p, double L) { extra_.emplace_back(p, curvature_of(L)); }
-  std::size_t number_of_extra_samples() const { return extra_.size(); }
-  // removes the extra samples added after the first `n`
-  void truncate_extra_samples(std::size_t n) {
-    if (n < extra_.size())
-      extra_.resize(n);
-  }
-
   // the ideal size of the i-th base sample is multiplied by `c` >= 1 (but kept within
-  // max_size_factor / kappa, the size of rho = 2pi/3 by default)
+  // sqrt(3) / kappa, the size of rho = 2pi/3)
   void set_scale(std::size_t i, double c) {
     if (scale_.size() <= i)
       scale_.resize(i + 1, 1.);
     scale_[i] = c;
   }
   double scale(std::size_t i) const { return i < scale_.size() ? scale_[i] : 1.; }
-  void set_max_size_factor(double f) { max_size_factor_ = f; }
 
 private:
   // the size of the field for curvature k (Guidance_field::ideal_size_d() before the clamps)
@@ -122,7 +114,7 @@ private:
   }
 
   std::vector<double> scale_;
-  double max_size_factor_ = std::sqrt(3.);
+  double max_size_factor_ = std::sqrt(3.); // 2 sin(rho / 2) for rho = 2pi/3
   double size_factor_, delta_;
   std::vector<std::pair<Point_3, double>> extra_;
 };
@@ -263,7 +255,6 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
   // 0.95 max_error get the shrinking samples as before.
   const double grow_target = 0.7, grow_cap = 1.5, grow_max = 3.0;
   const int grow_passes = 1;
-  surface.set_max_size_factor(std::sqrt(3.));
   // The tail repair: up to 4 rounds of insertions (insert_at_deviations()) while the sampled
   // deviation exceeds 0.95 max_error at no more than 0.75% of the triangles (a thin tail:
   // fills and closings longer than the field, tips; not a crease missed along its length).
@@ -317,7 +308,6 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
           }
         });
     }
-    std::size_t inserted = 0;
     std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> changed;
     // the tail repair, for a thin tail only (not a crease or ridge the output misses along
     // its length, fandisk): the farthest input point of each triangle above the target is
@@ -354,30 +344,27 @@ Meshing_statistics remesh(const TriangleMesh& in, TriangleMesh& out,
           deviation.restore();
           break;
         }
-        inserted += n;
       }
     }
-    internal::Deviation_summary dev;
-    dev.max_deviation = deviation.max_deviation();
-    dev.above = above0;
-    const bool valid = dev.max_deviation <= max_error;
+    const double max_deviation = deviation.max_deviation();
+    const bool valid = max_deviation <= max_error;
     const std::size_t faces_now = num_faces(out);
     const bool better =
         !have_best || (valid != best_valid ? valid
                                            : valid ? faces_now < num_faces(best)
-                                                   : dev.max_deviation < best_deviation);
+                                                   : max_deviation < best_deviation);
     if (better) {
       stats.time_total = 0; // (the times of all passes are added below)
       best_stats = stats;
       best_valid = valid;
-      best_deviation = dev.max_deviation;
+      best_deviation = max_deviation;
       have_best = true;
       best_is_out = true;
     }
     earlier_passes += internal::seconds_since(t1);
     // stop when nothing is left to shrink or grow, or when this pass meets max_error and will
     // not be grown further
-    if (last || (dev.above == 0 && grown == 0) || (valid && grown == 0))
+    if (last || (above0 == 0 && grown == 0) || (valid && grown == 0))
       break;
     if (best_is_out) {
       best = out; // kept: the passes after this one may be worse

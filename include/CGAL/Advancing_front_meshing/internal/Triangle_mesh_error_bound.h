@@ -291,12 +291,6 @@ double error_bound_for_mesh_input(const TriangleMesh& in, VertexPointMap vpm_in,
 // the changed triangles both ways, and the input vertices whose nearest triangle changed
 // against the changed triangles (an upper bound of their distance; the others keep theirs,
 // which their unchanged nearest triangle still bounds).
-// (what remesh() keeps of one pass)
-struct Deviation_summary {
-  std::size_t above = 0;    // triangles deviating by more than delta (0: nothing to shrink)
-  double max_deviation = 0; // largest sampled two-sided deviation
-};
-
 template <class GeomTraits, class Surface, class TriangleMesh>
 class Output_deviation {
 public:
