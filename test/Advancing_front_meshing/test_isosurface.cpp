@@ -71,6 +71,12 @@ static void expect_throw(const std::string& what, AFM::Error_code code, F&& f,
 
 // ------------------------------------------------------------------ functors of the unit tests
 // with its own derivatives (counted, to see that they are used)
+// the diagonal of a box
+static double diagonal(const CGAL::Bbox_3& b) {
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
 static int gradient_calls = 0, hessian_calls = 0;
 struct Cubic_with_derivatives {
   template <class T>
@@ -653,11 +659,8 @@ static void test_builtins() {
   // (sphere, constant curvature: the longest edges meet the largest curvature) times it)
   for (const char* name : {"sphere", "torus", "genus2", "tangle", "half_torus"}) {
     const IF::Builtin_field<K> field(name);
-    const CGAL::Bbox_3 b = field.domain();
     Expect ex;
-    ex.max_error =
-        0.003 * std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                          CGAL::square(b.zmax() - b.zmin()));
+    ex.max_error = 0.003 * diagonal(field.domain());
     check_isosurface(std::string(name) + " (max_error 0.3%)", field, field.isovalue(),
                      field.positive_inside(), field.topology(), 2.0943951, 1.25, ex);
   }
@@ -694,10 +697,7 @@ static void test_error_target_passes() {
                                                        << delta << "): ideal size " << size);
       }
   const IF::Builtin_field<K> field("ellipsoid");
-  const CGAL::Bbox_3 b = field.domain();
-  const double diag =
-      std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                CGAL::square(b.zmax() - b.zmin()));
+  const double diag = diagonal(field.domain());
   const double target = 0.003 * diag;
   auto run = [&](int passes, Mesh& m) {
     auto np = P::combine(P::rho(2.0943951), P::eta(1.25),
@@ -817,10 +817,7 @@ static void test_error_target_passes() {
 // (measured: 3 meshings, 9938 faces, sampled error 0.271%).
 static void test_measured_error_target() {
   const IF::Builtin_field<K> field("ellipsoid");
-  const CGAL::Bbox_3 b = field.domain();
-  const double diag =
-      std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                CGAL::square(b.zmax() - b.zmin()));
+  const double diag = diagonal(field.domain());
   const double target = 0.003 * diag;
   const auto np =
       P::combine(P::rho(2.0943951), P::eta(1.25), P::positive_inside(field.positive_inside()),
